@@ -1,0 +1,22 @@
+# Makefile — the one entry point.  See README.md for the targets.
+#   make figures | verify | test | bench | point MU=.. P=.. | packing MU=.. P=.. R=..
+#   make status | log | cost | clean          SCENE=<name> selects pipeline/scenes/<name>.scene
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DELETE_ON_ERROR:
+.SUFFIXES:
+MAKEFLAGS += --no-builtin-rules --no-builtin-variables
+.DEFAULT_GOAL := all
+
+SCENE ?= default
+BUILD ?= build
+
+include pipeline/build.mk
+include pipeline/tests.mk
+-include pipeline/scene.mk
+
+.PHONY: all clean
+all: tools
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,54 @@
+# build.mk — compile src/lib/*.c into one static library and every
+# src/tools/*.c into its own program.  Adding a file needs no edit here.
+CC      ?= cc
+PKGS    := hdf5 gsl
+# -ffp-contract=off: results must not depend on FMA contraction (same bytes).
+OPTFLAGS ?= -O2
+CFLAGS_BASE := -std=c11 -D_GNU_SOURCE -g $(OPTFLAGS) -Wall -Wextra -Wshadow \
+               -ffp-contract=off -fno-fast-math -Isrc/lib \
+               $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+LDLIBS_BASE := $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm
+SAN ?=
+ifeq ($(SAN),1)
+  OPTFLAGS := -O1
+  CFLAGS_BASE += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+  LDLIBS_BASE += -fsanitize=address,undefined
+  BUILD := build-san
+endif
+
+# The code version written into every output: a hash of the C sources, so it
+# changes exactly when the code does.
+CODE_VERSION := src-$(shell cat $(sort $(wildcard src/lib/*.[ch] src/tools/*.c)) | sha256sum | cut -c1-12)
+
+LIB_SRC  := $(sort $(wildcard src/lib/*.c))
+LIB_OBJ  := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
+TOOL_SRC := $(sort $(wildcard src/tools/*.c))
+TOOLS    := $(TOOL_SRC:src/tools/%.c=$(BUILD)/bin/%)
+LIBJAM   := $(BUILD)/lib/libjam.a
+
+.PHONY: tools
+tools: $(TOOLS)
+
+$(BUILD)/obj/lib $(BUILD)/obj/tools $(BUILD)/bin $(BUILD)/lib:
+	mkdir -p $@
+
+# version.c alone sees the version, so a version change recompiles one file.
+$(BUILD)/obj/lib/version.o: CFLAGS_EXTRA = -DJAM_CODE_VERSION='"$(CODE_VERSION)"'
+$(BUILD)/obj/lib/%.o: src/lib/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/lib
+	$(CC) $(CFLAGS_BASE) $(CFLAGS_EXTRA) -MMD -c $< -o $@
+
+$(LIBJAM): $(LIB_OBJ) | $(BUILD)/lib
+	rm -f $@ && ar rcsD $@ $^
+
+$(BUILD)/obj/tools/%.o: src/tools/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/tools
+	$(CC) $(CFLAGS_BASE) -c $< -o $@
+
+$(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBJAM) | $(BUILD)/bin
+	$(CC) $< $(LIBJAM) $(LDLIBS_BASE) -o $@
+
+# The version string is rebuilt whenever it changes.
+$(BUILD)/obj/lib/version.o: $(BUILD)/code_version.txt
+$(BUILD)/code_version.txt: FORCE | $(BUILD)/obj/lib
+	echo '$(CODE_VERSION)' > $@.tmp; cmp -s $@.tmp $@ && rm $@.tmp || mv $@.tmp $@
+.PHONY: FORCE
+FORCE:

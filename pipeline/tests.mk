@@ -1,0 +1,19 @@
+# tests.mk — every tests/unit/test_*.c is one cmocka program linked with the
+# library; every tests/e2e/*.sh is an end-to-end script.  `make test` runs all.
+TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
+TEST_BINS := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+E2E       := $(sort $(wildcard tests/e2e/*.sh))
+
+$(BUILD)/tests:
+	mkdir -p $@
+$(BUILD)/tests/%: tests/unit/%.c $(LIBJAM) $(wildcard src/lib/*.h tests/unit/*.h) | $(BUILD)/tests
+	$(CC) $(CFLAGS_BASE) -Itests/unit $< $(LIBJAM) $(LDLIBS_BASE) -lcmocka -o $@
+
+.PHONY: test unit-test e2e-test
+unit-test: $(TEST_BINS) $(TOOLS)
+	@fail=0; for t in $(TEST_BINS); do \
+	  echo "== $$t"; BUILD=$(BUILD) $$t || fail=1; done; exit $$fail
+e2e-test: $(TOOLS)
+	@fail=0; for t in $(E2E); do \
+	  echo "== $$t"; BUILD=$(BUILD) bash $$t || { echo "FAILED: $$t"; fail=1; }; done; exit $$fail
+test: unit-test e2e-test

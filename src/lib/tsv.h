@@ -1,0 +1,50 @@
+/* tsv.h — the plain tables that tools exchange and gnuplot reads.
+ *
+ * Layout (see pipeline/FORMATS.md):
+ *   # key: value            provenance lines (tool, code version, scene, inputs)
+ *   # col NAME: unit, meaning   one per column
+ *   NAME1<TAB>NAME2...      exactly one header row with the column names
+ *   v11<TAB>v12...          numeric rows, "%.10g" (NaN written as "nan")
+ * No dates, so the same inputs give the same bytes. */
+#ifndef JAM_TSV_H
+#define JAM_TSV_H
+
+#include <stdio.h>
+
+#include "status.h"
+
+typedef struct {
+    int ncols, nrows;
+    char **name;           /* ncols column names                        */
+    double *v;             /* nrows * ncols values, row-major           */
+    int ncomments;
+    char **comment;        /* '#' lines without the leading "# "        */
+} jam_table;
+
+jam_status jam_table_read(const char *path, jam_table *t);
+void jam_table_free(jam_table *t);
+int jam_table_col(const jam_table *t, const char *name);   /* -1 if absent */
+static inline double jam_table_get(const jam_table *t, int row, int col)
+{
+    return t->v[(size_t)row * t->ncols + col];
+}
+
+/* Writer: open PATH.tmp.<pid>; jam_tsv_commit fsyncs and renames into place,
+ * jam_tsv_abort unlinks the temporary. */
+typedef struct {
+    FILE *f;
+    char *path, *tmp;
+    int ncols;
+} jam_tsv_writer;
+
+jam_status jam_tsv_open(jam_tsv_writer *w, const char *path);
+void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* Column doc lines then the header row; names and docs are parallel arrays. */
+void jam_tsv_columns(jam_tsv_writer *w, int ncols, const char *const *names,
+                     const char *const *docs);
+void jam_tsv_row(jam_tsv_writer *w, const double *values);
+jam_status jam_tsv_commit(jam_tsv_writer *w);
+void jam_tsv_abort(jam_tsv_writer *w);
+
+#endif
