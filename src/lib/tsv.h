@@ -24,6 +24,10 @@ typedef struct {
 jam_status jam_table_read(const char *path, jam_table *t);
 void jam_table_free(jam_table *t);
 int jam_table_col(const jam_table *t, const char *name);   /* -1 if absent */
+/* Like jam_table_col, but a missing column is JAM_ERR_INPUT naming `path`
+ * (may be NULL) and the column. */
+jam_status jam_table_require_col(const jam_table *t, const char *path,
+                                 const char *name, int *col);
 static inline double jam_table_get(const jam_table *t, int row, int col)
 {
     return t->v[(size_t)row * t->ncols + col];

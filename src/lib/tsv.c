@@ -1,0 +1,398 @@
+/* tsv.c — reader and atomic writer for the plain tables (see tsv.h and
+ * pipeline/FORMATS.md section 7).
+ *
+ * The reader is strict on purpose: a table that does not parse exactly is a
+ * bad input, and the message names the file, the line and the problem, so a
+ * broken upstream step is found at once instead of turning into a wrong
+ * number downstream. */
+#include "tsv.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <libgen.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* ---------------------------------------------------------------- reader */
+
+/* Growable array of strings; the reader's only dynamic structure besides the
+ * value array. */
+typedef struct {
+    char **s;
+    int n, cap;
+} strvec;
+
+static int strvec_push(strvec *sv, const char *text)
+{
+    if (sv->n == sv->cap) {
+        int cap = sv->cap ? 2 * sv->cap : 8;
+        char **s = realloc(sv->s, (size_t)cap * sizeof *s);
+        if (!s) return -1;
+        sv->s = s;
+        sv->cap = cap;
+    }
+    char *copy = strdup(text);
+    if (!copy) return -1;
+    sv->s[sv->n++] = copy;
+    return 0;
+}
+
+static void strvec_free(strvec *sv)
+{
+    for (int i = 0; i < sv->n; i++) free(sv->s[i]);
+    free(sv->s);
+    sv->s = NULL;
+    sv->n = sv->cap = 0;
+}
+
+/* Strip the line terminator, tolerating CRLF files written on other systems. */
+static void chomp(char *line, ssize_t *len)
+{
+    while (*len > 0 && (line[*len - 1] == '\n' || line[*len - 1] == '\r'))
+        line[--(*len)] = '\0';
+}
+
+/* Split `line` in place at tabs into at most `max` fields; returns the number
+ * of fields found (may exceed max, in which case only max are stored). */
+static int split_tabs(char *line, char **field, int max)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        char *tab = strchr(p, '\t');
+        if (n < max) field[n] = p;
+        n++;
+        if (!tab) break;
+        *tab = '\0';
+        p = tab + 1;
+    }
+    return n;
+}
+
+static int count_tabs(const char *line)
+{
+    int n = 0;
+    for (; *line; line++)
+        if (*line == '\t') n++;
+    return n;
+}
+
+/* Parse one field as a double.  strtod accepts "nan", "inf", "-inf",
+ * "infinity" in any case, which is exactly what the writer produces; the
+ * whole field must be consumed so that "1.5x" or "" is rejected. */
+static int parse_number(const char *s, double *out)
+{
+    if (*s == '\0') return -1;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0') return -1;
+    /* ERANGE on underflow still yields a usable (denormal or zero) value;
+     * overflow yields +-HUGE_VAL = inf, which we also keep: the table says
+     * what it says and the consumer decides whether inf is acceptable. */
+    *out = v;
+    return 0;
+}
+
+jam_status jam_table_read(const char *path, jam_table *t)
+{
+    memset(t, 0, sizeof *t);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open for reading: %s", path,
+                        strerror(errno));
+
+    jam_status st = JAM_OK;
+    strvec comments = {0}, names = {0};
+    double *v = NULL;
+    size_t vcap = 0;
+    int nrows = 0, ncols = 0;
+    char *line = NULL;
+    size_t linecap = 0;
+    char **field = NULL;
+    long lineno = 0;
+    int have_header = 0;
+    ssize_t len;
+
+    while ((len = getline(&line, &linecap, f)) >= 0) {
+        lineno++;
+        chomp(line, &len);
+        if (line[0] == '#') {
+            /* Store the text after "# " (or after "#" if no space follows). */
+            const char *text = line + 1;
+            if (*text == ' ') text++;
+            if (strvec_push(&comments, text)) goto nomem;
+            continue;
+        }
+        if (len == 0) continue;     /* blank lines carry nothing (gnuplot blocks) */
+
+        if (!have_header) {
+            ncols = count_tabs(line) + 1;
+            field = malloc((size_t)ncols * sizeof *field);
+            if (!field) goto nomem;
+            split_tabs(line, field, ncols);
+            for (int c = 0; c < ncols; c++) {
+                if (field[c][0] == '\0') {
+                    st = JAM_FAIL(JAM_ERR_INPUT,
+                                  "%s:%ld: header column %d has an empty name",
+                                  path, lineno, c + 1);
+                    goto fail;
+                }
+                for (int k = 0; k < c; k++)
+                    if (strcmp(field[k], field[c]) == 0) {
+                        st = JAM_FAIL(JAM_ERR_INPUT,
+                                      "%s:%ld: duplicate column name '%s' "
+                                      "(columns %d and %d)",
+                                      path, lineno, field[c], k + 1, c + 1);
+                        goto fail;
+                    }
+                /* A header that parses as a number means the header row is
+                 * missing and we are looking at data. */
+                double dummy;
+                if (parse_number(field[c], &dummy) == 0) {
+                    st = JAM_FAIL(JAM_ERR_INPUT,
+                                  "%s:%ld: no header row (first non-comment "
+                                  "line starts with numbers, e.g. '%s')",
+                                  path, lineno, field[c]);
+                    goto fail;
+                }
+                if (strvec_push(&names, field[c])) goto nomem;
+            }
+            have_header = 1;
+            continue;
+        }
+
+        int nf = count_tabs(line) + 1;
+        if (nf != ncols) {
+            st = JAM_FAIL(JAM_ERR_INPUT,
+                          "%s:%ld: ragged row: %d fields, header has %d columns",
+                          path, lineno, nf, ncols);
+            goto fail;
+        }
+        split_tabs(line, field, ncols);
+        if ((size_t)(nrows + 1) * (size_t)ncols > vcap) {
+            size_t cap = vcap ? 2 * vcap : (size_t)ncols * 16;
+            while (cap < (size_t)(nrows + 1) * (size_t)ncols) cap *= 2;
+            double *nv = realloc(v, cap * sizeof *nv);
+            if (!nv) goto nomem;
+            v = nv;
+            vcap = cap;
+        }
+        for (int c = 0; c < ncols; c++) {
+            if (parse_number(field[c], &v[(size_t)nrows * ncols + c])) {
+                st = JAM_FAIL(JAM_ERR_INPUT,
+                              "%s:%ld: column '%s': not a number: '%s'", path,
+                              lineno, names.s[c], field[c]);
+                goto fail;
+            }
+        }
+        nrows++;
+    }
+    if (ferror(f)) {
+        st = JAM_FAIL(JAM_ERR_IO, "%s: read error: %s", path, strerror(errno));
+        goto fail;
+    }
+    if (!have_header) {
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: no header row (file has %ld lines, "
+                      "all comments or blank)", path, lineno);
+        goto fail;
+    }
+
+    t->ncols = ncols;
+    t->nrows = nrows;
+    t->name = names.s;
+    t->v = v;
+    t->ncomments = comments.n;
+    t->comment = comments.s;
+    free(line);
+    free(field);
+    fclose(f);
+    return JAM_OK;
+
+nomem:
+    st = JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory while reading line %ld",
+                  path, lineno);
+fail:
+    strvec_free(&comments);
+    strvec_free(&names);
+    free(v);
+    free(line);
+    free(field);
+    fclose(f);
+    memset(t, 0, sizeof *t);
+    return st;
+}
+
+void jam_table_free(jam_table *t)
+{
+    if (!t) return;
+    for (int i = 0; i < t->ncols; i++) free(t->name ? t->name[i] : NULL);
+    free(t->name);
+    for (int i = 0; i < t->ncomments; i++) free(t->comment ? t->comment[i] : NULL);
+    free(t->comment);
+    free(t->v);
+    memset(t, 0, sizeof *t);
+}
+
+int jam_table_col(const jam_table *t, const char *name)
+{
+    for (int c = 0; c < t->ncols; c++)
+        if (strcmp(t->name[c], name) == 0) return c;
+    return -1;
+}
+
+jam_status jam_table_require_col(const jam_table *t, const char *path,
+                                 const char *name, int *col)
+{
+    *col = jam_table_col(t, name);
+    if (*col < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: required column '%s' is missing",
+                        path ? path : "(table)", name);
+    return JAM_OK;
+}
+
+/* ---------------------------------------------------------------- writer */
+
+jam_status jam_tsv_open(jam_tsv_writer *w, const char *path)
+{
+    memset(w, 0, sizeof *w);
+    w->path = strdup(path);
+    size_t n = strlen(path) + 32;
+    w->tmp = malloc(n);
+    if (!w->path || !w->tmp) {
+        free(w->path);
+        free(w->tmp);
+        memset(w, 0, sizeof *w);
+        return JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);
+    }
+    /* The pid makes concurrent writers of the same target (make -j races,
+     * reruns) use distinct temporaries; the rename decides who wins. */
+    snprintf(w->tmp, n, "%s.tmp.%ld", path, (long)getpid());
+    w->f = fopen(w->tmp, "w");
+    if (!w->f) {
+        jam_status st = JAM_FAIL(JAM_ERR_IO, "%s: cannot create: %s", w->tmp,
+                                 strerror(errno));
+        free(w->path);
+        free(w->tmp);
+        memset(w, 0, sizeof *w);
+        return st;
+    }
+    return JAM_OK;
+}
+
+void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
+{
+    if (!w->f) return;
+    char buf[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    /* A newline inside a comment would start a non-comment line and corrupt
+     * the table, so every physical line gets its own "# ". */
+    fputs("# ", w->f);
+    for (const char *p = buf; *p; p++) {
+        fputc(*p, w->f);
+        if (*p == '\n' && p[1] != '\0') fputs("# ", w->f);
+    }
+    if (buf[0] == '\0' || buf[strlen(buf) - 1] != '\n') fputc('\n', w->f);
+}
+
+void jam_tsv_columns(jam_tsv_writer *w, int ncols, const char *const *names,
+                     const char *const *docs)
+{
+    if (!w->f) return;
+    if (docs)
+        for (int c = 0; c < ncols; c++)
+            if (docs[c]) fprintf(w->f, "# col %s: %s\n", names[c], docs[c]);
+    for (int c = 0; c < ncols; c++)
+        fprintf(w->f, "%s%s", c ? "\t" : "", names[c]);
+    fputc('\n', w->f);
+    w->ncols = ncols;
+}
+
+/* One value in the table's number syntax.  glibc prints a NaN with the sign
+ * bit set as "-nan"; the format says "nan", and the sign of a NaN means
+ * nothing, so normalise it (same inputs => same bytes). */
+static void put_value(FILE *f, double x)
+{
+    if (isnan(x))
+        fputs("nan", f);
+    else if (isinf(x))
+        fputs(x > 0 ? "inf" : "-inf", f);
+    else
+        fprintf(f, "%.10g", x);
+}
+
+void jam_tsv_row(jam_tsv_writer *w, const double *values)
+{
+    if (!w->f) return;
+    for (int c = 0; c < w->ncols; c++) {
+        if (c) fputc('\t', w->f);
+        put_value(w->f, values[c]);
+    }
+    fputc('\n', w->f);
+}
+
+static void writer_release(jam_tsv_writer *w)
+{
+    free(w->path);
+    free(w->tmp);
+    memset(w, 0, sizeof *w);
+}
+
+jam_status jam_tsv_commit(jam_tsv_writer *w)
+{
+    if (!w->f) {
+        writer_release(w);
+        return JAM_FAIL(JAM_ERR_IO, "jam_tsv_commit on a writer that is not open");
+    }
+    jam_status st = JAM_OK;
+    /* A write error anywhere earlier is sticky in the stream, so checking
+     * here catches a full disk during any row. */
+    int bad = (fflush(w->f) != 0) || ferror(w->f);
+    int err = errno;
+    if (!bad && fsync(fileno(w->f)) != 0) { bad = 1; err = errno; }
+    if (fclose(w->f) != 0 && !bad) { bad = 1; err = errno; }
+    w->f = NULL;
+    if (bad) {
+        st = JAM_FAIL(JAM_ERR_IO, "%s: write failed: %s", w->tmp, strerror(err));
+        unlink(w->tmp);
+        writer_release(w);
+        return st;
+    }
+    if (rename(w->tmp, w->path) != 0) {
+        st = JAM_FAIL(JAM_ERR_IO, "%s: cannot rename to %s: %s", w->tmp,
+                      w->path, strerror(errno));
+        unlink(w->tmp);
+        writer_release(w);
+        return st;
+    }
+    /* fsync the directory so the rename itself survives a crash; failure
+     * here is not worth failing the tool over (some filesystems refuse). */
+    char *dcopy = strdup(w->path);
+    if (dcopy) {
+        int dfd = open(dirname(dcopy), O_RDONLY | O_DIRECTORY);
+        if (dfd >= 0) {
+            (void)fsync(dfd);
+            close(dfd);
+        }
+        free(dcopy);
+    }
+    writer_release(w);
+    return JAM_OK;
+}
+
+void jam_tsv_abort(jam_tsv_writer *w)
+{
+    if (!w) return;
+    if (w->f) {
+        fclose(w->f);
+        w->f = NULL;
+    }
+    if (w->tmp) unlink(w->tmp);
+    writer_release(w);
+}
