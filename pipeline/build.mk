@@ -1,6 +1,10 @@
 # build.mk — compile src/lib/*.c into one static library and every
 # src/tools/*.c into its own program.  Adding a file needs no edit here.
-CC      ?= cc
+ifneq ($(origin CC),environment)
+  ifneq ($(origin CC),command line)
+    CC := cc
+  endif
+endif
 PKGS    := hdf5 gsl
 # -ffp-contract=off: results must not depend on FMA contraction (same bytes).
 OPTFLAGS ?= -O2
