@@ -286,11 +286,20 @@ jam_status jam_tsv_open(jam_tsv_writer *w, const char *path)
 void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
 {
     if (!w->f) return;
-    char buf[4096];
+    /* Heap-formatted so that a long provenance line (many inputs) is never
+     * silently truncated. */
+    char *buf = NULL;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
+    int n = vasprintf(&buf, fmt, ap);
     va_end(ap);
+    if (n < 0) {
+        /* Out of memory: poison the stream so that commit fails instead of
+         * writing a table with a missing provenance line. */
+        fclose(w->f);
+        w->f = NULL;
+        return;
+    }
     /* A newline inside a comment would start a non-comment line and corrupt
      * the table, so every physical line gets its own "# ". */
     fputs("# ", w->f);
@@ -298,7 +307,8 @@ void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
         fputc(*p, w->f);
         if (*p == '\n' && p[1] != '\0') fputs("# ", w->f);
     }
-    if (buf[0] == '\0' || buf[strlen(buf) - 1] != '\n') fputc('\n', w->f);
+    if (n == 0 || buf[n - 1] != '\n') fputc('\n', w->f);
+    free(buf);
 }
 
 void jam_tsv_columns(jam_tsv_writer *w, int ncols, const char *const *names,
@@ -347,8 +357,13 @@ static void writer_release(jam_tsv_writer *w)
 jam_status jam_tsv_commit(jam_tsv_writer *w)
 {
     if (!w->f) {
+        /* Never opened, or poisoned by an allocation failure mid-write. */
+        jam_status st = JAM_FAIL(JAM_ERR_IO, "%s: writer is not open (failed "
+                                 "open or out of memory while writing)",
+                                 w->path ? w->path : "(tsv)");
+        if (w->tmp) unlink(w->tmp);
         writer_release(w);
-        return JAM_FAIL(JAM_ERR_IO, "jam_tsv_commit on a writer that is not open");
+        return st;
     }
     jam_status st = JAM_OK;
     /* A write error anywhere earlier is sticky in the stream, so checking

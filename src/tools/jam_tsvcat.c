@@ -1,0 +1,199 @@
+/* jam_tsvcat — concatenate tables with identical columns into one scene
+ * table (points.tsv, realizations.tsv; pipeline/FORMATS.md section 4).
+ *
+ * Rows are sorted by the first two columns (numeric, stable), so the output
+ * does not depend on the order in which Make lists the inputs' directories
+ * beyond ties, and ties keep the command-line order. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "status.h"
+#include "tsv.h"
+#include "version.h"
+
+static const char *usage_text =
+    "usage: jam_tsvcat -o OUT IN.tsv...\n"
+    "Concatenate TSV tables that have identical columns (same names, same\n"
+    "order). Rows are sorted by the first two columns, numerically and\n"
+    "stably (ties keep input order; NaN sorts last). Comment lines common to\n"
+    "all inputs are kept (tool: / code_version: renamed input_tool: /\n"
+    "input_code_version:); one '# inputs: PATH' line per input, as given.\n"
+    "  -o, --output OUT   output table (written atomically)\n"
+    "  -h, --help         this text\n"
+    "exit: 0 ok, 2 usage, 3 bad input (mismatched columns, bad table),\n"
+    "      4 I/O error, 8 out of memory\n";
+
+typedef struct {
+    const double *v;
+    int ncols;
+} sort_ctx;
+
+static sort_ctx g_sort;   /* qsort has no context argument in C11 */
+
+/* NaN-last numeric order; equal keys fall back to the original index, which
+ * makes qsort stable. */
+static int cmp_key(double a, double b)
+{
+    int na = isnan(a), nb = isnan(b);
+    if (na || nb) return na - nb;
+    return (a > b) - (a < b);
+}
+
+static int cmp_rows(const void *pa, const void *pb)
+{
+    size_t ia = *(const size_t *)pa, ib = *(const size_t *)pb;
+    const double *ra = g_sort.v + ia * g_sort.ncols;
+    const double *rb = g_sort.v + ib * g_sort.ncols;
+    int nk = g_sort.ncols < 2 ? g_sort.ncols : 2;
+    for (int k = 0; k < nk; k++) {
+        int c = cmp_key(ra[k], rb[k]);
+        if (c) return c;
+    }
+    return (ia > ib) - (ia < ib);
+}
+
+static int starts_with(const char *s, const char *prefix)
+{
+    return strncmp(s, prefix, strlen(prefix)) == 0;
+}
+
+static int has_comment(const jam_table *t, const char *text)
+{
+    for (int i = 0; i < t->ncomments; i++)
+        if (strcmp(t->comment[i], text) == 0) return 1;
+    return 0;
+}
+
+static jam_status run(const char *out, int nin, char **in)
+{
+    jam_status st = JAM_OK;
+    jam_table *t = calloc((size_t)nin, sizeof *t);
+    double *all = NULL;
+    size_t *order = NULL;
+    jam_tsv_writer w = {0};
+    int nread = 0;
+    if (!t) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+
+    size_t nrows = 0;
+    for (int i = 0; i < nin; i++) {
+        st = jam_table_read(in[i], &t[i]);
+        if (st) goto done;
+        nread++;
+        if (t[i].ncols != t[0].ncols) {
+            st = JAM_FAIL(JAM_ERR_INPUT,
+                          "%s: %d columns, but %s has %d (inputs must have "
+                          "identical columns)",
+                          in[i], t[i].ncols, in[0], t[0].ncols);
+            goto done;
+        }
+        for (int c = 0; c < t[0].ncols; c++)
+            if (strcmp(t[i].name[c], t[0].name[c]) != 0) {
+                st = JAM_FAIL(JAM_ERR_INPUT,
+                              "%s: column %d is '%s', but in %s it is '%s' "
+                              "(inputs must have identical columns)",
+                              in[i], c + 1, t[i].name[c], in[0], t[0].name[c]);
+                goto done;
+            }
+        nrows += (size_t)t[i].nrows;
+    }
+
+    const int ncols = t[0].ncols;
+    all = malloc((nrows ? nrows : 1) * (size_t)ncols * sizeof *all);
+    order = malloc((nrows ? nrows : 1) * sizeof *order);
+    if (!all || !order) {
+        st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory for %zu rows", nrows);
+        goto done;
+    }
+    size_t r = 0;
+    for (int i = 0; i < nin; i++) {
+        memcpy(all + r * ncols, t[i].v,
+               (size_t)t[i].nrows * (size_t)ncols * sizeof *all);
+        r += (size_t)t[i].nrows;
+    }
+    for (size_t k = 0; k < nrows; k++) order[k] = k;
+    g_sort.v = all;
+    g_sort.ncols = ncols;
+    qsort(order, nrows, sizeof *order, cmp_rows);
+
+    st = jam_tsv_open(&w, out);
+    if (st) goto done;
+    jam_tsv_comment(&w, "tool: jam_tsvcat");
+    jam_tsv_comment(&w, "code_version: %s", jam_code_version());
+    for (int i = 0; i < nin; i++) jam_tsv_comment(&w, "inputs: %s", in[i]);
+    /* Provenance shared by every input (scene, analysis parameters, column
+     * docs) is still true of the concatenation, so keep it; per-input lines
+     * (their own inputs) are not, so drop them. */
+    for (int k = 0; k < t[0].ncomments; k++) {
+        const char *c = t[0].comment[k];
+        if (starts_with(c, "inputs:") || starts_with(c, "col ")) continue;
+        int common = 1;
+        for (int i = 1; i < nin && common; i++) common = has_comment(&t[i], c);
+        if (!common) continue;
+        if (starts_with(c, "tool:") || starts_with(c, "code_version:"))
+            jam_tsv_comment(&w, "input_%s", c);
+        else
+            jam_tsv_comment(&w, "%s", c);
+    }
+    /* Column docs from the first input (written by jam_tsv_columns so they
+     * sit right above the header, as every table in the pipeline has them). */
+    const char **docs = calloc((size_t)ncols, sizeof *docs);
+    if (!docs) {
+        st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int c = 0; c < ncols; c++) {
+        char prefix[512];
+        snprintf(prefix, sizeof prefix, "col %s: ", t[0].name[c]);
+        for (int k = 0; k < t[0].ncomments; k++)
+            if (starts_with(t[0].comment[k], prefix)) {
+                docs[c] = t[0].comment[k] + strlen(prefix);
+                break;
+            }
+    }
+    jam_tsv_columns(&w, ncols, (const char *const *)t[0].name, docs);
+    free(docs);
+    for (size_t k = 0; k < nrows; k++) jam_tsv_row(&w, all + order[k] * ncols);
+    st = jam_tsv_commit(&w);
+
+done:
+    if (st && w.tmp) jam_tsv_abort(&w);
+    for (int i = 0; i < nread; i++) jam_table_free(&t[i]);
+    free(t);
+    free(all);
+    free(order);
+    return st;
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"output", required_argument, NULL, 'o'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    const char *out = NULL;
+    int c;
+    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 'h': fputs(usage_text, stdout); return 0;
+        default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+    }
+    if (!out || optind >= argc) {
+        fprintf(stderr, "jam_tsvcat: error: %s\n",
+                !out ? "missing -o OUT" : "no input tables");
+        fputs(usage_text, stderr);
+        return jam_exit_code(JAM_ERR_USAGE);
+    }
+    jam_status st = run(out, argc - optind, argv + optind);
+    if (st) {
+        fprintf(stderr, "jam_tsvcat: error (%s): %s\n", jam_status_name(st),
+                jam_last_error());
+        return jam_exit_code(st);
+    }
+    return 0;
+}
