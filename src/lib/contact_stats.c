@@ -1,0 +1,638 @@
+/* contact_stats.c — weak-force cut, iterative rattler removal, z, phi,
+ * mobilisation, and the jam-stats HDF5 file (see contact_stats.h). */
+#include "contact_stats.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "atomic_file.h"
+#include "h5util.h"
+
+const double jam_cs_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
+const char *const jam_cs_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4"};
+
+/* Rounding when the simulator truncates F_t to mu F_n (and the final length
+ * rescale) can put m a few ulps above 1; beyond this it is a real violation
+ * of the Coulomb condition and is counted as such. */
+#define OVER_CONE_TOL 1e-9
+
+jam_cs_params jam_cs_defaults(void)
+{
+    jam_cs_params p = {.weak_cut = 1e-3, .z_min = 2, .nm_eps = 1e-6, .iso_tol = 0.005};
+    return p;
+}
+
+void jam_cs_free(jam_contact_stats *st)
+{
+    free(st->net_index);
+    free(st->m);
+    free(st->fn_norm);
+    free(st->ft_mu_norm);
+    free(st->rattler);
+    memset(st, 0, sizeof *st);
+}
+
+static const char *nm(const char *name) { return name ? name : "(packing)"; }
+
+static jam_status check_params(const jam_cs_params *par, const char *name)
+{
+    if (!(par->weak_cut >= 0) || !isfinite(par->weak_cut))
+        return JAM_FAIL(JAM_ERR_USAGE, "%s: weak cut %g must be finite and >= 0",
+                        nm(name), par->weak_cut);
+    if (par->z_min < 0 || par->z_min > 64)
+        return JAM_FAIL(JAM_ERR_USAGE, "%s: z_min %d out of range [0, 64]",
+                        nm(name), par->z_min);
+    if (!(par->nm_eps > 0 && par->nm_eps < 1))
+        return JAM_FAIL(JAM_ERR_USAGE, "%s: mobilisation eps %g not in (0, 1)",
+                        nm(name), par->nm_eps);
+    if (!(par->iso_tol >= 0) || !isfinite(par->iso_tol))
+        return JAM_FAIL(JAM_ERR_USAGE, "%s: isostaticity tolerance %g must be >= 0",
+                        nm(name), par->iso_tol);
+    return JAM_OK;
+}
+
+static jam_status check_packing(const jam_packing *pk, const char *name)
+{
+    if (pk->n <= 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: packing has no particles", nm(name));
+    if (pk->nc < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: negative contact count", nm(name));
+    if (!(pk->box > 0) || !isfinite(pk->box))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: box edge %g is not positive", nm(name), pk->box);
+    if (!(pk->mu >= 0) || !isfinite(pk->mu))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: friction mu = %g is not finite and >= 0",
+                        nm(name), pk->mu);
+    for (int i = 0; i < pk->n; i++)
+        if (!(pk->r[i] >= 0) || !isfinite(pk->r[i]))
+            return JAM_FAIL(JAM_ERR_INPUT, "%s: particle %d has radius %g",
+                            nm(name), i, pk->r[i]);
+    for (int c = 0; c < pk->nc; c++) {
+        int i = pk->ci[c], j = pk->cj[c];
+        if (i < 0 || j < 0 || i >= pk->n || j >= pk->n || i == j)
+            return JAM_FAIL(JAM_ERR_INPUT, "%s: contact %d has bad indices (%d, %d)",
+                            nm(name), c, i, j);
+        if (!isfinite(pk->fn[c]) || !isfinite(pk->ft[c]))
+            return JAM_FAIL(JAM_ERR_INPUT, "%s: contact %d has non-finite force "
+                            "(F_n = %g, F_t = %g)", nm(name), c, pk->fn[c], pk->ft[c]);
+    }
+    return JAM_OK;
+}
+
+/* Iterative rattler removal on the unbroken contacts.  Each sweep removes,
+ * all at once, every remaining particle with fewer than z_min contacts to
+ * remaining particles.  Any order gives the same final set (the z_min-core
+ * of the graph); sweeps only make rattler_rounds well defined. */
+static jam_status remove_rattlers(const jam_packing *pk, const unsigned char *broken,
+                                  int z_min, unsigned char *rattler, int *rounds)
+{
+    int n = pk->n, nc = pk->nc;
+    int *deg = calloc((size_t)n, sizeof *deg);
+    int *start = calloc((size_t)n + 1, sizeof *start);
+    int *adj = malloc(2 * (size_t)(nc > 0 ? nc : 1) * sizeof *adj);
+    int *queue = malloc((size_t)n * sizeof *queue);
+    if (!deg || !start || !adj || !queue) {
+        free(deg); free(start); free(adj); free(queue);
+        return JAM_FAIL(JAM_ERR_NOMEM, "rattler removal for %d particles", n);
+    }
+    /* Compressed adjacency over unbroken contacts (neighbour indices). */
+    for (int c = 0; c < nc; c++)
+        if (!broken[c]) {
+            deg[pk->ci[c]]++;
+            deg[pk->cj[c]]++;
+        }
+    for (int i = 0; i < n; i++)
+        start[i + 1] = start[i] + deg[i];
+    int *fill = queue; /* reused as a cursor array before the queue is needed */
+    for (int i = 0; i < n; i++)
+        fill[i] = start[i];
+    for (int c = 0; c < nc; c++)
+        if (!broken[c]) {
+            adj[fill[pk->ci[c]]++] = pk->cj[c];
+            adj[fill[pk->cj[c]]++] = pk->ci[c];
+        }
+
+    memset(rattler, 0, (size_t)n);
+    *rounds = 0;
+    for (;;) {
+        int nq = 0;
+        for (int i = 0; i < n; i++)
+            if (!rattler[i] && deg[i] < z_min)
+                queue[nq++] = i;
+        if (nq == 0)
+            break;
+        (*rounds)++;
+        for (int q = 0; q < nq; q++)
+            rattler[queue[q]] = 1;
+        for (int q = 0; q < nq; q++)
+            for (int k = start[queue[q]]; k < start[queue[q] + 1]; k++)
+                if (!rattler[adj[k]])
+                    deg[adj[k]]--;
+    }
+    free(deg); free(start); free(adj); free(queue);
+    return JAM_OK;
+}
+
+jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
+                          long realization, const char *name,
+                          jam_contact_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    jam_status s = check_params(par, name);
+    if (!s)
+        s = check_packing(pk, name);
+    if (s)
+        return s;
+
+    int n = pk->n, nc = pk->nc;
+    st->par = *par;
+    st->mu = pk->mu;
+    st->p_target = pk->p_target;
+    st->pressure = pk->pressure;
+    st->converged = pk->converged;
+    st->realization = realization;
+    st->n = n;
+    st->nc_all = nc;
+
+    unsigned char *broken = calloc((size_t)(nc > 0 ? nc : 1), 1);
+    st->rattler = calloc((size_t)n, 1);
+    if (!broken || !st->rattler) {
+        free(broken);
+        jam_cs_free(st);
+        return JAM_FAIL(JAM_ERR_NOMEM, "%s: analysis buffers", nm(name));
+    }
+
+    /* Step 2: the reference mean is over every contact, before any removal,
+     * so that the cut does not depend on which contacts it removes. */
+    double sum = 0;
+    for (int c = 0; c < nc; c++)
+        sum += pk->fn[c];
+    st->mean_fn_all = nc > 0 ? sum / nc : NAN;
+    double cut = nc > 0 ? par->weak_cut * st->mean_fn_all : 0;
+    for (int c = 0; c < nc; c++)
+        if (!(pk->fn[c] > 0) || pk->fn[c] < cut) {
+            broken[c] = 1;
+            st->n_weak++;
+        }
+
+    /* Step 3. */
+    s = remove_rattlers(pk, broken, par->z_min, st->rattler, &st->rattler_rounds);
+    if (s) {
+        free(broken);
+        jam_cs_free(st);
+        return s;
+    }
+
+    /* Steps 4-5. */
+    double area = pk->box * pk->box, phi_all = 0, phi_net = 0;
+    for (int i = 0; i < n; i++) {
+        double a = M_PI * pk->r[i] * pk->r[i];
+        phi_all += a;
+        if (!st->rattler[i]) {
+            phi_net += a;
+            st->n_i++;
+        }
+    }
+    st->phi_pR = phi_all / area;
+    st->phi_mR = phi_net / area;
+    st->n_rattlers = n - st->n_i;
+    st->rattler_fraction = 1.0 - (double)st->n_i / n;
+    for (int c = 0; c < nc; c++)
+        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]])
+            st->n_c++;
+    st->z = st->n_i > 0 ? 2.0 * st->n_c / st->n_i : NAN;
+
+    size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
+    st->net_index = malloc(m1 * sizeof *st->net_index);
+    st->m = malloc(m1 * sizeof *st->m);
+    st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
+    st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
+    if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm) {
+        free(broken);
+        jam_cs_free(st);
+        return JAM_FAIL(JAM_ERR_NOMEM, "%s: network arrays", nm(name));
+    }
+    int k = 0;
+    double sum_net = 0;
+    for (int c = 0; c < nc; c++)
+        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]]) {
+            st->net_index[k++] = c;
+            sum_net += pk->fn[c];
+        }
+    free(broken);
+    st->mean_fn = st->n_c > 0 ? sum_net / st->n_c : NAN;
+
+    /* Step 6.  mu = 0: no tangential forces exist, so m is undefined (not 0):
+     * counting such contacts as "mobilised" or "free" would both be wrong. */
+    st->mobilisation_defined = pk->mu > 0;
+    st->max_m = NAN;
+    for (k = 0; k < st->n_c; k++) {
+        int c = st->net_index[k];
+        st->fn_norm[k] = pk->fn[c] / st->mean_fn;
+        if (!st->mobilisation_defined) {
+            st->m[k] = NAN;
+            st->ft_mu_norm[k] = NAN;
+            continue;
+        }
+        double m = fabs(pk->ft[c]) / (pk->mu * pk->fn[c]);
+        st->m[k] = m;
+        st->ft_mu_norm[k] = pk->ft[c] / (pk->mu * st->mean_fn);
+        if (k == 0 || m > st->max_m)
+            st->max_m = m;
+        for (int e = 0; e < JAM_CS_NEPS; e++)
+            if (m >= 1.0 - jam_cs_eps[e])
+                st->n_m_count[e]++;
+        if (m >= 1.0 - par->nm_eps)
+            st->n_m_nm++;
+        if (m > 1.0 + OVER_CONE_TOL)
+            st->n_over_cone++;
+    }
+    st->n_m = st->n_i > 0 ? (double)st->n_m_nm / st->n_i : NAN;
+
+    /* Step 7. */
+    if (st->n_i > 0) {
+        double slack;
+        if (st->mobilisation_defined) {
+            st->iso_bound = 3.0 + st->n_m;
+            slack = 2.0 / st->n_i;
+        } else {
+            st->iso_bound = 4.0;
+            slack = 4.0 / st->n_i;
+        }
+        st->iso_margin = st->z - st->iso_bound;
+        st->iso_ok = st->iso_margin >= -(slack + par->iso_tol);
+    } else {
+        st->iso_bound = NAN;
+        st->iso_margin = NAN;
+        st->iso_ok = 1;
+    }
+    return JAM_OK;
+}
+
+/* ---- table row -------------------------------------------------------- */
+
+const char *const jam_cs_col_name[JAM_CS_NCOLS] = {
+    "mu", "p_target", "realization", "converged", "N", "N_i", "N_c",
+    "N_rattlers", "z", "n_m", "rattler_fraction", "phi_pR", "phi_mR",
+    "pressure", "mean_fn", "N_m_1e-8", "N_m_1e-6", "N_m_1e-4"};
+
+const char *const jam_cs_col_doc[JAM_CS_NCOLS] = {
+    "1, Coulomb friction coefficient",
+    "E<d>, target pressure p/(E<d>) of the packing",
+    "1, realization index (-1 if unknown)",
+    "1, 1 if the packing met its stopping rule, 0 if it ran to its cap",
+    "1, particles",
+    "1, interacting particles N_i (N minus rattlers)",
+    "1, network contacts N_c: unbroken contacts between non-rattlers",
+    "1, rattlers N - N_i (iterative removal, fewer than z_min contacts)",
+    "1, contact number z = 2 N_c / N_i",
+    "1, fully mobilised contacts per interacting particle N_m/N_i "
+        "(m >= 1 - nm_eps, nm_eps = 1e-6 unless the stats file says otherwise)",
+    "1, rattler fraction 1 - N_i/N",
+    "1, packing fraction with rattlers sum_all pi R^2 / L^2",
+    "1, packing fraction without rattlers sum_non-rattlers pi R^2 / L^2",
+    "E<d>, measured pressure sum |l| F_n / (2 L^2)",
+    "E<d>^2, mean normal force <F_n> over the N_c network contacts",
+    "1, network contacts with m = |F_t|/(mu F_n) >= 1 - 1e-8 (0 if mu = 0)",
+    "1, network contacts with m >= 1 - 1e-6 (0 if mu = 0)",
+    "1, network contacts with m >= 1 - 1e-4 (0 if mu = 0)"};
+
+void jam_cs_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS])
+{
+    double v[JAM_CS_NCOLS] = {
+        st->mu, st->p_target, (double)st->realization, st->converged, st->n,
+        st->n_i, st->n_c, st->n_rattlers, st->z, st->n_m, st->rattler_fraction,
+        st->phi_pR, st->phi_mR, st->pressure, st->mean_fn,
+        st->n_m_count[0], st->n_m_count[1], st->n_m_count[2]};
+    memcpy(row, v, sizeof v);
+}
+
+/* ---- HDF5 file -------------------------------------------------------- */
+
+#define TRY(expr) do { if ((s = (expr)) != JAM_OK) goto done; } while (0)
+#define GROUP(var, loc, name) do { if ((var = jam_h5_group(loc, name)) < 0) { \
+        s = JAM_FAIL(JAM_ERR_IO, "cannot create group %s", name); goto done; } } while (0)
+
+/* Prefix the pending message with the file name unless it names it already. */
+static jam_status in_file(jam_status s, const char *path)
+{
+    if (s && s != JAM_ERR_NOMEM && strstr(jam_last_error(), path) == NULL) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", jam_last_error());
+        JAM_FAIL(s, "%s: %s", path, msg);
+    }
+    return s;
+}
+
+static jam_status write_scalar(hid_t loc, const char *name, double v)
+{
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_obj_track_times(dcpl, 0);
+    hid_t ds = H5Dcreate2(loc, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    herr_t e = ds < 0 ? -1 : H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v);
+    if (ds >= 0)
+        H5Dclose(ds);
+    H5Pclose(dcpl);
+    H5Sclose(sp);
+    return e < 0 ? JAM_FAIL(JAM_ERR_IO, "cannot write dataset scalars/%s", name) : JAM_OK;
+}
+
+static jam_status read_scalar(hid_t loc, const char *name, double *v)
+{
+    hid_t ds = H5Dopen2(loc, name, H5P_DEFAULT);
+    if (ds < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "dataset scalars/%s missing", name);
+    hid_t sp = H5Dget_space(ds);
+    hssize_t np = H5Sget_simple_extent_npoints(sp);
+    H5Sclose(sp);
+    herr_t e = np == 1 ? H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : -1;
+    H5Dclose(ds);
+    return e < 0 ? JAM_FAIL(JAM_ERR_INPUT, "dataset scalars/%s is not a readable scalar", name)
+                 : JAM_OK;
+}
+
+static jam_status attr_dbl_array(hid_t loc, const char *name, const double *v, int n)
+{
+    hsize_t d = (hsize_t)n;
+    hid_t sp = H5Screate_simple(1, &d, NULL);
+    hid_t a = H5Acreate2(loc, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, v);
+    if (a >= 0)
+        H5Aclose(a);
+    H5Sclose(sp);
+    return e < 0 ? JAM_FAIL(JAM_ERR_IO, "cannot write attribute %s", name) : JAM_OK;
+}
+
+static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *input)
+{
+    jam_status s = JAM_OK;
+    hid_t sc = -1, net = -1, parts = -1, diag = -1;
+    int *ratt = NULL;
+
+    TRY(jam_h5_write_format(f, JAM_STATS_FORMAT, JAM_STATS_VERSION));
+    TRY(jam_h5_attr_str(f, "tool", "jam_extract"));
+    if (input)
+        TRY(jam_h5_attr_str(f, "input", input));
+    TRY(jam_h5_attr_dbl(f, "weak_cut", st->par.weak_cut));
+    TRY(jam_h5_attr_str(f, "weak_cut_reference",
+                        "F_n < weak_cut * mean F_n over all contacts of the packing, "
+                        "taken before any removal"));
+    TRY(jam_h5_attr_int(f, "z_min", st->par.z_min));
+    TRY(jam_h5_attr_str(f, "rattler_rule",
+                        "iterative: remove particles with fewer than z_min unbroken "
+                        "contacts to non-removed particles until nothing changes"));
+    TRY(attr_dbl_array(f, "mobilisation_eps", jam_cs_eps, JAM_CS_NEPS));
+    TRY(jam_h5_attr_dbl(f, "nm_eps", st->par.nm_eps));
+    TRY(jam_h5_attr_dbl(f, "iso_tol", st->par.iso_tol));
+    TRY(jam_h5_attr_int(f, "mobilisation_defined", st->mobilisation_defined));
+
+    GROUP(sc, f, "scalars");
+    double row[JAM_CS_NCOLS];
+    jam_cs_row(st, row);
+    for (int k = 0; k < JAM_CS_NCOLS; k++)
+        TRY(write_scalar(sc, jam_cs_col_name[k], row[k]));
+
+    GROUP(diag, f, "diagnostics");
+    TRY(jam_h5_attr_int(diag, "n_contacts_input", st->nc_all));
+    TRY(jam_h5_attr_dbl(diag, "mean_fn_all", st->mean_fn_all));
+    TRY(jam_h5_attr_int(diag, "n_weak", st->n_weak));
+    TRY(jam_h5_attr_int(diag, "rattler_rounds", st->rattler_rounds));
+    TRY(jam_h5_attr_int(diag, "N_m_nm_eps", st->n_m_nm));
+    TRY(jam_h5_attr_int(diag, "n_over_cone", st->n_over_cone));
+    TRY(jam_h5_attr_dbl(diag, "max_m", st->max_m));
+    TRY(jam_h5_attr_dbl(diag, "iso_bound", st->iso_bound));
+    TRY(jam_h5_attr_dbl(diag, "iso_margin", st->iso_margin));
+    TRY(jam_h5_attr_int(diag, "iso_ok", st->iso_ok));
+
+    GROUP(net, f, "network");
+    TRY(jam_h5_write_int(net, "contact_index", st->net_index, st->n_c, 1));
+    TRY(jam_h5_write_dbl(net, "m", st->m, st->n_c, 1));
+    TRY(jam_h5_write_dbl(net, "fn_norm", st->fn_norm, st->n_c, 1));
+    TRY(jam_h5_write_dbl(net, "ft_mu_norm", st->ft_mu_norm, st->n_c, 1));
+
+    GROUP(parts, f, "particles");
+    ratt = malloc((size_t)(st->n > 0 ? st->n : 1) * sizeof *ratt);
+    if (!ratt) {
+        s = JAM_FAIL(JAM_ERR_NOMEM, "rattler flags");
+        goto done;
+    }
+    for (int i = 0; i < st->n; i++)
+        ratt[i] = st->rattler[i];
+    TRY(jam_h5_write_int(parts, "rattler", ratt, st->n, 1));
+done:
+    free(ratt);
+    hid_t gs[] = {sc, net, parts, diag};
+    for (size_t k = 0; k < sizeof gs / sizeof *gs; k++)
+        if (gs[k] >= 0)
+            H5Gclose(gs[k]);
+    return s;
+}
+
+jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
+                        const char *input)
+{
+    char tmp[4200];
+    jam_status s = jam_tmp_name(path, tmp, sizeof tmp);
+    if (s)
+        return s;
+    hid_t f = jam_h5_create(tmp);
+    if (f < 0)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot create file", tmp);
+    s = write_body(f, st, input);
+    if (H5Fclose(f) < 0 && !s)
+        s = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
+    if (s) {
+        unlink(tmp);
+        return in_file(s, path);
+    }
+    return jam_commit_file(tmp, path);
+}
+
+/* A count stored as a double must be a non-negative integer that fits. */
+static jam_status as_count(double v, const char *what, int *out)
+{
+    if (!(v >= 0 && v <= 1e9) || v != floor(v))
+        return JAM_FAIL(JAM_ERR_INPUT, "scalars/%s = %g is not a count", what, v);
+    *out = (int)v;
+    return JAM_OK;
+}
+
+static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
+{
+    jam_status s = JAM_OK;
+    hid_t sc = -1, diag = -1;
+    int *ratt = NULL;
+    double row[JAM_CS_NCOLS];
+    long v;
+
+    TRY(jam_h5_check_format(f, path, JAM_STATS_FORMAT, JAM_STATS_VERSION));
+    TRY(jam_h5_get_attr_dbl(f, "weak_cut", &st->par.weak_cut));
+    TRY(jam_h5_get_attr_int(f, "z_min", &v));
+    st->par.z_min = (int)v;
+    TRY(jam_h5_get_attr_dbl(f, "nm_eps", &st->par.nm_eps));
+    TRY(jam_h5_get_attr_dbl(f, "iso_tol", &st->par.iso_tol));
+    TRY(jam_h5_get_attr_int(f, "mobilisation_defined", &v));
+    st->mobilisation_defined = (int)v;
+
+    sc = H5Gopen2(f, "scalars", H5P_DEFAULT);
+    if (sc < 0) {
+        s = JAM_FAIL(JAM_ERR_INPUT, "group /scalars missing");
+        goto done;
+    }
+    for (int k = 0; k < JAM_CS_NCOLS; k++)
+        TRY(read_scalar(sc, jam_cs_col_name[k], &row[k]));
+    st->mu = row[0];
+    st->p_target = row[1];
+    st->realization = (long)row[2];
+    st->converged = row[3] != 0;
+    TRY(as_count(row[4], "N", &st->n));
+    TRY(as_count(row[5], "N_i", &st->n_i));
+    TRY(as_count(row[6], "N_c", &st->n_c));
+    TRY(as_count(row[7], "N_rattlers", &st->n_rattlers));
+    st->z = row[8];
+    st->n_m = row[9];
+    st->rattler_fraction = row[10];
+    st->phi_pR = row[11];
+    st->phi_mR = row[12];
+    st->pressure = row[13];
+    st->mean_fn = row[14];
+    for (int e = 0; e < JAM_CS_NEPS; e++)
+        TRY(as_count(row[15 + e], jam_cs_col_name[15 + e], &st->n_m_count[e]));
+    if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0) {
+        s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
+                     st->n, st->n_i, st->n_rattlers);
+        goto done;
+    }
+
+    diag = H5Gopen2(f, "diagnostics", H5P_DEFAULT);
+    if (diag < 0) {
+        s = JAM_FAIL(JAM_ERR_INPUT, "group /diagnostics missing");
+        goto done;
+    }
+    TRY(jam_h5_get_attr_int(diag, "n_contacts_input", &v));
+    st->nc_all = (int)v;
+    TRY(jam_h5_get_attr_dbl(diag, "mean_fn_all", &st->mean_fn_all));
+    TRY(jam_h5_get_attr_int(diag, "n_weak", &v));
+    st->n_weak = (int)v;
+    TRY(jam_h5_get_attr_int(diag, "rattler_rounds", &v));
+    st->rattler_rounds = (int)v;
+    TRY(jam_h5_get_attr_int(diag, "N_m_nm_eps", &v));
+    st->n_m_nm = (int)v;
+    TRY(jam_h5_get_attr_int(diag, "n_over_cone", &v));
+    st->n_over_cone = (int)v;
+    TRY(jam_h5_get_attr_dbl(diag, "max_m", &st->max_m));
+    TRY(jam_h5_get_attr_dbl(diag, "iso_bound", &st->iso_bound));
+    TRY(jam_h5_get_attr_dbl(diag, "iso_margin", &st->iso_margin));
+    TRY(jam_h5_get_attr_int(diag, "iso_ok", &v));
+    st->iso_ok = (int)v;
+
+    size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
+    st->net_index = malloc(m1 * sizeof *st->net_index);
+    st->m = malloc(m1 * sizeof *st->m);
+    st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
+    st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
+    st->rattler = malloc((size_t)st->n);
+    ratt = malloc((size_t)st->n * sizeof *ratt);
+    if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm || !st->rattler ||
+        !ratt) {
+        s = JAM_FAIL(JAM_ERR_NOMEM, "stats arrays");
+        goto done;
+    }
+    /* The readers check that each array has exactly N_c (or N) entries, so a
+     * file whose scalars and arrays disagree is refused. */
+    TRY(jam_h5_read_int(f, "/network/contact_index", st->net_index, st->n_c, 1));
+    TRY(jam_h5_read_dbl(f, "/network/m", st->m, st->n_c, 1));
+    TRY(jam_h5_read_dbl(f, "/network/fn_norm", st->fn_norm, st->n_c, 1));
+    TRY(jam_h5_read_dbl(f, "/network/ft_mu_norm", st->ft_mu_norm, st->n_c, 1));
+    TRY(jam_h5_read_int(f, "/particles/rattler", ratt, st->n, 1));
+    int nr = 0;
+    for (int i = 0; i < st->n; i++) {
+        st->rattler[i] = ratt[i] != 0;
+        nr += st->rattler[i];
+    }
+    if (nr != st->n_rattlers) {
+        s = JAM_FAIL(JAM_ERR_INPUT, "/particles/rattler flags %d rattlers, scalars say %d",
+                     nr, st->n_rattlers);
+        goto done;
+    }
+done:
+    free(ratt);
+    if (sc >= 0)
+        H5Gclose(sc);
+    if (diag >= 0)
+        H5Gclose(diag);
+    return s;
+}
+
+jam_status jam_cs_read(const char *path, jam_contact_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    if (access(path, R_OK) != 0)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot read file", path);
+    hid_t f = jam_h5_open_read(path);
+    if (f < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: not an HDF5 file, or truncated/corrupt", path);
+    jam_status s = read_body(f, path, st);
+    H5Fclose(f);
+    if (s)
+        jam_cs_free(st);
+    return in_file(s, path);
+}
+
+/* ---- mobilisation histogram ------------------------------------------ */
+
+jam_status jam_cs_mhist_alloc(int nbins, double eps, gsl_histogram **h)
+{
+    *h = NULL;
+    if (nbins < 2 || nbins > 1000000)
+        return JAM_FAIL(JAM_ERR_USAGE, "mobilisation histogram: %d bins (need >= 2)", nbins);
+    if (!(eps > 0 && eps < 1.0 / nbins))
+        return JAM_FAIL(JAM_ERR_USAGE, "mobilisation histogram: eps %g not in (0, 1/%d)",
+                        eps, nbins);
+    double *r = malloc((size_t)(nbins + 2) * sizeof *r);
+    gsl_histogram *g = gsl_histogram_alloc((size_t)nbins + 1);
+    if (!r || !g) {
+        free(r);
+        if (g)
+            gsl_histogram_free(g);
+        return JAM_FAIL(JAM_ERR_NOMEM, "mobilisation histogram");
+    }
+    for (int k = 0; k < nbins; k++)
+        r[k] = (double)k / nbins;
+    r[nbins] = 1.0 - eps;
+    /* gsl bins are [lo, hi): the top edge sits just above 1 so that m = 1
+     * falls in the last bin; values above 1 are clipped into it. */
+    r[nbins + 1] = nextafter(1.0, 2.0);
+    gsl_histogram_set_ranges(g, r, (size_t)nbins + 2);
+    free(r);
+    *h = g;
+    return JAM_OK;
+}
+
+void jam_cs_mhist_add(gsl_histogram *h, const double *m, int n)
+{
+    for (int k = 0; k < n; k++) {
+        double x = m[k];
+        if (isnan(x))
+            continue;
+        if (x > 1.0)
+            x = 1.0;
+        if (x < 0.0)
+            x = 0.0;
+        gsl_histogram_increment(h, x);
+    }
+}
+
+double jam_cs_mhist_upper(const gsl_histogram *h, size_t k)
+{
+    if (k + 1 >= gsl_histogram_bins(h))
+        return 1.0;
+    double lo, hi;
+    gsl_histogram_get_range(h, k, &lo, &hi);
+    return hi;
+}

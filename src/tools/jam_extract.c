@@ -1,0 +1,235 @@
+/* jam_extract — per-packing contact statistics (pipeline/FORMATS.md §2):
+ * weak-force cut, iterative rattler removal, z, n_m, phi_pR, phi_mR and the
+ * normalised network forces, into a jam-stats HDF5 file and a one-row TSV.
+ * The analysis itself lives in src/lib/contact_stats.c. */
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "contact_stats.h"
+#include "packing.h"
+#include "status.h"
+#include "tsv.h"
+#include "version.h"
+
+static const char *usage_text =
+    "usage: jam_extract PACKING.h5 -o STATS.h5 [--tsv STATS.tsv] [options]\n"
+    "Analyse one packing (PHYSICS.md 1.5): contacts with F_n < WEAK_CUT <F_n>\n"
+    "(mean over all contacts, before any removal) are broken; particles with\n"
+    "fewer than ZMIN contacts to non-removed particles are removed repeatedly\n"
+    "until nothing changes (rattlers); then N_i, N_c, z = 2N_c/N_i, n_m,\n"
+    "phi_pR, phi_mR and the mobilisation m = |F_t|/(mu F_n) of every network\n"
+    "contact (undefined at mu = 0: N_m = n_m = 0).\n"
+    "  -o, --output STATS.h5   jam-stats HDF5 file (required; atomic)\n"
+    "  -t, --tsv STATS.tsv     one-row table, columns of FORMATS.md 2 (atomic)\n"
+    "  -r, --realization R     realization index (default: the packing's\n"
+    "                          parameter 'realization', else -1)\n"
+    "  -w, --weak-cut X        relative weak-force cut (default 1e-3)\n"
+    "  -z, --zmin K            rattler rule: fewer than K contacts (default 2)\n"
+    "      --iso-tol T         slack of the check z >= 3 + n_m (z >= 4 at\n"
+    "                          mu = 0) beyond the exact periodic-box slack\n"
+    "                          2/N_i (4/N_i); default 0.005\n"
+    "  -h, --help              this text\n"
+    "A failed isostaticity check, m above the Coulomb cone, mu = 0 and a\n"
+    "non-converged packing are reported as warnings on stderr (exit 0).\n"
+    "exit: 0 ok, 2 usage, 3 bad input (not a jam-packing file, wrong version,\n"
+    "      truncated/corrupt, bad values), 4 I/O error, 8 out of memory.\n"
+    "On any error no output file is left behind.\n";
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return errno == 0 && end != s && *end == '\0' && isfinite(*v);
+}
+
+static int parse_long(const char *s, long *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtol(s, &end, 10);
+    return errno == 0 && end != s && *end == '\0';
+}
+
+static void warnings(const char *in, const jam_contact_stats *st)
+{
+    if (!st->converged)
+        fprintf(stderr, "jam_extract: warning: %s: packing did not converge "
+                "(kept, flagged converged = 0)\n", in);
+    if (st->n_i == 0)
+        fprintf(stderr, "jam_extract: warning: %s: no interacting particles "
+                "left after rattler removal (z, n_m are nan)\n", in);
+    if (!st->mobilisation_defined)
+        fprintf(stderr, "jam_extract: note: %s: mu = 0, mobilisation m is "
+                "undefined: N_m = n_m = 0, m and ft_mu_norm are nan\n", in);
+    if (st->n_over_cone > 0)
+        fprintf(stderr, "jam_extract: warning: %s: %d network contacts have "
+                "m > 1 (max m = %.12g): Coulomb condition violated\n",
+                in, st->n_over_cone, st->max_m);
+    if (!st->iso_ok)
+        fprintf(stderr, "jam_extract: warning: %s: generalised isostaticity "
+                "violated: z = %.6f < z_iso = %.6f (n_m = %.6f, N_i = %d, "
+                "margin %.3g, tolerance %.3g + %s/N_i)\n", in, st->z,
+                st->iso_bound, st->n_m, st->n_i, st->iso_margin, st->par.iso_tol,
+                st->mobilisation_defined ? "2" : "4");
+}
+
+static jam_status write_tsv(jam_tsv_writer *w, const char *path, const char *in,
+                            const jam_contact_stats *st)
+{
+    jam_status s = jam_tsv_open(w, path);
+    if (s)
+        return s;
+    jam_tsv_comment(w, "tool: jam_extract");
+    jam_tsv_comment(w, "code_version: %s", jam_code_version());
+    jam_tsv_comment(w, "inputs: %s", in);
+    jam_tsv_comment(w, "weak_cut: %.10g (relative to mean F_n over all contacts, "
+                    "before any removal)", st->par.weak_cut);
+    jam_tsv_comment(w, "z_min: %d (iterative rattler removal)", st->par.z_min);
+    jam_tsv_comment(w, "nm_eps: %.10g (n_m counts m >= 1 - nm_eps)", st->par.nm_eps);
+    jam_tsv_comment(w, "iso_tol: %.10g", st->par.iso_tol);
+    jam_tsv_columns(w, JAM_CS_NCOLS, jam_cs_col_name, jam_cs_col_doc);
+    double row[JAM_CS_NCOLS];
+    jam_cs_row(st, row);
+    jam_tsv_row(w, row);
+    return JAM_OK;
+}
+
+static jam_status run(const char *in, const char *out, const char *tsv,
+                      const jam_cs_params *par, int have_real, long real)
+{
+    jam_packing pk;
+    jam_contact_stats st;
+    jam_tsv_writer w = {0};
+    memset(&st, 0, sizeof st);
+
+    jam_status s = jam_packing_read(in, &pk);
+    if (s)
+        return s;
+    if (!have_real) {
+        const char *v = jam_meta_get(&pk.meta, "realization");
+        real = -1;
+        if (v && !parse_long(v, &real)) {
+            s = JAM_FAIL(JAM_ERR_INPUT, "%s: parameter realization = '%s' is not "
+                         "an integer", in, v);
+            goto done;
+        }
+    }
+    s = jam_cs_analyse(&pk, par, real, in, &st);
+    if (s)
+        goto done;
+    /* Both outputs are staged before either is renamed, and the HDF5 file is
+     * removed again if the table cannot be committed: an error leaves no
+     * output that Make could mistake for done. */
+    if (tsv) {
+        s = write_tsv(&w, tsv, in, &st);
+        if (s)
+            goto done;
+    }
+    s = jam_cs_write(out, &st, in);
+    if (s)
+        goto done;
+    if (tsv) {
+        s = jam_tsv_commit(&w);
+        if (s) {
+            unlink(out);
+            goto done;
+        }
+    }
+    warnings(in, &st);
+done:
+    if (s && w.tmp)
+        jam_tsv_abort(&w);
+    jam_cs_free(&st);
+    jam_packing_free(&pk);
+    return s;
+}
+
+int main(int argc, char **argv)
+{
+    enum { OPT_ISO_TOL = 1000 };
+    static const struct option opts[] = {
+        {"output", required_argument, NULL, 'o'},
+        {"tsv", required_argument, NULL, 't'},
+        {"realization", required_argument, NULL, 'r'},
+        {"weak-cut", required_argument, NULL, 'w'},
+        {"zmin", required_argument, NULL, 'z'},
+        {"iso-tol", required_argument, NULL, OPT_ISO_TOL},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    /* Library code reports errors as values; GSL must not abort instead. */
+    gsl_set_error_handler_off();
+    jam_cs_params par = jam_cs_defaults();
+    const char *out = NULL, *tsv = NULL;
+    int have_real = 0;
+    long real = -1, zmin;
+    int c;
+    while ((c = getopt_long(argc, argv, "o:t:r:w:z:h", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 't': tsv = optarg; break;
+        case 'r':
+            if (!parse_long(optarg, &real) || real < -1) {
+                fprintf(stderr, "jam_extract: error: --realization '%s' is not an "
+                        "integer >= -1\n", optarg);
+                return jam_exit_code(JAM_ERR_USAGE);
+            }
+            have_real = 1;
+            break;
+        case 'w':
+            if (!parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
+                fprintf(stderr, "jam_extract: error: --weak-cut '%s' is not a "
+                        "number >= 0\n", optarg);
+                return jam_exit_code(JAM_ERR_USAGE);
+            }
+            break;
+        case 'z':
+            if (!parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
+                fprintf(stderr, "jam_extract: error: --zmin '%s' is not an "
+                        "integer in [0, 64]\n", optarg);
+                return jam_exit_code(JAM_ERR_USAGE);
+            }
+            par.z_min = (int)zmin;
+            break;
+        case OPT_ISO_TOL:
+            if (!parse_double(optarg, &par.iso_tol) || par.iso_tol < 0) {
+                fprintf(stderr, "jam_extract: error: --iso-tol '%s' is not a "
+                        "number >= 0\n", optarg);
+                return jam_exit_code(JAM_ERR_USAGE);
+            }
+            break;
+        case 'h': fputs(usage_text, stdout); return 0;
+        default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+    }
+    const char *why = NULL;
+    if (!out)
+        why = "missing -o STATS.h5";
+    else if (optind >= argc)
+        why = "no input packing";
+    else if (argc - optind > 1)
+        why = "exactly one input packing expected";
+    else if (strcmp(out, argv[optind]) == 0 || (tsv && strcmp(tsv, argv[optind]) == 0) ||
+             (tsv && strcmp(tsv, out) == 0))
+        why = "input and outputs must be different files";
+    if (why) {
+        fprintf(stderr, "jam_extract: error: %s\n", why);
+        fputs(usage_text, stderr);
+        return jam_exit_code(JAM_ERR_USAGE);
+    }
+    jam_status st = run(argv[optind], out, tsv, &par, have_real, real);
+    if (st) {
+        fprintf(stderr, "jam_extract: error (%s): %s\n", jam_status_name(st),
+                jam_last_error());
+        return jam_exit_code(st);
+    }
+    return 0;
+}
