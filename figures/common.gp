@@ -10,7 +10,8 @@
 #                                  of p among the scene's pressures, for
 #                                  pressures the paper does not use)
 #   plab(p), mulab(mu)             "2×10^{-5}", "10^{-0.5}" (enhanced text)
-#   mucol(mu)                      colour of a friction coefficient (log scale)
+#   mucol(mu)                      colour of a friction coefficient (log scale,
+#                                  MUCOL_LO blue .. MUCOL_HI red)
 #   near(a,b)                      a and b equal up to 1e-6 relative
 # Inputs are TSV tables of pipeline/FORMATS.md: '#' lines, one header row.
 
@@ -42,8 +43,10 @@ _half(x) = floor(2 * x + 0.5) / 2.0
 mulab(mu) = (abs(2 * log10(mu) - floor(2 * log10(mu) + 0.5)) < 0.02) ? \
             (abs(_half(log10(mu))) < 1e-9 ? "1" : sprintf("10^{%g}", _half(log10(mu)))) : \
             gprintf("%g", mu)
-# Friction coefficients coloured from blue (1e-3) to red (1e3), log scale.
-_mut(mu) = (log10(mu) + 3) / 6.0
+# Friction coefficients coloured from blue (MUCOL_LO) to red (MUCOL_HI) on a
+# log scale; a script may narrow the range to the mu it shows.
+MUCOL_LO = 1e-3; MUCOL_HI = 1e3
+_mut(mu) = MUCOL_HI > MUCOL_LO ? log(mu / MUCOL_LO) / log(MUCOL_HI / MUCOL_LO) : 0.0
 _clip(t) = t < 0 ? 0 : t > 1 ? 1 : t
 mucol(mu) = sprintf("#%02x%02x%02x", int(255 * _clip(_mut(mu))), \
             int(160 * (1 - abs(2 * _clip(_mut(mu)) - 1))), int(255 * (1 - _clip(_mut(mu)))))
