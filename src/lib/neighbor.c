@@ -1,0 +1,183 @@
+/* neighbor.c — cell grid -> sorted Verlet pair list with history transfer. */
+#include "neighbor.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+jam_status jam_nlist_init(jam_nlist *nl, int n, int with_history)
+{
+    memset(nl, 0, sizeof *nl);
+    nl->n = n;
+    nl->x0 = calloc((size_t)n, sizeof *nl->x0);
+    nl->y0 = calloc((size_t)n, sizeof *nl->y0);
+    nl->next = calloc((size_t)n, sizeof *nl->next);
+    if (!nl->x0 || !nl->y0 || !nl->next)
+        return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list for %d grains", n);
+    if (with_history)
+        nl->ft = calloc(1, sizeof *nl->ft);   /* marks "history wanted" */
+    return JAM_OK;
+}
+
+void jam_nlist_free(jam_nlist *nl)
+{
+    free(nl->pi); free(nl->pj); free(nl->ft); free(nl->touch);
+    free(nl->x0); free(nl->y0); free(nl->head); free(nl->next); free(nl->cand);
+    free(nl->old_pi); free(nl->old_pj); free(nl->old_ft); free(nl->old_touch);
+    memset(nl, 0, sizeof *nl);
+}
+
+static int grow(void **p, size_t elem, int cap)
+{
+    void *q = realloc(*p, elem * (size_t)(cap > 0 ? cap : 1));
+    if (!q)
+        return 0;
+    *p = q;
+    return 1;
+}
+
+static int cmp_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+static inline double wrap_d(double d, double L, double invL)
+{
+    return d - L * nearbyint(d * invL);
+}
+
+/* Append pair (i, j) to the new list, growing it as needed. */
+static int push_pair(jam_nlist *nl, int i, int j)
+{
+    if (nl->npairs == nl->cap) {
+        int nc = nl->cap ? 2 * nl->cap : 1024;
+        if (!grow((void **)&nl->pi, sizeof(int), nc) ||
+            !grow((void **)&nl->pj, sizeof(int), nc) ||
+            !grow((void **)&nl->touch, 1, nc) ||
+            (nl->ft && !grow((void **)&nl->ft, sizeof(double), nc)))
+            return 0;
+        nl->cap = nc;
+    }
+    nl->pi[nl->npairs] = i;
+    nl->pj[nl->npairs] = j;
+    nl->touch[nl->npairs] = 0;
+    if (nl->ft)
+        nl->ft[nl->npairs] = 0.0;
+    nl->npairs++;
+    return 1;
+}
+
+jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
+                           const double *r0, double rs, double r0max,
+                           double L, double skin_abs)
+{
+    int n = nl->n;
+    /* Keep the old list for the history transfer. */
+    int old_n = nl->npairs;
+    if (old_n > nl->old_cap) {
+        if (!grow((void **)&nl->old_pi, sizeof(int), old_n) ||
+            !grow((void **)&nl->old_pj, sizeof(int), old_n) ||
+            !grow((void **)&nl->old_touch, 1, old_n) ||
+            (nl->ft && !grow((void **)&nl->old_ft, sizeof(double), old_n)))
+            return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list copy");
+        nl->old_cap = old_n;
+    }
+    if (old_n > 0) {
+        memcpy(nl->old_pi, nl->pi, (size_t)old_n * sizeof(int));
+        memcpy(nl->old_pj, nl->pj, (size_t)old_n * sizeof(int));
+        memcpy(nl->old_touch, nl->touch, (size_t)old_n);
+        if (nl->ft)
+            memcpy(nl->old_ft, nl->ft, (size_t)old_n * sizeof(double));
+    }
+
+    double cut = 2.0 * rs * r0max + skin_abs;
+    int nc = (int)floor(L / cut);
+    if (nc < 3)
+        nc = 1;   /* too few cells to be distinct: test all pairs */
+    double invL = 1.0 / L, cell = L / nc;
+    if (!grow((void **)&nl->head, sizeof(int), nc * nc))
+        return JAM_FAIL(JAM_ERR_NOMEM, "cell grid %dx%d", nc, nc);
+    for (int c = 0; c < nc * nc; c++)
+        nl->head[c] = -1;
+    /* Insert in reverse so each cell lists its grains in increasing order. */
+    for (int i = n - 1; i >= 0; i--) {
+        int cx = (int)(x[i] / cell), cy = (int)(y[i] / cell);
+        cx = cx < 0 ? 0 : (cx >= nc ? nc - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= nc ? nc - 1 : cy);
+        int c = cy * nc + cx;
+        nl->next[i] = nl->head[c];
+        nl->head[c] = i;
+    }
+    if (nl->ncand_cap < n) {
+        if (!grow((void **)&nl->cand, sizeof(int), n))
+            return JAM_FAIL(JAM_ERR_NOMEM, "candidate buffer");
+        nl->ncand_cap = n;
+    }
+    nl->npairs = 0;
+    for (int i = 0; i < n; i++) {
+        int cx = (int)(x[i] / cell), cy = (int)(y[i] / cell);
+        cx = cx < 0 ? 0 : (cx >= nc ? nc - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= nc ? nc - 1 : cy);
+        int ncand = 0;
+        int span = nc == 1 ? 0 : 1;
+        for (int oy = -span; oy <= span; oy++)
+            for (int ox = -span; ox <= span; ox++) {
+                int c = ((cy + oy + nc) % nc) * nc + (cx + ox + nc) % nc;
+                for (int j = nl->head[c]; j >= 0; j = nl->next[j]) {
+                    if (j <= i)
+                        continue;
+                    double dx = wrap_d(x[j] - x[i], L, invL);
+                    double dy = wrap_d(y[j] - y[i], L, invL);
+                    double rc = rs * (r0[i] + r0[j]) + skin_abs;
+                    if (dx * dx + dy * dy < rc * rc)
+                        nl->cand[ncand++] = j;
+                }
+            }
+        qsort(nl->cand, (size_t)ncand, sizeof(int), cmp_int);
+        for (int k = 0; k < ncand; k++)
+            if (!push_pair(nl, i, nl->cand[k]))
+                return JAM_FAIL(JAM_ERR_NOMEM, "pair list");
+    }
+    /* Carry the history over: both lists are sorted by (i, j). */
+    for (int a = 0, b = 0; a < old_n && b < nl->npairs;) {
+        long ka = (long)nl->old_pi[a] * n + nl->old_pj[a];
+        long kb = (long)nl->pi[b] * n + nl->pj[b];
+        if (ka < kb)
+            a++;
+        else if (kb < ka)
+            b++;
+        else {
+            nl->touch[b] = nl->old_touch[a];
+            if (nl->ft)
+                nl->ft[b] = nl->old_ft[a];
+            a++;
+            b++;
+        }
+    }
+    memcpy(nl->x0, x, (size_t)n * sizeof *x);
+    memcpy(nl->y0, y, (size_t)n * sizeof *y);
+    nl->rs0 = rs;
+    nl->skin_abs = skin_abs;
+    nl->builds++;
+    return JAM_OK;
+}
+
+int jam_nlist_stale(const jam_nlist *nl, const double *x, const double *y,
+                    double rs, double r0max, double L)
+{
+    if (nl->builds == 0)
+        return 1;
+    double invL = 1.0 / L, dmax2 = 0.0;
+    for (int i = 0; i < nl->n; i++) {
+        double dx = wrap_d(x[i] - nl->x0[i], L, invL);
+        double dy = wrap_d(y[i] - nl->y0[i], L, invL);
+        double d2 = dx * dx + dy * dy;
+        if (d2 > dmax2)
+            dmax2 = d2;
+    }
+    /* Two grains each moved at most dmax, and each radius grew at most
+     * (rs - rs0) r0max. */
+    double growth = 2.0 * fabs(rs - nl->rs0) * r0max;
+    return 2.0 * sqrt(dmax2) + growth >= nl->skin_abs;
+}

@@ -1,0 +1,84 @@
+/* scene.h — the parameter table, the single truth about a scene.
+ *
+ * A scene file is `key = value` lines ('#' starts a comment).  Every key is
+ * a row of the table in scene.c (name, type, default, unit, range, doc, and
+ * whether it changes the physics of a packing); an unknown key is an error.
+ * Lines `override MU P key = value` change one key for one (mu, p) point. */
+#ifndef JAM_SCENE_H
+#define JAM_SCENE_H
+
+#include <stdio.h>
+
+#include "packing.h"
+#include "status.h"
+
+#define JAM_MAX_GRID 64
+
+typedef enum { JAM_LAW_HERTZ = 0, JAM_LAW_LINEAR = 1 } jam_normal_law;
+typedef enum { JAM_POLY_FLAT = 0, JAM_POLY_GAUSSIAN = 1 } jam_poly_shape;
+typedef enum { JAM_MASS_SPHERE = 0, JAM_MASS_DISK = 1 } jam_mass_model;
+
+typedef struct {
+    /* system */
+    int n;                  /* particles                                  */
+    int poly_shape;         /* jam_poly_shape                             */
+    double poly_width;      /* flat: half-width / <d>; gaussian: sigma/<d> */
+    int mass_model;         /* jam_mass_model                             */
+    /* contact model */
+    int normal_law;         /* jam_normal_law                             */
+    double k_n;             /* linear spring stiffness (units E<d>)       */
+    double kt_ratio;        /* k_t / k_n                                  */
+    double mu;              /* friction (set per point)                   */
+    double p_target;        /* target pressure p/(E<d>) (set per point)   */
+    /* damping */
+    double damp_initial;    /* global drag gamma * t_c, first stage       */
+    double damp_final;      /* global drag gamma * t_c, last stage        */
+    double damp_switch_ke;  /* switch when KE/N < this * p_target         */
+    double damp_contact;    /* contact dashpot damping ratio (0 = off)    */
+    /* protocol */
+    double omega0;          /* radius controller frequency (1/t0)         */
+    double phi_init;        /* initial packing fraction                   */
+    double phi_guess;       /* jammed fraction guess that sets the box    */
+    double v_init;          /* initial rms velocity per component         */
+    double dt_fraction;     /* dt = fraction * shortest contact period    */
+    double skin;            /* Verlet skin (units <d>)                    */
+    /* stopping rule */
+    double tol_pressure;    /* |p/p_t - 1|                                */
+    double tol_force;       /* max |F_i| / F_mean, max |tau_i|/(F_mean R) */
+    double tol_ke;          /* KE/N / (F_mean delta_mean)                 */
+    double tol_rs;          /* |rs'|/rs * t0                              */
+    long hold_steps;        /* all must hold this long                    */
+    long max_steps;         /* cap                                        */
+    long checkpoint_every;  /* steps between checkpoints (0 = never)      */
+    /* grid and seeds */
+    unsigned long seed;
+    int realizations;
+    int n_mu, n_p;
+    double mu_list[JAM_MAX_GRID], p_list[JAM_MAX_GRID];
+    char mu_text[JAM_MAX_GRID][32], p_text[JAM_MAX_GRID][32];
+    char name[64];
+} jam_scene;
+
+/* Defaults for every key (mu_list/p_list empty). */
+void jam_scene_defaults(jam_scene *s);
+/* Parse a scene file; with point_mu/point_p non-NULL, also apply the
+ * override lines of that point.  Names file, line and key on error. */
+jam_status jam_scene_load(const char *path, jam_scene *s,
+                          const char *point_mu, const char *point_p);
+/* Set one key from text (range-checked). */
+jam_status jam_scene_set(jam_scene *s, const char *key, const char *value);
+/* Range checks that involve several keys. */
+jam_status jam_scene_validate(const jam_scene *s);
+
+/* Write every physics parameter as "key = value" lines: the per-point stamp
+ * (same content => same bytes, so Make reruns a point only when it changed). */
+void jam_scene_write_physics(FILE *f, const jam_scene *s);
+/* Record every parameter into packing metadata. */
+jam_status jam_scene_to_meta(const jam_scene *s, jam_meta *m);
+/* --help text: one line per key with type, default, unit, range and doc. */
+void jam_scene_print_help(FILE *f);
+
+/* Seed of one packing: a hash of (scene seed, mu, p, realization). */
+unsigned long jam_scene_point_seed(const jam_scene *s, double mu, double p, int r);
+
+#endif

@@ -1,0 +1,578 @@
+/* sim.c — initial states, the specialised force loops, velocity Verlet with
+ * drag and the radius controller, and the stopping rule. */
+#include "sim.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CHECK_EVERY 10          /* steps between stopping-rule checks        */
+#define Z_GUESS 4.0             /* contact number used only for estimates    */
+#define PHI_EST 0.84
+
+/* ---- contact laws ------------------------------------------------------ */
+
+/* Force loop for one combination of effects.  The flags are compile-time
+ * constants in each instantiation below, so an effect that is off costs
+ * nothing: with FRIC = 0 no tangential history, torque or spin is touched. */
+static inline __attribute__((always_inline)) void
+force_loop(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)
+{
+    const int n = s->n, np = s->nl.npairs;
+    const double L = s->L, invL = 1.0 / L, rs = s->rs;
+    const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;
+    const double dt = s->dt, zeta = s->sc.damp_contact;
+    const double *x = s->x, *y = s->y, *vx = s->vx, *vy = s->vy, *w = s->w;
+    const double *r0 = s->r0, *invm0 = s->invm0;
+    double *fx = s->fx, *fy = s->fy, *tq = s->tq;
+    const int *pi = s->nl.pi, *pj = s->nl.pj;
+    double *hist = s->nl.ft;
+    unsigned char *touch = s->nl.touch;
+    double virial = 0, kmax = 0, fn_sum = 0, delta_sum = 0;
+    long changes = 0;
+    int ncon = 0;
+
+    memset(fx, 0, (size_t)n * sizeof *fx);
+    memset(fy, 0, (size_t)n * sizeof *fy);
+    if (FRIC)
+        memset(tq, 0, (size_t)n * sizeof *tq);
+
+    for (int p = 0; p < np; p++) {
+        const int i = pi[p], j = pj[p];
+        double dx = x[j] - x[i], dy = y[j] - y[i];
+        dx -= L * nearbyint(dx * invL);
+        dy -= L * nearbyint(dy * invL);
+        const double Ri = rs * r0[i], Rj = rs * r0[j], sum = Ri + Rj;
+        const double d2 = dx * dx + dy * dy;
+        if (d2 >= sum * sum) {
+            if (touch[p]) {
+                touch[p] = 0;
+                changes++;
+                if (FRIC)
+                    hist[p] = 0.0;   /* a lost contact forgets its spring */
+            }
+            continue;
+        }
+        if (!touch[p]) {
+            touch[p] = 1;
+            changes++;
+        }
+        const double d = sqrt(d2), delta = sum - d;
+        const double nx = dx / d, ny = dy / d;
+        double fn, k;
+        if (HERTZ) {
+            const double a = sqrt(Ri * Rj / sum * delta);   /* contact radius */
+            fn = (2.0 / 3.0) * a * delta;                  /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */
+            k = a;                                         /* dF/d delta = 2 E* a */
+        } else {
+            fn = kn_lin * delta;
+            k = kn_lin;
+        }
+        virial += d * fn;
+        fn_sum += fn;
+        delta_sum += delta;
+        ncon++;
+        double fnt = fn, ftt = 0.0;
+        double eta = 0.0;
+        if (DASH) {
+            const double mstar = 1.0 / ((invm0[i] + invm0[j]) * s->m_scale);
+            eta = 2.0 * zeta * sqrt(mstar * k);
+            const double vn = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny;
+            fnt -= eta * vn;                               /* opposes approach/separation */
+        }
+        if (FRIC) {
+            const double kt = kt_ratio * k;
+            const double ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;
+            const double vt = -(vx[i] - vx[j]) * ny + (vy[i] - vy[j]) * nx +
+                              w[i] * ri + w[j] * rj;
+            /* Incremental Mindlin: dF_t = -k_t(a) v_t dt; a change of a alone
+             * leaves F_t unchanged (no spurious energy on unloading). */
+            double f = hist[p] - kt * vt * dt;
+            const double cap = mu * fn;                    /* elastic F_n */
+            if (f > cap)
+                f = cap;
+            else if (f < -cap)
+                f = -cap;
+            hist[p] = f;
+            ftt = f;
+            if (DASH) {
+                ftt -= eta * vt;
+                if (ftt > cap)
+                    ftt = cap;
+                else if (ftt < -cap)
+                    ftt = -cap;
+            }
+            tq[i] += ri * ftt;
+            tq[j] += rj * ftt;
+            if (kt > k)
+                k = kt;
+        }
+        if (k > kmax)
+            kmax = k;
+        /* on i: -F_n n + F_t t, t = (-n_y, n_x) */
+        const double gx = -fnt * nx - ftt * ny, gy = -fnt * ny + ftt * nx;
+        fx[i] += gx;
+        fy[i] += gy;
+        fx[j] -= gx;
+        fy[j] -= gy;
+    }
+    const double p = virial / (2.0 * L * L);
+    s->p_hat = HERTZ ? p / rs : p / kn_lin;
+    s->kmax = kmax;
+    s->changes += changes;
+    s->ncontacts = ncon;
+    s->fn_sum = fn_sum;
+    s->delta_sum = delta_sum;
+}
+
+#define KERNEL(name, H, F, D) static void name(jam_sim *s) { force_loop(s, H, F, D); }
+KERNEL(forces_hertz, 1, 0, 0)
+KERNEL(forces_hertz_fric, 1, 1, 0)
+KERNEL(forces_hertz_dash, 1, 0, 1)
+KERNEL(forces_hertz_fric_dash, 1, 1, 1)
+KERNEL(forces_linear, 0, 0, 0)
+KERNEL(forces_linear_fric, 0, 1, 0)
+KERNEL(forces_linear_dash, 0, 0, 1)
+KERNEL(forces_linear_fric_dash, 0, 1, 1)
+
+static void choose_kernel(jam_sim *s)
+{
+    static const struct { jam_force_fn fn; const char *name; } K[2][2][2] = {
+        {{{forces_linear, "linear"}, {forces_linear_dash, "linear+dashpot"}},
+         {{forces_linear_fric, "linear+coulomb"}, {forces_linear_fric_dash, "linear+coulomb+dashpot"}}},
+        {{{forces_hertz, "hertz"}, {forces_hertz_dash, "hertz+dashpot"}},
+         {{forces_hertz_fric, "hertz+mindlin-coulomb"}, {forces_hertz_fric_dash, "hertz+mindlin-coulomb+dashpot"}}},
+    };
+    int h = s->sc.normal_law == JAM_LAW_HERTZ, f = s->friction, d = s->sc.damp_contact > 0;
+    s->forces = K[h][f][d].fn;
+    s->force_kernel = K[h][f][d].name;
+}
+
+/* ---- set-up ----------------------------------------------------------- */
+
+static jam_status alloc_state(jam_sim *s, int n)
+{
+    s->n = n;
+    double **arr[] = {&s->x, &s->y, &s->vx, &s->vy, &s->w, &s->fx, &s->fy,
+                      &s->tq, &s->r0, &s->invm0, &s->invI0};
+    for (size_t k = 0; k < sizeof arr / sizeof *arr; k++)
+        if (!(*arr[k] = calloc((size_t)n, sizeof(double))))
+            return JAM_FAIL(JAM_ERR_NOMEM, "state for %d grains", n);
+    return JAM_OK;
+}
+
+void jam_sim_free(jam_sim *s)
+{
+    free(s->x); free(s->y); free(s->vx); free(s->vy); free(s->w);
+    free(s->fx); free(s->fy); free(s->tq); free(s->r0);
+    free(s->invm0); free(s->invI0);
+    jam_nlist_free(&s->nl);
+    memset(s, 0, sizeof *s);
+}
+
+static void set_masses(jam_sim *s)
+{
+    s->r0max = 0;
+    s->r0min = INFINITY;
+    for (int i = 0; i < s->n; i++) {
+        double R = s->r0[i], m, I;
+        if (s->sc.mass_model == JAM_MASS_SPHERE) {
+            m = (4.0 / 3.0) * M_PI * R * R * R;
+            I = 0.4 * m * R * R;
+        } else {
+            m = M_PI * R * R;
+            I = 0.5 * m * R * R;
+        }
+        s->invm0[i] = 1.0 / m;
+        s->invI0[i] = 1.0 / I;
+        if (R > s->r0max) s->r0max = R;
+        if (R < s->r0min) s->r0min = R;
+    }
+}
+
+void jam_sim_update_mass_scale(jam_sim *s)
+{
+    double r2 = s->rs * s->rs;
+    if (s->sc.mass_model == JAM_MASS_SPHERE) {
+        s->m_scale = 1.0 / (r2 * s->rs);
+        s->I_scale = 1.0 / (r2 * r2 * s->rs);
+    } else {
+        s->m_scale = 1.0 / r2;
+        s->I_scale = 1.0 / (r2 * r2);
+    }
+}
+
+/* Stiffness and contact time of the smallest pair at the target pressure
+ * (final units): they set the drag unit t_c and a cap on the time step. */
+static void target_scales(jam_sim *s, double force_factor, double *k_out, double *tc_out)
+{
+    double fmean = M_PI * s->sc.p_target / (Z_GUESS * PHI_EST);
+    double R = s->r0min, Rstar = 0.5 * R, k;
+    if (s->sc.normal_law == JAM_LAW_HERTZ) {
+        double delta = pow(1.5 * force_factor * fmean / sqrt(Rstar), 2.0 / 3.0);
+        k = sqrt(Rstar * delta);
+    } else {
+        k = s->sc.k_n;
+    }
+    double m = 1.0 / s->invm0[0];
+    for (int i = 0; i < s->n; i++)
+        if (1.0 / s->invm0[i] < m)
+            m = 1.0 / s->invm0[i];
+    *k_out = k;
+    *tc_out = sqrt(0.5 * m / k);
+}
+
+/* Largest omega^2 per unit stiffness over all grains (two smallest grains
+ * in contact, with rotation when friction is on). */
+static double mass_factor(const jam_sim *s)
+{
+    double invm = 0;
+    for (int i = 0; i < s->n; i++)
+        if (s->invm0[i] > invm)
+            invm = s->invm0[i];
+    double rot = 0;
+    if (s->friction)
+        rot = s->sc.mass_model == JAM_MASS_SPHERE ? 2.5 : 2.0;   /* R^2 m / I */
+    return 2.0 * invm * (1.0 + rot);
+}
+
+static double step_from_stiffness(const jam_sim *s, double k)
+{
+    double w2 = k * mass_factor(s) * s->m_scale;
+    return s->sc.dt_fraction * 2.0 * M_PI / sqrt(w2);
+}
+
+static jam_status common_setup(jam_sim *s)
+{
+    set_masses(s);
+    s->friction = s->sc.mu > 0;
+    choose_kernel(s);
+    jam_sim_update_mass_scale(s);
+    double k, tc;
+    if (s->sc.p_target > 0) {
+        target_scales(s, 1.0, &k, &tc);
+        s->t_c = tc;
+        target_scales(s, 4.0, &k, &tc);
+        s->dt_cap = step_from_stiffness(s, k * s->sc.kt_ratio > k ? k * s->sc.kt_ratio : k);
+    } else {
+        s->t_c = 1.0;
+        s->dt_cap = 0.1;
+    }
+    /* Minimum image must see one copy of each neighbour: the box must hold
+     * twice the interaction range (rs ends near 1.1 at most when inflating). */
+    double cut = 2.0 * s->r0max * (s->controller ? 1.1 : s->rs) + s->sc.skin;
+    if (s->L < 2.0 * cut)
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "n = %d is too small for its box (L = %.3g < 2 x interaction range %.3g)",
+                        s->n, s->L, cut);
+    jam_status st = jam_nlist_init(&s->nl, s->n, s->friction);
+    if (st)
+        return st;
+    return jam_sim_evaluate(s);
+}
+
+static double draw_diameter(const jam_scene *sc, gsl_rng *rng)
+{
+    if (sc->poly_shape == JAM_POLY_FLAT)
+        return 1.0 + sc->poly_width * (2.0 * gsl_rng_uniform(rng) - 1.0);
+    double d;
+    do   /* truncated so that no grain is smaller than 0.2 <d> */
+        d = 1.0 + gsl_ran_gaussian(rng, sc->poly_width);
+    while (d < 0.2 || d > 1.8);
+    return d;
+}
+
+jam_status jam_sim_init_random(jam_sim *s, const jam_scene *sc, unsigned long seed)
+{
+    memset(s, 0, sizeof *s);
+    s->sc = *sc;
+    jam_status st = alloc_state(s, sc->n);
+    if (st)
+        return st;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!rng)
+        return JAM_FAIL(JAM_ERR_NOMEM, "random generator");
+    gsl_rng_set(rng, seed);
+    double dsum = 0;
+    for (int i = 0; i < s->n; i++) {
+        double d = draw_diameter(sc, rng);
+        s->r0[i] = 0.5 * d;
+        dsum += d;
+    }
+    double area = 0;
+    for (int i = 0; i < s->n; i++) {
+        s->r0[i] *= s->n / dsum;               /* mean diameter exactly 1 */
+        area += M_PI * s->r0[i] * s->r0[i];
+    }
+    s->L = sqrt(area / sc->phi_guess);
+    s->rs = sqrt(sc->phi_init / sc->phi_guess);
+    s->controller = 1;
+    /* Random sequential placement without overlaps (larger grains first
+     * would be faster; the dilute start makes it unnecessary). */
+    const double L = s->L, invL = 1.0 / L;
+    for (int i = 0; i < s->n; i++) {
+        long tries = 0;
+        for (;;) {
+            if (++tries > 100000) {
+                gsl_rng_free(rng);
+                return JAM_FAIL(JAM_ERR_INPUT,
+                                "cannot place grain %d without overlap at phi_init = %g",
+                                i, sc->phi_init);
+            }
+            double xi = L * gsl_rng_uniform(rng), yi = L * gsl_rng_uniform(rng);
+            int ok = 1;
+            for (int j = 0; j < i && ok; j++) {
+                double dx = xi - s->x[j], dy = yi - s->y[j];
+                dx -= L * nearbyint(dx * invL);
+                dy -= L * nearbyint(dy * invL);
+                double rr = s->rs * (s->r0[i] + s->r0[j]);
+                ok = dx * dx + dy * dy >= rr * rr;
+            }
+            if (ok) {
+                s->x[i] = xi;
+                s->y[i] = yi;
+                break;
+            }
+        }
+    }
+    set_masses(s);
+    double px = 0, py = 0, mt = 0;
+    for (int i = 0; i < s->n; i++) {
+        s->vx[i] = gsl_ran_gaussian(rng, sc->v_init);
+        s->vy[i] = gsl_ran_gaussian(rng, sc->v_init);
+        double m = 1.0 / s->invm0[i];
+        px += m * s->vx[i];
+        py += m * s->vy[i];
+        mt += m;
+    }
+    for (int i = 0; i < s->n; i++) {   /* no net momentum */
+        s->vx[i] -= px / mt;
+        s->vy[i] -= py / mt;
+    }
+    gsl_rng_free(rng);
+    return common_setup(s);
+}
+
+jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing *pk)
+{
+    memset(s, 0, sizeof *s);
+    s->sc = *sc;
+    s->sc.n = pk->n;
+    jam_status st = alloc_state(s, pk->n);
+    if (st)
+        return st;
+    s->L = pk->box;
+    s->rs = 1.0;
+    s->controller = 0;
+    for (int i = 0; i < s->n; i++) {
+        if (!(pk->r[i] > 0) || !isfinite(pk->x[i]) || !isfinite(pk->y[i]))
+            return JAM_FAIL(JAM_ERR_INPUT, "grain %d: bad radius or position", i);
+        s->x[i] = pk->x[i] - s->L * floor(pk->x[i] / s->L);
+        s->y[i] = pk->y[i] - s->L * floor(pk->y[i] / s->L);
+        s->r0[i] = pk->r[i];
+        s->vx[i] = pk->vx[i];
+        s->vy[i] = pk->vy[i];
+        s->w[i] = s->sc.mu > 0 ? pk->omega[i] : 0.0;
+    }
+    return common_setup(s);
+}
+
+/* ---- integration ------------------------------------------------------ */
+
+jam_status jam_sim_evaluate(jam_sim *s)
+{
+    if (jam_nlist_stale(&s->nl, s->x, s->y, s->rs, s->r0max, s->L)) {
+        jam_status st = jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
+                                        s->L, s->sc.skin * s->rs);
+        if (st)
+            return st;
+    }
+    s->forces(s);
+    return JAM_OK;
+}
+
+double jam_sim_kinetic(const jam_sim *s)
+{
+    double ke = 0;
+    for (int i = 0; i < s->n; i++) {
+        ke += (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]) / (s->invm0[i] * s->m_scale);
+        if (s->friction)
+            ke += s->w[i] * s->w[i] / (s->invI0[i] * s->I_scale);
+    }
+    return 0.5 * ke;
+}
+
+static void kick(jam_sim *s, double h)
+{
+    const double ms = s->m_scale * h, Is = s->I_scale * h;
+    for (int i = 0; i < s->n; i++) {
+        s->vx[i] += ms * s->invm0[i] * s->fx[i];
+        s->vy[i] += ms * s->invm0[i] * s->fy[i];
+    }
+    if (s->friction)
+        for (int i = 0; i < s->n; i++)
+            s->w[i] += Is * s->invI0[i] * s->tq[i];
+}
+
+/* Global drag applied exactly over h: v *= exp(-gamma h); stable for any h. */
+static void drag(jam_sim *s, double h)
+{
+    double damp = s->stage ? s->sc.damp_final : s->sc.damp_initial;
+    if (damp <= 0)
+        return;
+    double f = exp(-damp / s->t_c * h);
+    for (int i = 0; i < s->n; i++) {
+        s->vx[i] *= f;
+        s->vy[i] *= f;
+    }
+    if (s->friction)
+        for (int i = 0; i < s->n; i++)
+            s->w[i] *= f;
+}
+
+/* The paper's controller: rs'' = -4 w0 rs' - w0^2 (p/p_t - 1) rs. */
+static double controller_accel(const jam_sim *s)
+{
+    double w0 = s->sc.omega0;
+    return -4.0 * w0 * s->rs_dot - w0 * w0 * (s->p_hat / s->sc.p_target - 1.0) * s->rs;
+}
+
+static void check_stop(jam_sim *s)
+{
+    double ke = jam_sim_kinetic(s);
+    double fres = 0, tres = 0;
+    for (int i = 0; i < s->n; i++) {
+        double f2 = s->fx[i] * s->fx[i] + s->fy[i] * s->fy[i];
+        if (f2 > fres) fres = f2;
+        if (s->friction && fabs(s->tq[i]) > tres) tres = fabs(s->tq[i]);
+    }
+    fres = sqrt(fres);
+    double fmean = s->ncontacts ? s->fn_sum / s->ncontacts : 0;
+    double dmean = s->ncontacts ? s->delta_sum / s->ncontacts : 0;
+    double ke_per = ke / s->n;
+    s->last_ke = ke_per;
+    s->last_fres = fmean > 0 ? fres / fmean : INFINITY;
+    s->last_tres = fmean > 0 ? tres / (fmean * 0.5 * s->rs) : INFINITY;
+    s->last_fmean = fmean;
+    /* The quench stage starts once the packing has nearly stopped; energies
+     * here are in simulation units, equal to final ones to O(rs - 1). */
+    if (!s->stage && ke_per < s->sc.damp_switch_ke * s->sc.p_target)
+        s->stage = 1;
+    int ok = s->ncontacts > 0 && s->changes == 0 &&
+             s->last_fres < s->sc.tol_force && s->last_tres < s->sc.tol_force &&
+             ke_per < s->sc.tol_ke * fmean * dmean &&
+             (s->stage || s->sc.damp_final <= 0);
+    if (s->controller)
+        ok = ok && fabs(s->p_hat / s->sc.p_target - 1.0) < s->sc.tol_pressure &&
+             fabs(s->rs_dot) / s->rs < s->sc.tol_rs;
+    s->hold = ok ? s->hold + CHECK_EVERY : 0;
+    s->changes = 0;
+    if (s->hold >= s->sc.hold_steps)
+        s->converged = 1;
+}
+
+static void choose_dt(jam_sim *s)
+{
+    double dt = s->dt_cap;
+    if (s->kmax > 0) {
+        double d = step_from_stiffness(s, s->kmax);
+        if (d < dt)
+            dt = d;
+    }
+    s->dt = dt;
+}
+
+jam_status jam_sim_advance(jam_sim *s, long nsteps)
+{
+    const double L = s->L;
+    for (long k = 0; k < nsteps && !s->converged; k++) {
+        choose_dt(s);
+        const double h = 0.5 * s->dt;
+        drag(s, h);
+        kick(s, h);
+        if (s->controller)
+            s->rs_dot += h * controller_accel(s);
+        for (int i = 0; i < s->n; i++) {
+            double xi = s->x[i] + s->dt * s->vx[i], yi = s->y[i] + s->dt * s->vy[i];
+            s->x[i] = xi - L * floor(xi / L);
+            s->y[i] = yi - L * floor(yi / L);
+            if (s->x[i] >= L) s->x[i] = 0.0;   /* floor rounding at the edge */
+            if (s->y[i] >= L) s->y[i] = 0.0;
+        }
+        if (s->controller) {
+            s->rs += s->dt * s->rs_dot;
+            jam_sim_update_mass_scale(s);
+        }
+        jam_status st = jam_sim_evaluate(s);
+        if (st)
+            return st;
+        kick(s, h);
+        if (s->controller)
+            s->rs_dot += h * controller_accel(s);
+        drag(s, h);
+        s->time += s->dt;
+        s->step++;
+        if (s->step % CHECK_EVERY == 0) {
+            if (!isfinite(s->p_hat) || !isfinite(s->rs) || !(s->rs > 0))
+                return JAM_FAIL(JAM_ERR_NUMERIC,
+                                "step %ld: state became non-finite (p = %g, rs = %g)",
+                                s->step, s->p_hat, s->rs);
+            check_stop(s);
+            if (!isfinite(s->last_ke))
+                return JAM_FAIL(JAM_ERR_NUMERIC, "step %ld: kinetic energy non-finite", s->step);
+        }
+    }
+    return JAM_OK;
+}
+
+/* ---- output ----------------------------------------------------------- */
+
+jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk)
+{
+    int nc = 0;
+    for (int p = 0; p < s->nl.npairs; p++)
+        nc += s->nl.touch[p];
+    jam_status st = jam_packing_alloc(pk, s->n, nc);
+    if (st)
+        return st;
+    const double rs = s->rs, inv = 1.0 / rs, L = s->L, invL = 1.0 / L;
+    /* Hertz forces scale as length^2, linear ones as length. */
+    const double fscale = s->sc.normal_law == JAM_LAW_HERTZ ? inv * inv : inv;
+    pk->box = L * inv;
+    for (int i = 0; i < s->n; i++) {
+        pk->x[i] = s->x[i] * inv;
+        pk->y[i] = s->y[i] * inv;
+        pk->r[i] = s->r0[i];
+        pk->vx[i] = s->vx[i];
+        pk->vy[i] = s->vy[i];
+        pk->omega[i] = s->w[i] * rs;
+    }
+    int c = 0;
+    for (int p = 0; p < s->nl.npairs; p++) {
+        if (!s->nl.touch[p])
+            continue;
+        int i = s->nl.pi[p], j = s->nl.pj[p];
+        double dx = s->x[j] - s->x[i], dy = s->y[j] - s->y[i];
+        dx -= L * nearbyint(dx * invL);
+        dy -= L * nearbyint(dy * invL);
+        double Ri = rs * s->r0[i], Rj = rs * s->r0[j];
+        double d = sqrt(dx * dx + dy * dy), delta = Ri + Rj - d;
+        double fn = s->sc.normal_law == JAM_LAW_HERTZ
+                        ? (2.0 / 3.0) * sqrt(Ri * Rj / (Ri + Rj) * delta) * delta
+                        : s->sc.k_n * delta;
+        pk->ci[c] = i;
+        pk->cj[c] = j;
+        pk->fn[c] = fn * fscale;
+        pk->ft[c] = s->friction ? s->nl.ft[p] * fscale : 0.0;
+        pk->overlap[c] = delta * inv;
+        c++;
+    }
+    pk->mu = s->sc.mu;
+    pk->p_target = s->sc.p_target;
+    pk->pressure = s->p_hat;
+    pk->converged = s->converged;
+    pk->steps = s->step;
+    return JAM_OK;
+}

@@ -1,0 +1,80 @@
+/* sim.h — the discrete-element simulator: one packing, made by the paper's
+ * protocol (inflate radii by a common factor rs driven by the pressure
+ * controller, with global drag) or advanced from a given configuration.
+ *
+ * Units: rho = E = 1 and the initial mean diameter is 1.  The box is fixed;
+ * radii are rs * R0.  The box is chosen so that rs ends near 1, hence the
+ * simulation time is in units of the final t0 = <d> sqrt(rho/E) to within
+ * |rs_final - 1| (recorded).  jam_sim_packing() rescales lengths by 1/rs so
+ * that the written packing has <d> = 1 exactly. */
+#ifndef JAM_SIM_H
+#define JAM_SIM_H
+
+#include "neighbor.h"
+#include "packing.h"
+#include "scene.h"
+#include "status.h"
+
+typedef struct jam_sim jam_sim;
+typedef void (*jam_force_fn)(jam_sim *s);
+
+struct jam_sim {
+    jam_scene sc;
+    int n;
+    double L;                    /* box edge                                  */
+    double *x, *y, *vx, *vy, *w; /* state                                     */
+    double *fx, *fy, *tq;        /* contact forces and torques (no drag)      */
+    double *r0;                  /* radii at rs = 1 (mean diameter 1)         */
+    double *invm0, *invI0;       /* inverse mass and inertia at rs = 1        */
+    double r0max, r0min;
+    double rs, rs_dot;           /* common radius scale and its rate          */
+    int controller;              /* 1: rs follows the pressure controller     */
+    int friction;                /* mu > 0: tangential forces and rotation    */
+    double dt, time;
+    long step;
+    /* from the last force evaluation */
+    double p_hat;                /* dimensionless pressure p/(E <d>)          */
+    double kmax;                 /* stiffest spring                           */
+    long changes;                /* contacts made or broken since last check  */
+    int ncontacts;
+    double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap) */
+    /* damping */
+    int stage;                   /* 0: damp_initial, 1: damp_final            */
+    double t_c;                  /* contact time of the smallest pair at p_t  */
+    double dt_cap;               /* step bound from the target-pressure stiffness */
+    /* stopping rule */
+    long hold;                   /* steps for which every criterion held      */
+    int converged;
+    double last_ke, last_fres, last_tres, last_fmean;   /* diagnostics        */
+    double m_scale, I_scale;     /* inverse mass factors at the current rs    */
+    jam_force_fn forces;         /* specialised force loop, chosen once       */
+    const char *force_kernel;    /* its name                                  */
+    jam_nlist nl;
+};
+
+/* A fresh dilute random state for the scene's (mu, p_target), seeded by seed. */
+jam_status jam_sim_init_random(jam_sim *s, const jam_scene *sc, unsigned long seed);
+/* Start from a given packing (positions, radii, velocities, box); the
+ * controller is off and rs stays 1.  Contact history starts empty. */
+jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing *pk);
+void jam_sim_free(jam_sim *s);
+
+/* Advance up to nsteps steps; stops early when converged (s->converged). */
+jam_status jam_sim_advance(jam_sim *s, long nsteps);
+/* Evaluate forces at the current state without moving (for --evaluate). */
+jam_status jam_sim_evaluate(jam_sim *s);
+
+/* The packing as it is now, rescaled to <d> = 1 (forces in E<d>^2). */
+jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk);
+/* Recompute the inverse-mass factors after rs changed. */
+void jam_sim_update_mass_scale(jam_sim *s);
+/* Total kinetic energy (translation + rotation). */
+double jam_sim_kinetic(const jam_sim *s);
+
+/* Checkpoint: full state, bit-exact resume. */
+jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path,
+                                    const char *stamp);
+jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc,
+                                   const char *path, const char *stamp);
+
+#endif
