@@ -304,8 +304,15 @@ static jam_status do_mu(const options *o, const jam_table *pt,
             continue;
         }
 
+        /* Name the pressure of a bad point (the fit only knows indices). */
+        st = JAM_OK;
+        for (int j = 0; j < np && !st; j++)
+            if (!isfinite(yx[j]) || !isfinite(sx[j]) || !(sx[j] > 0))
+                st = JAM_FAIL(JAM_ERR_INPUT, "p_target = %g: %s = %g, %s_se = %g "
+                              "(need a finite value and an error > 0)",
+                              g.p[j], xname[x], yx[j], xname[x], sx[j]);
         jam_fit f;
-        st = jam_fit_power_fixed(np, g.p, yx, sx, beta[x], &f);
+        if (!st) st = jam_fit_power_fixed(np, g.p, yx, sx, beta[x], &f);
         if (st) {
             if (!o->allow_nan) {
                 st = JAM_FAIL(st, "mu = %g, %s: p -> 0 fit: %s%s", mu, xname[x],
