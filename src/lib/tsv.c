@@ -340,6 +340,13 @@ static void put_value(FILE *f, double x)
 void jam_tsv_row(jam_tsv_writer *w, const double *values)
 {
     if (!w->f) return;
+    if (w->ncols <= 0) {
+        /* A row before the header is a caller bug; poison the writer so that
+         * commit fails instead of writing a table without its data. */
+        fclose(w->f);
+        w->f = NULL;
+        return;
+    }
     for (int c = 0; c < w->ncols; c++) {
         if (c) fputc('\t', w->f);
         put_value(w->f, values[c]);

@@ -221,6 +221,21 @@ static void test_abort_leaves_nothing(void **state)
     unlink(path);
 }
 
+/* A row written before the header cannot become a table: commit fails and
+ * leaves nothing behind. */
+static void test_row_before_header(void **state)
+{
+    (void)state;
+    char path[512];
+    snprintf(path, sizeof path, "%s/misuse.tsv", dir);
+    jam_tsv_writer w;
+    double v = 2.5;
+    assert_int_equal(jam_tsv_open(&w, path), JAM_OK);
+    jam_tsv_row(&w, &v);
+    assert_int_equal(jam_tsv_commit(&w), JAM_ERR_IO);
+    assert_int_equal(count_entries(), 0);
+}
+
 static void test_open_failure(void **state)
 {
     (void)state;
@@ -239,6 +254,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_reader_tolerances, setup, teardown),
         cmocka_unit_test_setup_teardown(test_reader_errors, setup, teardown),
         cmocka_unit_test_setup_teardown(test_abort_leaves_nothing, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_row_before_header, setup, teardown),
         cmocka_unit_test_setup_teardown(test_open_failure, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
