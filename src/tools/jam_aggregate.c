@@ -176,16 +176,30 @@ static void write_scatter(jam_tsv_writer *w, int n, char **in, const jam_point *
     }
 }
 
-static jam_status run(const char *out, const char *cm, const char *sc, int n,
-                      char **in, const jam_ps_params *par)
+static int cmp_str(const void *a, const void *b)
 {
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static jam_status run(const char *out, const char *cm, const char *sc, int n,
+                      char **argin, const jam_ps_params *par)
+{
+    /* The provenance lists the inputs sorted, so that, like the numbers, the
+     * bytes of every output do not depend on the command-line order. */
+    char **in = malloc((size_t)n * sizeof *in);
+    if (!in)
+        return JAM_FAIL(JAM_ERR_NOMEM, "input list");
+    memcpy(in, argin, (size_t)n * sizeof *in);
+    qsort(in, (size_t)n, sizeof *in, cmp_str);
     jam_point pt;
     jam_tsv_writer w[3];
     const char *paths[3] = {out, cm, sc};
     memset(w, 0, sizeof w);
     jam_status s = jam_ps_aggregate(n, (const char *const *)in, par, &pt);
-    if (s)
+    if (s) {
+        free(in);
         return s;
+    }
     for (int k = 0; k < 3 && !s; k++) {
         if (!paths[k])
             continue;
@@ -223,6 +237,7 @@ static jam_status run(const char *out, const char *cm, const char *sc, int n,
                     "C, P and ft_mu are nan\n");
     }
     jam_point_free(&pt);
+    free(in);
     return s;
 }
 

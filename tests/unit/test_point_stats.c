@@ -509,6 +509,26 @@ static void test_aggregate_cli(void **state)
     assert_non_null(strstr(e, paths[NREAL]));
     free(e);
 
+    /* the same inputs in another order give the same bytes */
+    char po2[512], cm2[512];
+    snprintf(po2, sizeof po2, "%s/point2.tsv", dir);
+    snprintf(cm2, sizeof cm2, "%s/cm2.tsv", dir);
+    off = snprintf(args, sizeof args, "-o %s --cm %s --bootstrap 300", po2, cm2);
+    for (int r = 0; r <= NREAL; r++)
+        off += snprintf(args + off, sizeof args - (size_t)off, " %s", pathv[r]);
+    assert_int_equal(run_tool(args), 0);
+    free(err_text());
+    long l1, l2;
+    char *b1 = slurp(po, &l1), *b2 = slurp(po2, &l2);
+    assert_string_equal(b1, b2);
+    free(b1); free(b2);
+    b1 = slurp(cm, &l1);
+    b2 = slurp(cm2, &l2);
+    assert_string_equal(b1, b2);
+    free(b1); free(b2);
+    unlink(po2);
+    unlink(cm2);
+
     jam_table t;
     assert_int_equal(jam_table_read(po, &t), JAM_OK);
     assert_int_equal(t.nrows, 1);
