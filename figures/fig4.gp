@@ -6,20 +6,22 @@
 #   (c) z00 - z against phi00 - phi_+R (exponent c; paper 0.91[10])
 #   (d) z - zinf against phi_+R - phiinf, large mu (exponent e; paper 1.7[2])
 # z and phi_+R are the p -> 0 values z0, phi_pR0 of zero.tsv; the limits and
-# exponents come from muscale.tsv.  Filled symbols: the points in the fit
-# range ((a), (b): mu <= small_mu_max; (c): mu < large_mu_min; (d): mu >=
-# large_mu_min); open symbols: the rest.  Full line: our fitted exponent
-# (in the key, with its standard error); its amplitude is not in muscale.tsv,
-# so the line is drawn through the geometric mean of the filled points.
-# Dashed grey: the paper's exponent through the same point.  Points whose
-# difference is <= 0 cannot appear on a log axis and are left out.
+# exponents come from muscale.tsv (jam_muscale).  Filled symbols: the points
+# in the fit range of jam_muscale ((a), (b): mu <= small_mu_max; (c): mu <=
+# c_mu_max; (d): large_mu_min <= mu < plateau_mu_min; zinf, phiinf are means
+# over mu >= plateau_mu_min); open symbols: the rest.  Full line: the fitted
+# law amp * x^exponent (exponent and its standard error in the key), drawn
+# over the fit range.  Dashed grey: the paper's exponent, through the
+# geometric mean of the filled points.  Points whose difference is <= 0
+# cannot appear on a log axis and are left out.
 #
 # usage:  gnuplot -c figures/fig4.gp OUTBASE ZERO.tsv MUSCALE.tsv
 #   OUTBASE      writes OUTBASE.pdf and OUTBASE.png
 #   ZERO.tsv     zero.tsv (FORMATS.md §5): mu z0 z0_bse phi_pR0 phi_pR0_bse
-#   MUSCALE.tsv  muscale.tsv (FORMATS.md §6), one row: z00 z00_se a a_se phi00
-#                phi00_se b b_se c c_se zinf zinf_se phiinf phiinf_se e e_se
-#                small_mu_max large_mu_min
+#   MUSCALE.tsv  muscale.tsv (FORMATS.md §6), one row: z00 a a_se phi00 b
+#                b_se c c_se zinf phiinf e e_se small_mu_max large_mu_min
+#                and jam_muscale's additions c_mu_max plateau_mu_min a_amp
+#                b_amp c_amp e_amp
 # Error bars: z0_bse, phi_pR0_bse (a NaN error drops only the bar).
 # Needs figures/common.gp next to this script.
 if (ARGC < 3) { print "usage: gnuplot -c fig4.gp OUTBASE ZERO.tsv MUSCALE.tsv"; exit status 2 }
@@ -32,7 +34,9 @@ stats MUSCALE every ::0::0 using (Z00 = column("z00"), ZINF = column("zinf"), \
     PHI00 = column("phi00"), PHIINF = column("phiinf"), \
     EA = column("a"), EA_SE = column("a_se"), EB = column("b"), EB_SE = column("b_se"), \
     EC = column("c"), EC_SE = column("c_se"), EE = column("e"), EE_SE = column("e_se"), \
-    SMALLMAX = column("small_mu_max"), LARGEMIN = column("large_mu_min"), 0) nooutput
+    SMALLMAX = column("small_mu_max"), LARGEMIN = column("large_mu_min"), \
+    CMAX = column("c_mu_max"), PLATMIN = column("plateau_mu_min"), \
+    AA = column("a_amp"), AB = column("b_amp"), AC = column("c_amp"), AE = column("e_amp"), 0) nooutput
 PAPER_A = 0.70; PAPER_B = 0.77; PAPER_C = 0.91; PAPER_E = 1.7
 
 # per panel q: x, y of a zero.tsv row, and whether it is in the fit range
@@ -41,12 +45,14 @@ py(q) = q == 1 || q == 3 ? Z00 - column("z0") : q == 2 ? PHI00 - column("phi_pR0
 pex(q) = q == 3 ? column("phi_pR0_bse") : q == 4 ? column("phi_pR0_bse") : 0
 pey(q) = q == 2 ? column("phi_pR0_bse") : column("z0_bse")
 infit(q) = q <= 2 ? column("mu") <= SMALLMAX * (1 + 1e-9) : \
-           q == 3 ? column("mu") < LARGEMIN * (1 - 1e-9) : column("mu") >= LARGEMIN * (1 - 1e-9)
+           q == 3 ? column("mu") <= CMAX * (1 + 1e-9) : \
+           column("mu") >= LARGEMIN * (1 - 1e-9) && column("mu") < PLATMIN * (1 - 1e-9)
 pos(v) = v > 0 ? v : NaN
 array EXP[4]; array EXPSE[4]; array PAPER[4]; array AMP[4]; array NFIT[4]
 EXP[1] = EA; EXP[2] = EB; EXP[3] = EC; EXP[4] = EE
 EXPSE[1] = EA_SE; EXPSE[2] = EB_SE; EXPSE[3] = EC_SE; EXPSE[4] = EE_SE
 PAPER[1] = PAPER_A; PAPER[2] = PAPER_B; PAPER[3] = PAPER_C; PAPER[4] = PAPER_E
+AMP[1] = AA; AMP[2] = AB; AMP[3] = AC; AMP[4] = AE
 # geometric centre of the fit-range points, the anchor of both lines
 array LX[4]; array LY[4]; array XLO[4]; array XHI[4]
 do for [q = 1:4] {
@@ -56,7 +62,9 @@ do for [q = 1:4] {
             XLO[q] = (_x < XLO[q] ? _x : XLO[q]), XHI[q] = (_x > XHI[q] ? _x : XHI[q]), 0) : 0) nooutput
     if (NFIT[q] > 0) { LX[q] = exp(LX[q] / NFIT[q]); LY[q] = exp(LY[q] / NFIT[q]) }
 }
-line(q, x, k) = (NFIT[q] > 0 && k == k && x >= XLO[q] / 1.5 && x <= XHI[q] * 1.5) ? LY[q] * (x / LX[q])**k : NaN
+inrange(q, x) = NFIT[q] > 0 && x >= XLO[q] / 1.5 && x <= XHI[q] * 1.5
+fitline(q, x) = (inrange(q, x) && EXP[q] == EXP[q] && AMP[q] == AMP[q]) ? AMP[q] * x**EXP[q] : NaN
+line(q, x, k) = (inrange(q, x) && k == k) ? LY[q] * (x / LX[q])**k : NaN
 explab(n, v, s) = (v == v) ? sprintf("%s = %.2f ± %.2f (fit)", n, v, s) : sprintf("%s not determined", n)
 
 XL = "μ μ φ_{+R}^{0,0} − φ_{+R} φ_{+R} − φ_{+R}^{∞,0}"
@@ -85,13 +93,13 @@ do for [pass = 1:2] {
             plot ZERO using (px(q)):(pos(py(q))):(pey(q)) with yerrorbars ps 0 lc rgb "#444444" notitle, \
                  ZERO using (infit(q) ? px(q) : NaN):(pos(py(q))) with points pt 7 ps 0.6 lc rgb "black" title "fit range", \
                  ZERO using (infit(q) ? NaN : px(q)):(pos(py(q))) with points pt 6 ps 0.6 lc rgb "black" title "other μ", \
-                 line(q, x, EXP[q]) with lines lw 1.2 lc rgb "#d55e00" title explab(word(ENAME, q), EXP[q], EXPSE[q]), \
+                 fitline(q, x) with lines lw 1.2 lc rgb "#d55e00" title explab(word(ENAME, q), EXP[q], EXPSE[q]), \
                  line(q, x, PAPER[q]) with lines lw 1 dt 2 lc rgb "#777777" title sprintf("%s = %.2f (paper)", word(ENAME, q), PAPER[q])
         } else {
             plot ZERO using (pos(px(q))):(pos(py(q))):(pex(q)):(pey(q)) with xyerrorbars ps 0 lc rgb "#444444" notitle, \
                  ZERO using (infit(q) ? pos(px(q)) : NaN):(pos(py(q))) with points pt 7 ps 0.6 lc rgb "black" title "fit range", \
                  ZERO using (infit(q) ? NaN : pos(px(q))):(pos(py(q))) with points pt 6 ps 0.6 lc rgb "black" title "other μ", \
-                 line(q, x, EXP[q]) with lines lw 1.2 lc rgb "#d55e00" title explab(word(ENAME, q), EXP[q], EXPSE[q]), \
+                 fitline(q, x) with lines lw 1.2 lc rgb "#d55e00" title explab(word(ENAME, q), EXP[q], EXPSE[q]), \
                  line(q, x, PAPER[q]) with lines lw 1 dt 2 lc rgb "#777777" title sprintf("%s = %.2f (paper)", word(ENAME, q), PAPER[q])
         }
     }
