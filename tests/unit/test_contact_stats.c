@@ -482,11 +482,21 @@ static void test_bad_packing(void **state)
     assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_OK);
     jam_cs_free(&st);
     jam_packing_free(&pk);
-    /* a packing with particles but no contacts: all rattlers, z is NaN */
+    /* a packing with particles but no contacts: all rattlers, z is NaN, and
+     * the stats file (empty network datasets) still round-trips */
     make(&pk, 5, 0, 3.0, MU);
     assert_int_equal(jam_cs_analyse(&pk, &par, -1, "empty", &st), JAM_OK);
     assert_int_equal(st.n_i, 0);
     assert_true(isnan(st.z) && st.rattler_fraction == 1.0);
+    char p[512];
+    snprintf(p, sizeof p, "%s/empty.h5", dir);
+    assert_int_equal(jam_cs_write(p, &st, NULL), JAM_OK);
+    jam_contact_stats rd;
+    assert_int_equal(jam_cs_read(p, &rd), JAM_OK);
+    assert_int_equal(rd.n_c, 0);
+    assert_int_equal(rd.n_rattlers, 5);
+    assert_true(isnan(rd.z) && isnan(rd.mean_fn));
+    jam_cs_free(&rd);
     jam_cs_free(&st);
     jam_packing_free(&pk);
 }
@@ -730,6 +740,17 @@ static void test_extract_cli(void **state)
     assert_true(rd.n_weak > 0);
     jam_cs_free(&rd);
 
+    /* a realization parameter that is not an integer is bad input */
+    assert_int_equal(jam_meta_set(&pk.meta, "realization", "r12"), JAM_OK);
+    assert_int_equal(jam_packing_write(pkp, &pk), JAM_OK);
+    rm("st.h5");
+    snprintf(args, sizeof args, "%s -o %s", pkp, sp);
+    assert_int_equal(run_tool(args), 3);
+    char *e0 = err_text();
+    assert_non_null(strstr(e0, "r12"));
+    free(e0);
+    assert_int_equal(access(sp, F_OK), -1);
+
     /* isostaticity violation is a warning, not an error */
     for (int c = 0; c < pk.nc; c++)
         pk.ft[c] = MU * pk.fn[c];
@@ -828,7 +849,7 @@ int main(void)
         cmocka_unit_test(test_nm_equals_cm_jump),
         cmocka_unit_test(test_mu_zero),
         cmocka_unit_test(test_iso_flag),
-        cmocka_unit_test(test_bad_packing),
+        cmocka_unit_test_setup_teardown(test_bad_packing, setup, teardown),
         cmocka_unit_test_setup_teardown(test_stats_roundtrip, setup, teardown),
         cmocka_unit_test_setup_teardown(test_stats_bad_files, setup, teardown),
         cmocka_unit_test_setup_teardown(test_extract_cli, setup, teardown),
