@@ -11,6 +11,9 @@ SCENE_FILE := pipeline/scenes/$(SCENE).scene
 OUT        := $(BUILD)/$(SCENE)
 EVENTS     := $(OUT)/events.jsonl
 STEP        = pipeline/run_step.sh $(EVENTS)
+# SLURM=1: each packing is one SLURM job (pipeline/slurm-submit.sh); the
+# cheap analysis steps stay local.
+LAUNCH     := $(if $(filter 1,$(SLURM)),pipeline/slurm-submit.sh,)
 
 ifeq ($(wildcard $(SCENE_FILE)),)
   $(error SCENE=$(SCENE): no scene file $(SCENE_FILE) (scenes: $(notdir $(basename $(wildcard pipeline/scenes/*.scene)))))
@@ -42,7 +45,7 @@ $(1)/stamp.txt: $(SCENE_FILE) $(BIN)/jam_scene
 	cmp -s $$@.tmp $$@ && rm $$@.tmp || mv $$@.tmp $$@
 
 $(SCENE_REALIZATIONS:%=$(1)/r%.h5): $(1)/r%.h5: $(1)/stamp.txt $(SIM_STAMP)
-	$(STEP) jam_simulate $$@ -- $(BIN)/jam_simulate --scene $(SCENE_FILE) --mu $(2) --p $(3) \
+	$(STEP) jam_simulate $$@ -- $(LAUNCH) $(BIN)/jam_simulate --scene $(SCENE_FILE) --mu $(2) --p $(3) \
 	  --realization $$* -o $$@ --checkpoint $$@.ckpt --event-log $(EVENTS) --quiet \
 	  || { rc=$$$$?; [ $$$$rc -eq 6 ] || exit $$$$rc; echo "warning: $$@ did not converge (kept, flagged)" >&2; }
 
