@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# figures.sh — every figures/*.gp script on small synthetic tables in the
+# layouts of pipeline/FORMATS.md (tests/e2e/lib/synth.sh): each must write a
+# non-empty PDF and PNG.  Also: a scene with other pressures and few mu (the
+# loops over distinct values), NaN error bars, missing arguments.
+# Needs gnuplot (5.4, cairo terminals).  Set KEEP=DIR to keep the outputs.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+. "$here/lib/synth.sh"
+BUILD=${BUILD:-build}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+out=${KEEP:-$tmp/out}
+mkdir -p "$out"
+fails=0
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+
+command -v gnuplot >/dev/null || { echo "FAIL gnuplot not installed"; exit 1; }
+
+# is_fig BASE: BASE.pdf is a PDF and BASE.png a PNG, both non-empty
+is_fig() {
+    [ -s "$1.pdf" ] && [ "$(head -c 4 "$1.pdf")" = "%PDF" ] &&
+    [ -s "$1.png" ] && [ "$(head -c 4 "$1.png" | tail -c 3)" = "PNG" ]
+}
+# fig NAME OUTBASE ARGS...: run one script, expect success and both files
+fig() {
+    local name=$1 base=$2; shift 2
+    rm -f "$base.pdf" "$base.png"
+    if gnuplot -c "$root/figures/$name.gp" "$base" "$@" 2>"$base.err" && is_fig "$base"; then
+        if [ -s "$base.err" ]; then bad "$name -> $(basename "$base"): messages on stderr:"; cat "$base.err"
+        else ok "$name -> $(basename "$base").pdf/.png"; fi
+    else
+        bad "$name -> $(basename "$base"): no figure (stderr below)"; cat "$base.err"
+    fi
+}
+
+d=$tmp/paper; synth "$d"
+fig fig1 "$out/fig1" "$d/points.tsv" "$d/zero.tsv"
+fig fig1 "$out/fig1_pmax" "$d/points.tsv" "$d/zero.tsv" 3e-4
+sc="0.001:$d/sc_6.tsv 0.32:$d/sc_1.tsv 1:$d/sc_0.tsv"
+cm=""; for j in 0 1 2 3 4 5 6; do cm="$cm $(awk -v j=$j 'BEGIN { printf "%.6g", 10 ^ (-0.5 * j) }'):$d/cm_$j.tsv"; done
+fig fig2 "$out/fig2" "$sc" "$cm" 2e-5
+fig fig3 "$out/fig3" "$d/points.tsv" "$d/zero.tsv"
+fig fig4 "$out/fig4" "$d/zero.tsv" "$d/muscale.tsv"
+
+# a tiny-scene-like layout: two pressures the paper does not use, three mu
+d2=$tmp/tiny; synth "$d2" "1e-3 1e-4" 3
+fig fig1 "$out/fig1_tiny" "$d2/points.tsv" "$d2/zero.tsv"
+fig fig3 "$out/fig3_tiny" "$d2/points.tsv" "$d2/zero.tsv"
+fig fig4 "$out/fig4_tiny" "$d2/zero.tsv" "$d2/muscale.tsv"
+fig fig2 "$out/fig2_one" "0.01:$d/sc_4.tsv" "0.01:$d/cm_4.tsv"
+
+# NaN error bars (and a NaN value) must not break a figure
+d3=$tmp/nan; synth "$d3"
+awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
+    !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
+    { n++; $c["z0_bse"] = "nan"; if (n == 2) $c["n_m0"] = "nan"; print }' "$d/zero.tsv" > "$d3/zero.tsv"
+fig fig1 "$out/fig1_nan" "$d3/points.tsv" "$d3/zero.tsv"
+fig fig3 "$out/fig3_nan" "$d3/points.tsv" "$d3/zero.tsv"
+fig fig4 "$out/fig4_nan" "$d3/zero.tsv" "$d3/muscale.tsv"
+
+# packing picture from tables in the jam_packing_tsv layout
+pk=$tmp/pk; mkdir -p "$pk"
+awk 'BEGIN { OFS = "\t"; L = 6.3; print "# tool: synthetic"; print "x", "y", "r", "rattler", "box"
+    for (i = 0; i < 6; i++) for (j = 0; j < 6; j++) {
+        x = (i + 0.5 + 0.5 * (j % 2)) * 1.05; if (x >= L) x -= L
+        print x, (j + 0.5) * 1.05, 0.5 + 0.03 * sin(7 * i + j), (i == 2 && j == 3) ? 1 : 0, L } }' > "$pk/disks.tsv"
+awk 'BEGIN { OFS = "\t"; print "# tool: synthetic"; print "x1", "y1", "x2", "y2", "fn", "fn_norm", "m", "mobilised", "network"
+    for (k = 0; k < 40; k++) { x = (k % 6) * 1.05 + 0.5; y = int(k / 6) * 1.05 + 0.5; f = 0.2 + (k % 7) * 0.4
+        print x, y, x + 1.05, y + (k % 2) * 0.3, f * 1e-4, f, (k % 3 == 0) ? 1 : 0.4, (k % 3 == 0), (k % 11 != 0) } }' > "$pk/contacts.tsv"
+fig packing "$out/packing" "$pk/disks.tsv" "$pk/contacts.tsv" "μ = 0.01, p = 2×10^{-5}"
+
+# missing arguments: a usage message and a non-zero exit, no figure
+for s in fig1 fig2 fig3 fig4 packing; do
+    rm -f "$tmp/none.pdf" "$tmp/none.png"
+    if gnuplot -c "$root/figures/$s.gp" "$tmp/none" >/dev/null 2>&1; then bad "$s without inputs exited 0"
+    elif [ -e "$tmp/none.pdf" ] || [ -e "$tmp/none.png" ]; then bad "$s without inputs wrote a figure"
+    else ok "$s without inputs fails"; fi
+done
+# a missing input file fails (gnuplot exits non-zero)
+if gnuplot -c "$root/figures/fig1.gp" "$tmp/miss" "$tmp/nope.tsv" "$d/zero.tsv" >/dev/null 2>&1; then
+    bad "fig1 with a missing points table exited 0"
+else ok "fig1 with a missing points table fails"; fi
+
+[ "$fails" -eq 0 ] && echo "figures.sh: all passed" || echo "figures.sh: $fails failed"
+[ "$fails" -eq 0 ]
