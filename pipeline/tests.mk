@@ -11,9 +11,8 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIBJAM) $(wildcard src/lib/*.h tests/unit/*.h
 
 .PHONY: test unit-test e2e-test
 unit-test: $(TEST_BINS) $(TOOLS)
-	@fail=0; for t in $(TEST_BINS); do \
-	  echo "== $$t"; BUILD=$(BUILD) $$t || fail=1; done; exit $$fail
+	@BUILD=$(BUILD) pipeline/run_tests.sh $(TEST_BINS)
 e2e-test: $(TOOLS)
-	@fail=0; for t in $(E2E); do \
-	  echo "== $$t"; BUILD=$(BUILD) bash $$t || { echo "FAILED: $$t"; fail=1; }; done; exit $$fail
-test: unit-test e2e-test
+	@BUILD=$(BUILD) pipeline/run_tests.sh -- $(E2E)
+test: $(TEST_BINS) $(TOOLS)
+	@BUILD=$(BUILD) pipeline/run_tests.sh $(TEST_BINS) -- $(E2E)

@@ -43,7 +43,7 @@ static const param_row TABLE[] = {
      "global viscous drag gamma*t_c while the packing forms"},
     {"damp_final", T_DBL, OFF(damp_final), "0.05", "1/t_c", 0, 10, 1, NULL,
      "global viscous drag gamma*t_c in the last (quench) stage"},
-    {"damp_switch_ke", T_DBL, OFF(damp_switch_ke), "1e-3", "p", 0, 1e6, 1, NULL,
+    {"damp_switch_ke", T_DBL, OFF(damp_switch_ke), "0.1", "p", 0, 1e6, 1, NULL,
      "switch to damp_final once KE/N < damp_switch_ke * p_target"},
     {"damp_contact", T_DBL, OFF(damp_contact), "0", "1", 0, 10, 1, NULL,
      "normal/tangential contact dashpot damping ratio (0 = none)"},

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# install-deps.sh — install the Debian packages the project needs (only the
+# missing ones).  Needs root (or sudo).  Used by the README and .ci/run.
+set -euo pipefail
+pkgs=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev libcmocka-dev gnuplot-nox)
+[ "${WITH_LAMMPS:-0}" = 1 ] && pkgs+=(lammps)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+SUDO=; [ "$(id -u)" = 0 ] || SUDO=sudo
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
