@@ -14,6 +14,9 @@ BUILD ?= build
 include pipeline/build.mk
 include pipeline/tests.mk
 -include pipeline/scene.mk
+-include pipeline/cost.mk
+-include pipeline/hardening.mk
+-include pipeline/bench.mk
 
 .PHONY: all clean
 all: tools
