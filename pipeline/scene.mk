@@ -8,7 +8,8 @@
 # only what depends on it.
 BIN        := $(BUILD)/bin
 SCENE_FILE := pipeline/scenes/$(SCENE).scene
-OUT        := $(BUILD)/$(SCENE)
+DATA       ?= $(BUILD)
+OUT        := $(DATA)/$(SCENE)
 EVENTS     := $(OUT)/events.jsonl
 STEP        = pipeline/run_step.sh $(EVENTS)
 # SLURM=1: each packing is one SLURM job (pipeline/slurm-submit.sh); the

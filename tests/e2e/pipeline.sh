@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# pipeline.sh — the Make graph end to end on the tiny scene:
+# every figure exists; a second run does nothing; `make point` touches only
+# that point and what depends on it; -j1 and -j2 give identical bytes; a run
+# killed with SIGKILL and restarted gives identical bytes; verify prints its
+# summary line.
+set -u
+BUILD=${BUILD:-build}
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+fails=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+mk() { make --no-print-directory BUILD="$BUILD" SCENE=tiny "$@"; }
+# data files whose bytes are the results (figures embed dates; the log has times)
+sums() { (cd "$1" && find . -type f ! -name '*.pdf' ! -name '*.png' ! -name events.jsonl \
+          ! -name '*.ckpt' ! -name '*.tmp.*' | LC_ALL=C sort | xargs sha256sum); }
+
+mk DATA="$root/a" -j2 figures > "$root/a.log" 2>&1
+check "make figures on the tiny scene succeeds" '[ $? -eq 0 ] || { tail -20 "$root/a.log"; false; }'
+for f in 1 2 3 4; do
+  check "fig$f.pdf and fig$f.png exist and are non-empty" \
+    "[ -s $root/a/tiny/figures/fig$f.pdf ] && [ -s $root/a/tiny/figures/fig$f.png ]"
+done
+
+out=$(mk DATA="$root/a" -j2 figures 2>&1)
+check "a second make figures does nothing" '! printf "%s" "$out" | grep -qE "jam_simulate|jam_extract|jam_aggregate|gnuplot -c"'
+
+mk DATA="$root/b" -j1 figures > "$root/b.log" 2>&1
+check "make -j1 and make -j2 give identical bytes" 'diff <(sums "$root/a") <(sums "$root/b") > "$root/j.diff"'
+
+# single-point rerun: which files changed?
+sleep 1.1
+touch "$root/marker"
+mk DATA="$root/a" point MU=1 P=1e-4 > "$root/p.log" 2>&1
+check "make point MU=1 P=1e-4 succeeds" '[ $? -eq 0 ]'
+changed=$(cd "$root/a" && find . -type f -newer "$root/marker" ! -name events.jsonl ! -name '*.pdf' ! -name '*.png' | LC_ALL=C sort)
+bad=$(printf '%s\n' "$changed" | grep -vE '^\./tiny/(points/mu_1/p_1e-4/|points\.tsv|realizations\.tsv|zero\.tsv|muscale\.tsv)' || true)
+check "make point reran only that point and the scene tables (others: ${bad:-none})" '[ -z "$bad" ]'
+check "make point reran that point's packings" 'printf "%s\n" "$changed" | grep -q "mu_1/p_1e-4/r00.h5"'
+check "make point gives back the same bytes" 'diff <(sums "$root/a") <(sums "$root/b") > /dev/null'
+
+# SIGKILL in the middle of a sweep, then rerun.
+( setsid make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/c" -j2 tables > "$root/c.log" 2>&1 & echo $! > "$root/c.pid"; wait ) &
+sleep 1.5
+kill -KILL -- -"$(cat "$root/c.pid")" 2>/dev/null
+wait
+mk DATA="$root/c" -j2 figures > "$root/c2.log" 2>&1
+check "a sweep killed with SIGKILL finishes when rerun" '[ $? -eq 0 ]'
+check "...and gives identical bytes" 'diff <(sums "$root/a") <(sums "$root/c") > /dev/null'
+
+vout=$(mk DATA="$root/a" verify 2>&1)
+check "make verify prints its summary line" 'printf "%s\n" "$vout" | grep -qE "^verify: [0-9]+ passed, [0-9]+ failed, [0-9]+ not checked"'
+stat=$(mk DATA="$root/a" status 2>&1)
+check "make status reads the event log" 'printf "%s" "$stat" | grep -q "packings: 24 done of 24"'
+
+echo "pipeline.sh: $fails failure(s)"
+[ $fails -eq 0 ]
