@@ -13,6 +13,8 @@
 #   mucol(mu)                      colour of a friction coefficient (log scale,
 #                                  MUCOL_LO blue .. MUCOL_HI red)
 #   near(a,b)                      a and b equal up to 1e-6 relative
+#   cix(name), vcol(name)          column index / NaN-safe value, after
+#                                  `call "header.gp" FILE` (see there)
 # Inputs are TSV tables of pipeline/FORMATS.md: '#' lines, one header row.
 
 set datafile columnheaders
@@ -50,3 +52,9 @@ _mut(mu) = MUCOL_HI > MUCOL_LO ? log(mu / MUCOL_LO) / log(MUCOL_HI / MUCOL_LO) :
 _clip(t) = t < 0 ? 0 : t > 1 ? 1 : t
 mucol(mu) = sprintf("#%02x%02x%02x", int(255 * _clip(_mut(mu))), \
             int(160 * (1 - abs(2 * _clip(_mut(mu)) - 1))), int(255 * (1 - _clip(_mut(mu)))))
+
+# Header lookup (HDR, NHDR filled by header.gp).  vcol() reads a column by
+# index with valid(), so a "nan" entry gives NaN without dropping the row.
+_cix(name, k) = k > NHDR ? 0 : (HDR[k] eq name ? k : _cix(name, k + 1))
+cix(name) = _cix(name, 1)
+vcol(name) = (_c = cix(name), _c > 0 ? (valid(_c) ? column(_c) : NaN) : NaN)

@@ -32,14 +32,17 @@ NP = 0; array PU[NDV > 0 ? NDV : 1]
 do for [i = NDV:1:-1] { if (DV[i] <= PMAX * (1 + 1e-9)) { NP = NP + 1; PU[NP] = DV[i] } }
 selp(k) = near(column("p_target"), PU[k])
 
-# Zero-pressure fits, one row per mu, kept in arrays for the inset's lines.
+# Zero-pressure fits, one row per mu, kept in arrays for the inset's lines
+# (vcol: a NaN fit gives a NaN entry, not a shifted array).
+call FIGDIR."header.gp" POINTS "mu p_target z z_se n_m n_m_se"
+call FIGDIR."header.gp" ZERO "mu z0 z0_bse n_m0 n_m0_bse z_amp z_beta n_m_amp n_m_beta"
 stats ZERO using (column("mu")) nooutput
 NM = STATS_records
 array MU[NM]; array Z0[NM]; array ZA[NM]; array ZB[NM]; array N0[NM]; array NA[NM]; array NB[NM]
 _i = 0
-stats ZERO using (_i = _i + 1, MU[_i] = column("mu"), Z0[_i] = column("z0"), \
-    ZA[_i] = column("z_amp"), ZB[_i] = column("z_beta"), N0[_i] = column("n_m0"), \
-    NA[_i] = column("n_m_amp"), NB[_i] = column("n_m_beta"), 0) nooutput
+stats ZERO using (_i = _i + 1, MU[_i] = column("mu"), Z0[_i] = vcol("z0"), \
+    ZA[_i] = vcol("z_amp"), ZB[_i] = vcol("z_beta"), N0[_i] = vcol("n_m0"), \
+    NA[_i] = vcol("n_m_amp"), NB[_i] = vcol("n_m_beta"), 0) nooutput
 # Inset friction coefficients: whole decades, else every one.
 isdecade(mu) = abs(log10(mu) - floor(log10(mu) + 0.5)) < 0.02
 NDEC = 0

@@ -29,24 +29,31 @@ selp(k) = near(column("p_target"), PU[k])
 
 QN = "z phi_pR phi_mR"
 QLAB = "z φ_{+R} φ_{−R}"
+call FIGDIR."header.gp" POINTS "mu p_target z z_se phi_pR phi_pR_se phi_mR phi_mR_se"
+call FIGDIR."header.gp" ZERO "mu z0 z0_bse z_amp z_beta phi_pR0 phi_pR0_bse phi_pR_amp phi_pR_beta phi_mR0 phi_mR0_bse phi_mR_amp phi_mR_beta"
 stats ZERO using (column("mu")) nooutput
 NM = STATS_records
 array MU[NM]; array X0[3 * NM]; array XA[3 * NM]; array XB[3 * NM]
 do for [q = 1:3] {
     _i = 0
     stats ZERO using (_i = _i + 1, MU[_i] = column("mu"), \
-        X0[(q - 1) * NM + _i] = column(word(QN, q)."0"), \
-        XA[(q - 1) * NM + _i] = column(word(QN, q)."_amp"), \
-        XB[(q - 1) * NM + _i] = column(word(QN, q)."_beta"), 0) nooutput
+        X0[(q - 1) * NM + _i] = vcol(word(QN, q)."0"), \
+        XA[(q - 1) * NM + _i] = vcol(word(QN, q)."_amp"), \
+        XB[(q - 1) * NM + _i] = vcol(word(QN, q)."_beta"), 0) nooutput
 }
 MUCOL_LO = MU[1]; MUCOL_HI = MU[1]
 do for [i = 1:NM] { MUCOL_LO = (MU[i] < MUCOL_LO ? MU[i] : MUCOL_LO); MUCOL_HI = (MU[i] > MUCOL_HI ? MU[i] : MUCOL_HI) }
 if (MUCOL_HI <= MUCOL_LO) { MUCOL_HI = MUCOL_LO * 10 }
-# x axis exponent of panels d-f: the fit exponent of the first row
+# x axis exponent of panels d-f: the fit exponent of the first row with one
+# (the Hertz value if none)
 betalab(b) = abs(b - 1.0/3) < 1e-6 ? "1/3" : abs(b - 2.0/3) < 1e-6 ? "2/3" : \
              abs(b - 0.5) < 1e-6 ? "1/2" : sprintf("%.3g", b)
 array BX[3]
-do for [q = 1:3] { BX[q] = XB[(q - 1) * NM + 1] }
+do for [q = 1:3] {
+    BX[q] = NaN
+    do for [i = NM:1:-1] { if (XB[(q - 1) * NM + i] == XB[(q - 1) * NM + i]) { BX[q] = XB[(q - 1) * NM + i] } }
+    if (BX[q] != BX[q]) { BX[q] = (q == 2 ? 2.0 / 3 : 1.0 / 3) }
+}
 array XMX[3]; array XTS[3]
 nicestep(r) = (_e = 10**floor(log10(r)), r / _e <= 1 ? _e : r / _e <= 2 ? 2 * _e : r / _e <= 5 ? 5 * _e : 10 * _e)
 do for [q = 1:3] {

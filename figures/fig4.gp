@@ -30,13 +30,18 @@ _d = ARG0; _k = 0; do for [_i = 1:strlen(_d)] { if (_d[_i:_i] eq "/") { _k = _i 
 FIGDIR = (_k > 0 ? _d[1:_k] : "./")
 load FIGDIR."common.gp"
 
-stats MUSCALE every ::0::0 using (Z00 = column("z00"), ZINF = column("zinf"), \
-    PHI00 = column("phi00"), PHIINF = column("phiinf"), \
-    EA = column("a"), EA_SE = column("a_se"), EB = column("b"), EB_SE = column("b_se"), \
-    EC = column("c"), EC_SE = column("c_se"), EE = column("e"), EE_SE = column("e_se"), \
-    SMALLMAX = column("small_mu_max"), LARGEMIN = column("large_mu_min"), \
-    CMAX = column("c_mu_max"), PLATMIN = column("plateau_mu_min"), \
-    AA = column("a_amp"), AB = column("b_amp"), AC = column("c_amp"), AE = column("e_amp"), 0) nooutput
+# The one row of muscale.tsv, read by column index: a law the scene cannot
+# fit is NaN there, and column() would drop the whole row.
+MSN = "z00 zinf phi00 phiinf a a_se b b_se c c_se e e_se small_mu_max large_mu_min c_mu_max plateau_mu_min a_amp b_amp c_amp e_amp"
+call FIGDIR."header.gp" MUSCALE MSN
+array MSV[words(MSN)]
+do for [w = 1:words(MSN)] { MSV[w] = NaN }
+stats MUSCALE every ::0::0 using (_i = 0, sum [w = 1:words(MSN)] (MSV[w] = vcol(word(MSN, w)), 0)) nooutput
+Z00 = MSV[1]; ZINF = MSV[2]; PHI00 = MSV[3]; PHIINF = MSV[4]
+EA = MSV[5]; EA_SE = MSV[6]; EB = MSV[7]; EB_SE = MSV[8]; EC = MSV[9]; EC_SE = MSV[10]
+EE = MSV[11]; EE_SE = MSV[12]; SMALLMAX = MSV[13]; LARGEMIN = MSV[14]; CMAX = MSV[15]
+PLATMIN = MSV[16]; AA = MSV[17]; AB = MSV[18]; AC = MSV[19]; AE = MSV[20]
+call FIGDIR."header.gp" ZERO "mu z0 z0_bse phi_pR0 phi_pR0_bse"
 PAPER_A = 0.70; PAPER_B = 0.77; PAPER_C = 0.91; PAPER_E = 1.7
 
 # per panel q: x, y of a zero.tsv row, and whether it is in the fit range
@@ -48,7 +53,7 @@ infit(q) = q <= 2 ? column("mu") <= SMALLMAX * (1 + 1e-9) : \
            q == 3 ? column("mu") <= CMAX * (1 + 1e-9) : \
            column("mu") >= LARGEMIN * (1 - 1e-9) && column("mu") < PLATMIN * (1 - 1e-9)
 pos(v) = v > 0 ? v : NaN
-array EXP[4]; array EXPSE[4]; array PAPER[4]; array AMP[4]; array NFIT[4]
+array EXP[4]; array EXPSE[4]; array PAPER[4]; array AMP[4]; array NFIT[4]; array NPTS[4]
 EXP[1] = EA; EXP[2] = EB; EXP[3] = EC; EXP[4] = EE
 EXPSE[1] = EA_SE; EXPSE[2] = EB_SE; EXPSE[3] = EC_SE; EXPSE[4] = EE_SE
 PAPER[1] = PAPER_A; PAPER[2] = PAPER_B; PAPER[3] = PAPER_C; PAPER[4] = PAPER_E
@@ -56,8 +61,8 @@ AMP[1] = AA; AMP[2] = AB; AMP[3] = AC; AMP[4] = AE
 # geometric centre of the fit-range points, the anchor of both lines
 array LX[4]; array LY[4]; array XLO[4]; array XHI[4]
 do for [q = 1:4] {
-    NFIT[q] = 0; LX[q] = 0; LY[q] = 0; XLO[q] = 1e300; XHI[q] = 0
-    stats ZERO using (_x = px(q), _y = py(q), \
+    NFIT[q] = 0; NPTS[q] = 0; LX[q] = 0; LY[q] = 0; XLO[q] = 1e300; XHI[q] = 0
+    stats ZERO using (_x = px(q), _y = py(q), NPTS[q] = NPTS[q] + (_x > 0 && _y > 0), \
         (infit(q) && _x > 0 && _y > 0) ? (NFIT[q] = NFIT[q] + 1, LX[q] = LX[q] + log(_x), LY[q] = LY[q] + log(_y), \
             XLO[q] = (_x < XLO[q] ? _x : XLO[q]), XHI[q] = (_x > XHI[q] ? _x : XHI[q]), 0) : 0) nooutput
     if (NFIT[q] > 0) { LX[q] = exp(LX[q] / NFIT[q]); LY[q] = exp(LY[q] / NFIT[q]) }
@@ -89,7 +94,13 @@ do for [pass = 1:2] {
         set key spacing 1.1 samplen 3 font ",7"
         set errorbars small
         set samples 200
-        if (q <= 2) {
+        if (NPTS[q] == 0) {
+            # nothing to draw on log axes: the limits were not determined or
+            # no deviation is positive (e.g. a scene without small or large mu)
+            set xrange [1e-3:1]; set yrange [1e-3:1]; set key off
+            set label 2 "not determined\n(μ range of the scene)" at graph 0.5, 0.5 center font ",8"
+            plot NaN notitle
+        } else { if (q <= 2) {
             plot ZERO using (px(q)):(pos(py(q))):(pey(q)) with yerrorbars ps 0 lc rgb "#444444" notitle, \
                  ZERO using (infit(q) ? px(q) : NaN):(pos(py(q))) with points pt 7 ps 0.6 lc rgb "black" title "fit range", \
                  ZERO using (infit(q) ? NaN : px(q)):(pos(py(q))) with points pt 6 ps 0.6 lc rgb "black" title "other μ", \
@@ -101,7 +112,7 @@ do for [pass = 1:2] {
                  ZERO using (infit(q) ? NaN : pos(px(q))):(pos(py(q))) with points pt 6 ps 0.6 lc rgb "black" title "other μ", \
                  fitline(q, x) with lines lw 1.2 lc rgb "#d55e00" title explab(word(ENAME, q), EXP[q], EXPSE[q]), \
                  line(q, x, PAPER[q]) with lines lw 1 dt 2 lc rgb "#777777" title sprintf("%s = %.2f (paper)", word(ENAME, q), PAPER[q])
-        }
+        } }
     }
     unset multiplot
     set output

@@ -26,13 +26,13 @@ is_fig() {
 }
 # fig NAME OUTBASE ARGS...: run one script, expect success and both files
 fig() {
-    local name=$1 base=$2; shift 2
+    local name=$1 base=$2 err=$tmp/$(basename "$2").err; shift 2
     rm -f "$base.pdf" "$base.png"
-    if gnuplot -c "$root/figures/$name.gp" "$base" "$@" 2>"$base.err" && is_fig "$base"; then
-        if [ -s "$base.err" ]; then bad "$name -> $(basename "$base"): messages on stderr:"; cat "$base.err"
+    if gnuplot -c "$root/figures/$name.gp" "$base" "$@" 2>"$err" && is_fig "$base"; then
+        if [ -s "$err" ]; then bad "$name -> $(basename "$base"): messages on stderr:"; cat "$err"
         else ok "$name -> $(basename "$base").pdf/.png"; fi
     else
-        bad "$name -> $(basename "$base"): no figure (stderr below)"; cat "$base.err"
+        bad "$name -> $(basename "$base"): no figure (stderr below)"; cat "$err"
     fi
 }
 
@@ -56,10 +56,21 @@ fig fig2 "$out/fig2_one" "0.01:$d/sc_4.tsv" "0.01:$d/cm_4.tsv"
 d3=$tmp/nan; synth "$d3"
 awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
     !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
-    { n++; $c["z0_bse"] = "nan"; if (n == 2) $c["n_m0"] = "nan"; print }' "$d/zero.tsv" > "$d3/zero.tsv"
+    { n++; $c["z0_bse"] = "nan"; if (n == 2) $c["n_m0"] = "nan"
+      if (n == 3) { $c["z_amp"] = "nan"; $c["phi_pR_beta"] = "nan" }; print }' "$d/zero.tsv" > "$d3/zero.tsv"
+# a scene whose laws could not be fitted (jam_muscale --allow-nan): all NaN
+awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next } !h { h = 1; print; next }
+    { for (i = 1; i <= NF; i++) $i = "nan"; print }' "$d/muscale.tsv" > "$d3/muscale_nan.tsv"
 fig fig1 "$out/fig1_nan" "$d3/points.tsv" "$d3/zero.tsv"
 fig fig3 "$out/fig3_nan" "$d3/points.tsv" "$d3/zero.tsv"
 fig fig4 "$out/fig4_nan" "$d3/zero.tsv" "$d3/muscale.tsv"
+fig fig4 "$out/fig4_unfitted" "$d3/zero.tsv" "$d3/muscale_nan.tsv"
+# a required column missing: a message naming it, exit status 3
+sed 's/\tz_amp\t/\tz_ampl\t/' "$d/zero.tsv" > "$d3/zero_col.tsv"
+gnuplot -c "$root/figures/fig1.gp" "$tmp/col" "$d/points.tsv" "$d3/zero_col.tsv" >"$tmp/col.out" 2>&1
+rc=$?
+if [ "$rc" -eq 3 ] && grep -q "required column 'z_amp' is missing" "$tmp/col.out"; then ok "fig1 names a missing column (exit 3)"
+else bad "fig1 with a missing column: exit $rc"; cat "$tmp/col.out"; fi
 
 # packing picture from tables in the jam_packing_tsv layout
 pk=$tmp/pk; mkdir -p "$pk"
