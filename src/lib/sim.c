@@ -14,51 +14,74 @@
 
 /* ---- contact laws ------------------------------------------------------ */
 
+/* Minimum image of a coordinate difference of two wrapped positions
+ * (both in [0, L), so d is in (-L, L)).  Exact, and equal to
+ * d - L nearbyint(d / L) whenever |d| is not within rounding of L/2 — in
+ * particular for every pair in interaction range, since L > 2 x range. */
+static inline double wrap_diff(double d, double L, double hL)
+{
+    return d > hL ? d - L : (d < -hL ? d + L : d);
+}
+
 /* Force loop for one combination of effects.  The flags are compile-time
  * constants in each instantiation below, so an effect that is off costs
- * nothing: with FRIC = 0 no tangential history, torque or spin is touched. */
+ * nothing: with FRIC = 0 no tangential history, torque or spin is touched.
+ *
+ * Two passes.  The first runs over every listed pair without branches: it
+ * finds the touching ones (updating the in-contact flags, the change count
+ * and the history of lost contacts) and compacts them, with their separation,
+ * into scratch arrays.  The second evaluates the contact law for touching
+ * pairs only.  The arithmetic and the order of every sum are those of a
+ * single loop over the pairs, so the results are the same to the last bit. */
 static inline __attribute__((always_inline)) void
 force_loop(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)
 {
     const int n = s->n, np = s->nl.npairs;
-    const double L = s->L, invL = 1.0 / L, rs = s->rs;
+    const double L = s->L, hL = 0.5 * L, rs = s->rs;
     const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;
-    const double dt = s->dt, zeta = s->sc.damp_contact;
-    const double *x = s->x, *y = s->y, *vx = s->vx, *vy = s->vy, *w = s->w;
-    const double *r0 = s->r0, *invm0 = s->invm0;
-    double *fx = s->fx, *fy = s->fy, *tq = s->tq;
-    const int *pi = s->nl.pi, *pj = s->nl.pj;
-    double *hist = s->nl.ft;
-    unsigned char *touch = s->nl.touch;
+    const double dt = s->dt, zeta = s->sc.damp_contact, m_scale = s->m_scale;
+    const double *restrict x = s->x, *restrict y = s->y;
+    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    const double *restrict r0 = s->r0, *restrict invm0 = s->invm0;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const int *restrict pi = s->nl.pi, *restrict pj = s->nl.pj;
+    double *restrict hist = s->nl.ft;
+    unsigned char *restrict touch = s->nl.touch;
+    int *restrict cp = s->c_pair;
+    double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy, *restrict cd2 = s->c_d2;
     double virial = 0, kmax = 0, fn_sum = 0, delta_sum = 0;
     long changes = 0;
     int ncon = 0;
+
+    /* pass 1: which pairs touch */
+    for (int p = 0; p < np; p++) {
+        const int i = pi[p], j = pj[p];
+        const double dx = wrap_diff(x[j] - x[i], L, hL);
+        const double dy = wrap_diff(y[j] - y[i], L, hL);
+        const double sum = rs * r0[i] + rs * r0[j];
+        const double d2 = dx * dx + dy * dy;
+        const int t = !(d2 >= sum * sum);
+        changes += t ^ touch[p];
+        touch[p] = (unsigned char)t;
+        if (FRIC)
+            hist[p] = t ? hist[p] : 0.0;   /* a lost contact forgets its spring */
+        cp[ncon] = p;
+        cdx[ncon] = dx;
+        cdy[ncon] = dy;
+        cd2[ncon] = d2;
+        ncon += t;
+    }
 
     memset(fx, 0, (size_t)n * sizeof *fx);
     memset(fy, 0, (size_t)n * sizeof *fy);
     if (FRIC)
         memset(tq, 0, (size_t)n * sizeof *tq);
 
-    for (int p = 0; p < np; p++) {
-        const int i = pi[p], j = pj[p];
-        double dx = x[j] - x[i], dy = y[j] - y[i];
-        dx -= L * nearbyint(dx * invL);
-        dy -= L * nearbyint(dy * invL);
+    /* pass 2: the contact law on touching pairs */
+    for (int c = 0; c < ncon; c++) {
+        const int p = cp[c], i = pi[p], j = pj[p];
+        const double dx = cdx[c], dy = cdy[c], d2 = cd2[c];
         const double Ri = rs * r0[i], Rj = rs * r0[j], sum = Ri + Rj;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= sum * sum) {
-            if (touch[p]) {
-                touch[p] = 0;
-                changes++;
-                if (FRIC)
-                    hist[p] = 0.0;   /* a lost contact forgets its spring */
-            }
-            continue;
-        }
-        if (!touch[p]) {
-            touch[p] = 1;
-            changes++;
-        }
         const double d = sqrt(d2), delta = sum - d;
         const double nx = dx / d, ny = dy / d;
         double fn, k;
@@ -73,11 +96,10 @@ force_loop(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)
         virial += d * fn;
         fn_sum += fn;
         delta_sum += delta;
-        ncon++;
         double fnt = fn, ftt = 0.0;
         double eta = 0.0;
         if (DASH) {
-            const double mstar = 1.0 / ((invm0[i] + invm0[j]) * s->m_scale);
+            const double mstar = 1.0 / ((invm0[i] + invm0[j]) * m_scale);
             eta = 2.0 * zeta * sqrt(mstar * k);
             const double vn = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny;
             fnt -= eta * vn;                               /* opposes approach/separation */
@@ -88,29 +110,24 @@ force_loop(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)
             const double vt = -(vx[i] - vx[j]) * ny + (vy[i] - vy[j]) * nx +
                               w[i] * ri + w[j] * rj;
             /* Incremental Mindlin: dF_t = -k_t(a) v_t dt; a change of a alone
-             * leaves F_t unchanged (no spurious energy on unloading). */
+             * leaves F_t unchanged (no spurious energy on unloading).  The
+             * Coulomb cut uses the elastic F_n. */
+            const double cap = mu * fn;
             double f = hist[p] - kt * vt * dt;
-            const double cap = mu * fn;                    /* elastic F_n */
-            if (f > cap)
-                f = cap;
-            else if (f < -cap)
-                f = -cap;
+            f = f > cap ? cap : f;
+            f = f < -cap ? -cap : f;
             hist[p] = f;
             ftt = f;
             if (DASH) {
                 ftt -= eta * vt;
-                if (ftt > cap)
-                    ftt = cap;
-                else if (ftt < -cap)
-                    ftt = -cap;
+                ftt = ftt > cap ? cap : ftt;
+                ftt = ftt < -cap ? -cap : ftt;
             }
             tq[i] += ri * ftt;
             tq[j] += rj * ftt;
-            if (kt > k)
-                k = kt;
+            k = kt > k ? kt : k;
         }
-        if (k > kmax)
-            kmax = k;
+        kmax = k > kmax ? k : kmax;
         /* on i: -F_n n + F_t t, t = (-n_y, n_x) */
         const double gx = -fnt * nx - ftt * ny, gy = -fnt * ny + ftt * nx;
         fx[i] += gx;
@@ -168,6 +185,7 @@ void jam_sim_free(jam_sim *s)
     free(s->x); free(s->y); free(s->vx); free(s->vy); free(s->w);
     free(s->fx); free(s->fy); free(s->tq); free(s->r0);
     free(s->invm0); free(s->invI0);
+    free(s->c_pair); free(s->c_dx); free(s->c_dy); free(s->c_d2);
     jam_nlist_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
@@ -240,7 +258,7 @@ static double mass_factor(const jam_sim *s)
 
 static double step_from_stiffness(const jam_sim *s, double k)
 {
-    double w2 = k * mass_factor(s) * s->m_scale;
+    double w2 = k * s->mass_fac * s->m_scale;
     return s->sc.dt_fraction * 2.0 * M_PI / sqrt(w2);
 }
 
@@ -248,6 +266,7 @@ static jam_status common_setup(jam_sim *s)
 {
     set_masses(s);
     s->friction = s->sc.mu > 0;
+    s->mass_fac = mass_factor(s);
     choose_kernel(s);
     jam_sim_update_mass_scale(s);
     double k, tc;
@@ -381,13 +400,85 @@ jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing 
 
 /* ---- integration ------------------------------------------------------ */
 
+/* The force loop's scratch must hold every listed pair. */
+static jam_status ensure_scratch(jam_sim *s)
+{
+    int need = s->nl.npairs;
+    if (need <= s->c_cap)
+        return JAM_OK;
+    int cap = need + need / 4 + 64;
+    int *cpair = realloc(s->c_pair, (size_t)cap * sizeof *cpair);
+    if (cpair)
+        s->c_pair = cpair;
+    double **arr[] = {&s->c_dx, &s->c_dy, &s->c_d2};
+    int ok = cpair != NULL;
+    for (size_t k = 0; k < 3 && ok; k++) {
+        double *q = realloc(*arr[k], (size_t)cap * sizeof *q);
+        if (q)
+            *arr[k] = q;
+        ok = q != NULL;
+    }
+    if (!ok)
+        return JAM_FAIL(JAM_ERR_NOMEM, "force scratch for %d pairs", need);
+    s->c_cap = cap;
+    return JAM_OK;
+}
+
+static jam_status rebuild(jam_sim *s)
+{
+    jam_status st = jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
+                                    s->L, s->sc.skin * s->rs);
+    s->disp = 0.0;
+    return st;
+}
+
+/* Largest move of any grain since the last list build (minimum image). */
+static double max_disp(const jam_sim *s)
+{
+    const double L = s->L, hL = 0.5 * L;
+    double dmax2 = 0.0;
+    for (int i = 0; i < s->n; i++) {
+        double dx = wrap_diff(s->x[i] - s->nl.x0[i], L, hL);
+        double dy = wrap_diff(s->y[i] - s->nl.y0[i], L, hL);
+        double d2 = dx * dx + dy * dy;
+        dmax2 = d2 > dmax2 ? d2 : dmax2;
+    }
+    return sqrt(dmax2);
+}
+
 jam_status jam_sim_evaluate(jam_sim *s)
 {
     if (jam_nlist_stale(&s->nl, s->x, s->y, s->rs, s->r0max, s->L)) {
-        jam_status st = jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
-                                        s->L, s->sc.skin * s->rs);
+        jam_status st = rebuild(s);
         if (st)
             return st;
+    } else {
+        s->disp = max_disp(s);
+    }
+    jam_status st = ensure_scratch(s);
+    if (st)
+        return st;
+    s->forces(s);
+    return JAM_OK;
+}
+
+/* Evaluation inside the integrator: s->disp bounds every grain's move since
+ * the last build, so the list is tested for staleness only when the bound
+ * says it may be stale.  Results do not depend on when the list is rebuilt,
+ * only that it is rebuilt before a pair outside it can touch. */
+static jam_status evaluate_step(jam_sim *s)
+{
+    const jam_nlist *nl = &s->nl;
+    double growth = 2.0 * fabs(s->rs - nl->rs0) * s->r0max;
+    if (2.0 * s->disp + growth >= 0.999 * nl->skin_abs) {
+        s->disp = max_disp(s);
+        if (2.0 * s->disp + growth >= 0.999 * nl->skin_abs) {
+            jam_status st = rebuild(s);
+            if (!st)
+                st = ensure_scratch(s);
+            if (st)
+                return st;
+        }
     }
     s->forces(s);
     return JAM_OK;
@@ -404,32 +495,86 @@ double jam_sim_kinetic(const jam_sim *s)
     return 0.5 * ke;
 }
 
-static void kick(jam_sim *s, double h)
-{
-    const double ms = s->m_scale * h, Is = s->I_scale * h;
-    for (int i = 0; i < s->n; i++) {
-        s->vx[i] += ms * s->invm0[i] * s->fx[i];
-        s->vy[i] += ms * s->invm0[i] * s->fy[i];
-    }
-    if (s->friction)
-        for (int i = 0; i < s->n; i++)
-            s->w[i] += Is * s->invI0[i] * s->tq[i];
-}
-
-/* Global drag applied exactly over h: v *= exp(-gamma h); stable for any h. */
-static void drag(jam_sim *s, double h)
+/* Global drag over a half step h is applied exactly, v *= exp(-gamma h)
+ * (stable for any h); returns 1 (no drag) when it is off. */
+static double drag_factor(const jam_sim *s, double h)
 {
     double damp = s->stage ? s->sc.damp_final : s->sc.damp_initial;
-    if (damp <= 0)
-        return;
-    double f = exp(-damp / s->t_c * h);
-    for (int i = 0; i < s->n; i++) {
-        s->vx[i] *= f;
-        s->vy[i] *= f;
+    return damp > 0 ? exp(-damp / s->t_c * h) : 1.0;
+}
+
+/* First half of a step, one pass over the grains: drag over h, half kick,
+ * drift over dt with wrapping into [0, L).  Returns the largest speed, which
+ * bounds the move of every grain. */
+static double drag_kick_drift(jam_sim *s, double f, double h, int use_drag)
+{
+    const int n = s->n;
+    const double L = s->L, dt = s->dt;
+    const double ms = s->m_scale * h, Is = s->I_scale * h;
+    double *restrict x = s->x, *restrict y = s->y;
+    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;
+    double v2max = 0.0;
+    for (int i = 0; i < n; i++) {
+        double ux = vx[i], uy = vy[i];
+        if (use_drag) {
+            ux *= f;
+            uy *= f;
+        }
+        ux += ms * invm0[i] * fx[i];
+        uy += ms * invm0[i] * fy[i];
+        vx[i] = ux;
+        vy[i] = uy;
+        double v2 = ux * ux + uy * uy;
+        v2max = v2 > v2max ? v2 : v2max;
+        double xi = x[i] + dt * ux, yi = y[i] + dt * uy;
+        if (xi < 0.0 || xi >= L) {
+            xi -= L * floor(xi / L);
+            if (xi >= L) xi = 0.0;   /* floor rounding at the edge */
+        }
+        if (yi < 0.0 || yi >= L) {
+            yi -= L * floor(yi / L);
+            if (yi >= L) yi = 0.0;
+        }
+        x[i] = xi;
+        y[i] = yi;
     }
     if (s->friction)
-        for (int i = 0; i < s->n; i++)
-            s->w[i] *= f;
+        for (int i = 0; i < n; i++) {
+            double u = w[i];
+            if (use_drag)
+                u *= f;
+            w[i] = u + Is * invI0[i] * tq[i];
+        }
+    return sqrt(v2max);
+}
+
+/* Second half of a step: half kick, then drag over h. */
+static void kick_drag(jam_sim *s, double f, double h, int use_drag)
+{
+    const int n = s->n;
+    const double ms = s->m_scale * h, Is = s->I_scale * h;
+    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;
+    for (int i = 0; i < n; i++) {
+        double ux = vx[i] + ms * invm0[i] * fx[i];
+        double uy = vy[i] + ms * invm0[i] * fy[i];
+        if (use_drag) {
+            ux *= f;
+            uy *= f;
+        }
+        vx[i] = ux;
+        vy[i] = uy;
+    }
+    if (s->friction)
+        for (int i = 0; i < n; i++) {
+            double u = w[i] + Is * invI0[i] * tq[i];
+            if (use_drag)
+                u *= f;
+            w[i] = u;
+        }
 }
 
 /* The paper's controller: rs'' = -4 w0 rs' - w0^2 (p/p_t - 1) rs. */
@@ -486,32 +631,42 @@ static void choose_dt(jam_sim *s)
 
 jam_status jam_sim_advance(jam_sim *s, long nsteps)
 {
-    const double L = s->L;
+    if (nsteps <= 0 || s->converged)
+        return JAM_OK;
+    /* The state may have been changed since the last evaluation: start the
+     * move bound from the true displacements. */
+    if (s->nl.builds == 0) {
+        jam_status st = rebuild(s);
+        if (st)
+            return st;
+    } else {
+        s->disp = max_disp(s);
+    }
+    jam_status st = ensure_scratch(s);
+    if (st)
+        return st;
+    /* Rounding in x + dt v: a few ulps of L per step, added to the bound. */
+    const double ulp_move = 8.0 * s->L * 2.220446049250313e-16;
     for (long k = 0; k < nsteps && !s->converged; k++) {
         choose_dt(s);
         const double h = 0.5 * s->dt;
-        drag(s, h);
-        kick(s, h);
+        const double damp = s->stage ? s->sc.damp_final : s->sc.damp_initial;
+        const int use_drag = damp > 0;
+        const double f = drag_factor(s, h);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
-        for (int i = 0; i < s->n; i++) {
-            double xi = s->x[i] + s->dt * s->vx[i], yi = s->y[i] + s->dt * s->vy[i];
-            s->x[i] = xi - L * floor(xi / L);
-            s->y[i] = yi - L * floor(yi / L);
-            if (s->x[i] >= L) s->x[i] = 0.0;   /* floor rounding at the edge */
-            if (s->y[i] >= L) s->y[i] = 0.0;
-        }
+        double vmax = drag_kick_drift(s, f, h, use_drag);
+        s->disp += s->dt * vmax + ulp_move;
         if (s->controller) {
             s->rs += s->dt * s->rs_dot;
             jam_sim_update_mass_scale(s);
         }
-        jam_status st = jam_sim_evaluate(s);
+        st = evaluate_step(s);
         if (st)
             return st;
-        kick(s, h);
+        kick_drag(s, f, h, use_drag);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
-        drag(s, h);
         s->time += s->dt;
         s->step++;
         if (s->step % CHECK_EVERY == 0) {

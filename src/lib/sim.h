@@ -50,6 +50,12 @@ struct jam_sim {
     jam_force_fn forces;         /* specialised force loop, chosen once       */
     const char *force_kernel;    /* its name                                  */
     jam_nlist nl;
+    /* internal: cached constants and scratch of the force loop */
+    double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
+    double disp;                 /* bound on any grain's move since the last list build */
+    int c_cap;                   /* capacity of the compacted-contact scratch */
+    int *c_pair;                 /* pair index of each touching pair          */
+    double *c_dx, *c_dy, *c_d2;  /* its separation                            */
 };
 
 /* A fresh dilute random state for the scene's (mu, p_target), seeded by seed. */
