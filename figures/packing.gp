@@ -22,11 +22,12 @@ load FIGDIR."common.gp"
 stats DISKS using (column("box")) nooutput
 L = STATS_max
 stats DISKS using (column("r")) nooutput
-RMAX = STATS_max
+RMAX = STATS_max; NDISK = STATS_records
 M = 1.2 * RMAX                                    # margin around the box
 # Line width: proportional to F_n/<F_n>, in bins of 0.25 (capped at 8 <F_n>).
 NB = 32; BW = 0.25
-LWMEAN = 1.6                                      # width of a mean force
+# width of a mean force: thinner for larger packings drawn at the same size
+LWMEAN = 1.6 * (NDISK > 64 ? (64.0 / NDISK)**0.35 : 1.0)
 inbin(f, b) = b < NB ? (f >= (b - 1) * BW && f < b * BW) : f >= (b - 1) * BW
 bw(b) = LWMEAN * (b - 0.5) * BW
 seg(b, mob) = column("network") == 1 && column("mobilised") == mob && inbin(column("fn_norm"), b)
