@@ -24,7 +24,7 @@ set encoding utf8
 
 # Draw PDF (vector, for the paper) and PNG (200 px per inch, for a quick look)
 # from the same commands.
-term_pdf(w, h) = sprintf("set terminal pdfcairo enhanced color size %gin,%gin font 'Sans,9' linewidth 1.5 pointscale 0.9; set output '%s.pdf'", w, h, OUTBASE)
+term_pdf(w, h) = sprintf("set terminal pdfcairo enhanced color size %gin,%gin font 'Sans,9' fontscale 0.85 linewidth 1.5 pointscale 0.9; set output '%s.pdf'", w, h, OUTBASE)
 term_png(w, h) = sprintf("set terminal pngcairo enhanced color size %d,%d font 'Sans,9' fontscale 2.6 linewidth 3.5 pointscale 2.4; set output '%s.png'", int(200*w), int(200*h), OUTBASE)
 
 near(a, b) = abs(a - b) <= 1e-6 * abs(b)

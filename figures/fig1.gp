@@ -68,7 +68,7 @@ do for [pass = 1:2] {
     set key outside right top spacing 1.2 samplen 1 font ",8"
     set errorbars small
     set label 1 "marginal:\nn_m = z − 3" at first 3 + 0.72 * YMAX - 0.06, 0.78 * YMAX right font ",8" front
-    set label 2 "hyperstatic" at first 3.47, 0.14 center font ",9" textcolor rgb "#555555"
+    set label 2 "hyperstatic" at screen 0.60, 0.225 center font ",9" textcolor rgb "#555555"
     set mxtics 5; set mytics 5
     plot x - 3 with lines lw 1.5 lc rgb "black" notitle, \
          for [k = 1:NP] POINTS using (selp(k) ? column("z") : NaN):(column("n_m")):(column("z_se")):(column("n_m_se")) \
@@ -82,10 +82,11 @@ do for [pass = 1:2] {
     reset
     set origin 0, 0; set size 1, 1
     set lmargin at screen 0.49; set rmargin at screen 0.705
-    set bmargin at screen 0.27; set tmargin at screen 0.54
-    set xlabel "p^{1/3}" offset 0, 0.9 font ",7"; unset ylabel
-    set label 11 "z" at graph 0.85, 0.55 font ",8" front
-    set label 12 "n_m" at graph 0.85, 0.30 font ",8" front
+    set bmargin at screen 0.31; set tmargin at screen 0.56
+    unset xlabel; set label 13 "x: p^{1/3}" at graph 0.05, 0.45 left font ",7" front
+    unset ylabel
+    set label 11 "z" at graph 0.80, 0.55 font ",8" front
+    set label 12 "n_m" at graph 0.80, 0.30 font ",8" front
     set tics font ",7"; set xtics 0.1 offset 0, 0.4; set ytics 1 offset 0.5, 0
     set xrange [0:XMAX]; set yrange [-0.1:*]
     set key off
