@@ -60,6 +60,9 @@ typedef struct {
      * (must be >= mu_lim), 0 no mu choice; p_dir, p_lim likewise for p. */
     int mu_dir, p_dir;
     double mu_lim, p_lim;
+    /* SEL_ALL, SEL_WMEAN: only rows with mu > mu_gt (if has_mu_gt) */
+    int has_mu_gt;
+    double mu_gt;
 } target;
 
 typedef struct {
@@ -100,9 +103,22 @@ static int split_tabs(char *line, char **field, int max)
 static int parse_select(const char *s, target *t)
 {
     t->mu_dir = t->p_dir = 0;
+    t->has_mu_gt = 0;
     if (strcmp(s, "row") == 0) { t->sel = SEL_ROW; return 1; }
-    if (strcmp(s, "all") == 0) { t->sel = SEL_ALL; return 1; }
-    if (strcmp(s, "wmean") == 0) { t->sel = SEL_WMEAN; return 1; }
+    /* all / wmean, optionally ",mu>X" (e.g. leave out frictionless rows) */
+    static const char *const kw[2] = {"all", "wmean"};
+    for (int k = 0; k < 2; k++) {
+        size_t len = strlen(kw[k]);
+        if (strncmp(s, kw[k], len) != 0 || (s[len] != '\0' && s[len] != ','))
+            continue;
+        t->sel = k == 0 ? SEL_ALL : SEL_WMEAN;
+        if (s[len] == '\0')
+            return 1;
+        if (strncmp(s + len, ",mu>", 4) != 0 || !parse_double(s + len + 4, &t->mu_gt))
+            return 0;
+        t->has_mu_gt = 1;
+        return 1;
+    }
     t->sel = SEL_EXTREME;
     char buf[256];
     if (strlen(s) >= sizeof buf)
@@ -248,8 +264,9 @@ static jam_status targets_read(const char *path, target_list *tl)
             break;
         }
         if (!parse_select(t->f[F_SELECT], t)) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all, wmean or "
-                          "a list of min_mu<=X, max_mu>=X, min_p<=Y, max_p>=Y", path,
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all[,mu>X], "
+                          "wmean[,mu>X] or a list of min_mu<=X, max_mu>=X, min_p<=Y, "
+                          "max_p>=Y", path,
                           lineno, t->f[F_SELECT]);
             break;
         }
@@ -499,6 +516,11 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
         not_checked(res, "%s has no rows", tpath);
         return JAM_OK;
     }
+    int cgt = -1;
+    if (t->has_mu_gt && (st = col_of(tb, tpath, t, "mu", &cgt)))
+        return st;
+    /* rows left out by ",mu>X" */
+#define SKIP_ROW(r) (cgt >= 0 && !(jam_table_get(tb, (r), cgt) > t->mu_gt))
     switch (t->sel) {
     case SEL_ROW:
         if (tb->nrows != 1)
@@ -518,6 +540,8 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
         double sw = 0, swx = 0;
         int used = 0;
         for (int r = 0; r < tb->nrows; r++) {
+            if (SKIP_ROW(r))
+                continue;
             double x = expr_value(tb, &e, r), s = expr_error(tb, &e, r);
             if (!isfinite(x) || !isfinite(s) || s <= 0)
                 continue;
@@ -535,11 +559,14 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
         return JAM_OK;
     }
     case SEL_ALL: {
-        int npass = 0, nfail = 0, nnc = 0, worst = -1;
+        int npass = 0, nfail = 0, nnc = 0, nrow = 0, worst = -1;
         double worst_q = -1;
         result r1, first_nc;
         int cmu = jam_table_col(tb, "mu");
         for (int r = 0; r < tb->nrows; r++) {
+            if (SKIP_ROW(r))
+                continue;
+            nrow++;
             judge(t, expr_value(tb, &e, r), expr_error(tb, &e, r), &r1);
             if (r1.v == V_NOTCHECKED) {
                 if (nnc++ == 0)
@@ -555,19 +582,24 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
                 *res = r1;
             }
         }
+        if (nrow == 0) {
+            not_checked(res, "no row with mu > %g", t->mu_gt);
+            return JAM_OK;
+        }
         if (worst < 0) {
             *res = first_nc;
-            snprintf(res->rows, sizeof res->rows, "none of %d rows resolvable", tb->nrows);
+            snprintf(res->rows, sizeof res->rows, "none of %d rows resolvable", nrow);
             return JAM_OK;
         }
         char at[64] = "";
         if (cmu >= 0)
             snprintf(at, sizeof at, " at mu = %g", jam_table_get(tb, worst, cmu));
         snprintf(res->rows, sizeof res->rows, "worst of %d rows%s; %d pass, %d fail, "
-                 "%d unresolved", tb->nrows, at, npass, nfail, nnc);
+                 "%d unresolved", nrow, at, npass, nfail, nnc);
         return JAM_OK;
     }
     }
+#undef SKIP_ROW
     return JAM_OK;
 }
 

@@ -53,6 +53,16 @@ has pass "^z00 +expected 3\.975 ± 0\.020 \(paper\) +obtained 3\.975 ± 0\.008 "
 has pass "^z_small_mu .*\[zero z0, mu = 0\.001;"
 has pass "^rattlers_large_mu .*points rattler_fraction, mu = 1000, p = 5e-06;"
 
+# a frictionless row (z = 4, n_m = 0: isostatic at mu = 0) is left out of
+# the marginal-line check by its select 'all,mu>0'
+z0row=$tmp/z0row.tsv
+awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
+    !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
+    !done { keep = $0; $c["mu"] = 0; $c["z0"] = 4.0; $c["n_m0"] = 0; print; $0 = keep; done = 1 } { print }' \
+    "$d/zero.tsv" > "$z0row"
+run mu0 0 --targets "$T" --points "$d/points.tsv" --zero "$z0row" --muscale "$d/muscale.tsv"
+has mu0 '^marginal_p0 .*PASS .*worst of 13 rows at mu = 0\.001; 13 pass, 0 fail'
+
 # 2. failures: a wrong exponent, one mu off the marginal line, a rattler excess
 f=$tmp/fail; mkdir -p "$f"
 setcol "$d/muscale.tsv" "$f/muscale.tsv" a 1.05
