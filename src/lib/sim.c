@@ -23,128 +23,242 @@ static inline double wrap_diff(double d, double L, double hL)
     return d > hL ? d - L : (d < -hL ? d + L : d);
 }
 
-/* Force loop for one combination of effects.  The flags are compile-time
- * constants in each instantiation below, so an effect that is off costs
- * nothing: with FRIC = 0 no tangential history, torque or spin is touched.
+/* The force loop, for one combination of effects.  The flags are
+ * compile-time constants in each instantiation below, so an effect that is
+ * off costs nothing: with FRIC = 0 no tangential history, torque or spin is
+ * touched.
  *
- * Two passes.  The first runs over every listed pair without branches: it
- * finds the touching ones (updating the in-contact flags, the change count
- * and the history of lost contacts) and compacts them, with their separation,
- * into scratch arrays.  The second evaluates the contact law for touching
- * pairs only.  The arithmetic and the order of every sum are those of a
- * single loop over the pairs, so the results are the same to the last bit. */
-static inline __attribute__((always_inline)) void
-force_loop(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)
+ * Pass 1 runs over every listed pair without branches: it finds the touching
+ * ones (updating the in-contact flags, the change count and the history of
+ * lost contacts) and compacts them, with their separations and radii, into
+ * scratch arrays.  Pass 2 evaluates the contact law on the touching pairs, in
+ * blocks: the arithmetic runs on W contacts at once (SSE2/AVX2/AVX-512 lanes,
+ * or W = 1), then a scalar loop adds the results in contact order.  Every
+ * lane does exactly the scalar operations (IEEE add, multiply, divide, sqrt,
+ * and min/max with the semantics of the scalar a < b ? a : b; no FMA), and
+ * every sum runs in pair order, so the results are the same to the last bit
+ * for every vector width — and as for one plain loop over the pairs. */
+
+static inline __attribute__((always_inline)) int
+pass1(jam_sim *s, const int FRIC)
 {
-    const int n = s->n, np = s->nl.npairs;
+    const int np = s->nl.npairs;
     const double L = s->L, hL = 0.5 * L, rs = s->rs;
-    const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;
-    const double dt = s->dt, zeta = s->sc.damp_contact, m_scale = s->m_scale;
-    const double *restrict x = s->x, *restrict y = s->y;
-    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
-    const double *restrict r0 = s->r0, *restrict invm0 = s->invm0;
-    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    const double *restrict x = s->x, *restrict y = s->y, *restrict r0 = s->r0;
     const int *restrict pi = s->nl.pi, *restrict pj = s->nl.pj;
     double *restrict hist = s->nl.ft;
     unsigned char *restrict touch = s->nl.touch;
-    int *restrict cp = s->c_pair;
+    int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j;
     double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy, *restrict cd2 = s->c_d2;
-    double virial = 0, kmax = 0, fn_sum = 0, delta_sum = 0;
+    double *restrict cRi = s->c_Ri, *restrict cRj = s->c_Rj;
     long changes = 0;
     int ncon = 0;
-
-    /* pass 1: which pairs touch */
     for (int p = 0; p < np; p++) {
         const int i = pi[p], j = pj[p];
         const double dx = wrap_diff(x[j] - x[i], L, hL);
         const double dy = wrap_diff(y[j] - y[i], L, hL);
-        const double sum = rs * r0[i] + rs * r0[j];
+        const double Ri = rs * r0[i], Rj = rs * r0[j], sum = Ri + Rj;
         const double d2 = dx * dx + dy * dy;
-        const int t = !(d2 >= sum * sum);
-        changes += t ^ touch[p];
+        const int t = !(d2 >= sum * sum), was = touch[p];
+        changes += t ^ was;
         touch[p] = (unsigned char)t;
-        if (FRIC)
-            hist[p] = t ? hist[p] : 0.0;   /* a lost contact forgets its spring */
+        if (FRIC && was > t)
+            hist[p] = 0.0;   /* a lost contact forgets its spring (rare: a branch) */
         cp[ncon] = p;
+        ci[ncon] = i;
+        cj[ncon] = j;
         cdx[ncon] = dx;
         cdy[ncon] = dy;
         cd2[ncon] = d2;
+        cRi[ncon] = Ri;
+        cRj[ncon] = Rj;
         ncon += t;
     }
-
-    memset(fx, 0, (size_t)n * sizeof *fx);
-    memset(fy, 0, (size_t)n * sizeof *fy);
-    if (FRIC)
-        memset(tq, 0, (size_t)n * sizeof *tq);
-
-    /* pass 2: the contact law on touching pairs */
-    for (int c = 0; c < ncon; c++) {
-        const int p = cp[c], i = pi[p], j = pj[p];
-        const double dx = cdx[c], dy = cdy[c], d2 = cd2[c];
-        const double Ri = rs * r0[i], Rj = rs * r0[j], sum = Ri + Rj;
-        const double d = sqrt(d2), delta = sum - d;
-        const double nx = dx / d, ny = dy / d;
-        double fn, k;
-        if (HERTZ) {
-            const double a = sqrt(Ri * Rj / sum * delta);   /* contact radius */
-            fn = (2.0 / 3.0) * a * delta;                  /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */
-            k = a;                                         /* dF/d delta = 2 E* a */
-        } else {
-            fn = kn_lin * delta;
-            k = kn_lin;
-        }
-        virial += d * fn;
-        fn_sum += fn;
-        delta_sum += delta;
-        double fnt = fn, ftt = 0.0;
-        double eta = 0.0;
-        if (DASH) {
-            const double mstar = 1.0 / ((invm0[i] + invm0[j]) * m_scale);
-            eta = 2.0 * zeta * sqrt(mstar * k);
-            const double vn = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny;
-            fnt -= eta * vn;                               /* opposes approach/separation */
-        }
-        if (FRIC) {
-            const double kt = kt_ratio * k;
-            const double ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;
-            const double vt = -(vx[i] - vx[j]) * ny + (vy[i] - vy[j]) * nx +
-                              w[i] * ri + w[j] * rj;
-            /* Incremental Mindlin: dF_t = -k_t(a) v_t dt; a change of a alone
-             * leaves F_t unchanged (no spurious energy on unloading).  The
-             * Coulomb cut uses the elastic F_n. */
-            const double cap = mu * fn;
-            double f = hist[p] - kt * vt * dt;
-            f = f > cap ? cap : f;
-            f = f < -cap ? -cap : f;
-            hist[p] = f;
-            ftt = f;
-            if (DASH) {
-                ftt -= eta * vt;
-                ftt = ftt > cap ? cap : ftt;
-                ftt = ftt < -cap ? -cap : ftt;
-            }
-            tq[i] += ri * ftt;
-            tq[j] += rj * ftt;
-            k = kt > k ? kt : k;
-        }
-        kmax = k > kmax ? k : kmax;
-        /* on i: -F_n n + F_t t, t = (-n_y, n_x) */
-        const double gx = -fnt * nx - ftt * ny, gy = -fnt * ny + ftt * nx;
-        fx[i] += gx;
-        fy[i] += gy;
-        fx[j] -= gx;
-        fy[j] -= gy;
+    /* pad to a whole vector with copies of the last contact (results unused) */
+    for (int c = ncon; ncon > 0 && c < ncon + 8; c++) {
+        cp[c] = cp[ncon - 1];
+        ci[c] = ci[ncon - 1];
+        cj[c] = cj[ncon - 1];
+        cdx[c] = cdx[ncon - 1];
+        cdy[c] = cdy[ncon - 1];
+        cd2[c] = cd2[ncon - 1];
+        cRi[c] = cRi[ncon - 1];
+        cRj[c] = cRj[ncon - 1];
     }
-    const double p = virial / (2.0 * L * L);
-    s->p_hat = HERTZ ? p / rs : p / kn_lin;
-    s->kmax = kmax;
     s->changes += changes;
-    s->ncontacts = ncon;
-    s->fn_sum = fn_sum;
-    s->delta_sum = delta_sum;
+    return ncon;
 }
 
-#define KERNEL(name, H, F, D) static void name(jam_sim *s) { force_loop(s, H, F, D); }
+#define BLK 64                  /* contacts per block of pass 2 */
+
+/* Per-block inputs gathered for the lanes, and outputs. */
+typedef struct {
+    double vxi[BLK], vxj[BLK], vyi[BLK], vyj[BLK], wi[BLK], wj[BLK];
+    double imi[BLK], imj[BLK], h[BLK];
+    double gx[BLK], gy[BLK], ti[BLK], tj[BLK], vir[BLK], fn[BLK], dl[BLK], k[BLK];
+} block_buf;
+
+#define VLOAD(V, p) __extension__({ V v_; memcpy(&v_, (p), sizeof v_); v_; })
+#define VSTORE(p, v) __extension__({ __typeof__(v) v_ = (v); memcpy((p), &v_, sizeof v_); })
+
+/* Pass 2 for vector type V of W lanes; VSQRT, VMIN(a, b) = a < b ? a : b
+ * and VMAX(a, b) = a > b ? a : b lane by lane. */
+#define DEFINE_PASS2(SUF, ATTR, V, W, VSQRT, VMIN, VMAX)                              \
+static inline __attribute__((always_inline)) ATTR void                                 \
+pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DASH)     \
+{                                                                                      \
+    const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;        \
+    const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, m_scale = s->m_scale;  \
+    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;      \
+    const double *restrict invm0 = s->invm0;                                           \
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;          \
+    double *restrict hist = s->nl.ft;                                                  \
+    const int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j; \
+    const double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy;                    \
+    const double *restrict cd2 = s->c_d2, *restrict cRi = s->c_Ri, *restrict cRj = s->c_Rj; \
+    double virial = 0, kmax = 0, fn_sum = 0, delta_sum = 0;                           \
+    block_buf B;                                                                       \
+    for (int c0 = 0; c0 < ncon; c0 += BLK) {                                           \
+        const int cnt = ncon - c0 < BLK ? ncon - c0 : BLK;                             \
+        const int padded = (cnt + W - 1) / W * W;                                      \
+        if (DASH || FRIC)                                                              \
+            for (int b = 0; b < padded; b++) {   /* gather (padding: copies) */       \
+                const int c = c0 + b, i = ci[c], j = cj[c];                            \
+                B.vxi[b] = vx[i]; B.vxj[b] = vx[j];                                    \
+                B.vyi[b] = vy[i]; B.vyj[b] = vy[j];                                    \
+                if (FRIC) {                                                            \
+                    B.wi[b] = w[i]; B.wj[b] = w[j];                                    \
+                    B.h[b] = hist[cp[c]];                                              \
+                }                                                                      \
+                if (DASH) {                                                            \
+                    B.imi[b] = invm0[i]; B.imj[b] = invm0[j];                          \
+                }                                                                      \
+            }                                                                          \
+        for (int b = 0; b < padded; b += W) {                                          \
+            const int c = c0 + b;                                                      \
+            const V dx = VLOAD(V, cdx + c), dy = VLOAD(V, cdy + c);                    \
+            const V Ri = VLOAD(V, cRi + c), Rj = VLOAD(V, cRj + c), sum = Ri + Rj;    \
+            const V d = VSQRT(VLOAD(V, cd2 + c)), delta = sum - d;                    \
+            const V nx = dx / d, ny = dy / d;                                          \
+            V fn, k;                                                                   \
+            if (HERTZ) {                                                               \
+                const V a = VSQRT(Ri * Rj / sum * delta);   /* contact radius */      \
+                fn = (2.0 / 3.0) * a * delta;   /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */ \
+                k = a;                          /* dF/d delta = 2 E* a */              \
+            } else {                                                                   \
+                fn = kn_lin * delta;                                                   \
+                k = (V){0} + kn_lin;                                                   \
+            }                                                                          \
+            V fnt = fn, ftt = (V){0}, eta = (V){0};                                    \
+            const V vxi = VLOAD(V, B.vxi + b), vxj = VLOAD(V, B.vxj + b);              \
+            const V vyi = VLOAD(V, B.vyi + b), vyj = VLOAD(V, B.vyj + b);              \
+            if (DASH) {                                                                \
+                const V mstar = 1.0 / ((VLOAD(V, B.imi + b) + VLOAD(V, B.imj + b)) * m_scale); \
+                eta = zeta2 * VSQRT(mstar * k);                                        \
+                const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;                      \
+                fnt -= eta * vn;                /* opposes approach/separation */      \
+            }                                                                          \
+            if (FRIC) {                                                                \
+                const V kt = kt_ratio * k;                                             \
+                const V ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;                  \
+                const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                    \
+                             VLOAD(V, B.wi + b) * ri + VLOAD(V, B.wj + b) * rj;        \
+                /* Incremental Mindlin: dF_t = -k_t(a) v_t dt; a change of a alone     \
+                 * leaves F_t unchanged (no spurious energy on unloading).  The        \
+                 * Coulomb cut uses the elastic F_n. */                                \
+                const V cap = mu * fn;                                                 \
+                V f = VLOAD(V, B.h + b) - kt * vt * dt;                                \
+                f = VMIN(cap, f);               /* f > cap ? cap : f */                \
+                f = VMAX(-cap, f);              /* f < -cap ? -cap : f */              \
+                VSTORE(B.h + b, f);                                                    \
+                ftt = f;                                                               \
+                if (DASH) {                                                            \
+                    ftt -= eta * vt;                                                   \
+                    ftt = VMIN(cap, ftt);                                              \
+                    ftt = VMAX(-cap, ftt);                                             \
+                }                                                                      \
+                VSTORE(B.ti + b, ri * ftt);                                            \
+                VSTORE(B.tj + b, rj * ftt);                                            \
+                k = VMAX(kt, k);                /* kt > k ? kt : k */                  \
+            }                                                                          \
+            VSTORE(B.k + b, k);                                                        \
+            VSTORE(B.vir + b, d * fn);                                                 \
+            VSTORE(B.fn + b, fn);                                                      \
+            VSTORE(B.dl + b, delta);                                                   \
+            /* on i: -F_n n + F_t t, t = (-n_y, n_x) */                                \
+            VSTORE(B.gx + b, -fnt * nx - ftt * ny);                                    \
+            VSTORE(B.gy + b, -fnt * ny + ftt * nx);                                    \
+        }                                                                              \
+        for (int b = 0; b < cnt; b++) {   /* add up in contact order */               \
+            const int c = c0 + b, i = ci[c], j = cj[c];                                \
+            virial += B.vir[b];                                                        \
+            fn_sum += B.fn[b];                                                         \
+            delta_sum += B.dl[b];                                                      \
+            kmax = B.k[b] > kmax ? B.k[b] : kmax;                                      \
+            if (FRIC) {                                                                \
+                hist[cp[c]] = B.h[b];                                                  \
+                tq[i] += B.ti[b];                                                      \
+                tq[j] += B.tj[b];                                                      \
+            }                                                                          \
+            fx[i] += B.gx[b];                                                          \
+            fy[i] += B.gy[b];                                                          \
+            fx[j] -= B.gx[b];                                                          \
+            fy[j] -= B.gy[b];                                                          \
+        }                                                                              \
+    }                                                                                  \
+    const double L = s->L, p = virial / (2.0 * L * L);                                 \
+    s->p_hat = HERTZ ? p / s->rs : p / kn_lin;                                         \
+    s->kmax = kmax;                                                                    \
+    s->ncontacts = ncon;                                                               \
+    s->fn_sum = fn_sum;                                                                \
+    s->delta_sum = delta_sum;                                                          \
+}
+
+#define SCALAR_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define SCALAR_MAX(a, b) ((a) > (b) ? (a) : (b))
+DEFINE_PASS2(w1, , double, 1, sqrt, SCALAR_MIN, SCALAR_MAX)
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define JAM_X86_SIMD 1
+typedef double jam_v2d __attribute__((vector_size(16)));
+typedef double jam_v4d __attribute__((vector_size(32)));
+typedef double jam_v8d __attribute__((vector_size(64)));
+DEFINE_PASS2(w2, , jam_v2d, 2, _mm_sqrt_pd, _mm_min_pd, _mm_max_pd)
+DEFINE_PASS2(w4, __attribute__((target("avx2"))), jam_v4d, 4, _mm256_sqrt_pd,
+             _mm256_min_pd, _mm256_max_pd)
+DEFINE_PASS2(w8, __attribute__((target("avx512f"))), jam_v8d, 8, _mm512_sqrt_pd,
+             _mm512_min_pd, _mm512_max_pd)
+#endif
+
+static inline __attribute__((always_inline)) void
+force_zero(jam_sim *s, const int FRIC)
+{
+    memset(s->fx, 0, (size_t)s->n * sizeof *s->fx);
+    memset(s->fy, 0, (size_t)s->n * sizeof *s->fy);
+    if (FRIC)
+        memset(s->tq, 0, (size_t)s->n * sizeof *s->tq);
+}
+
+#define KERNEL_W(name, SUF, ATTR, H, F, D)                                             \
+    static ATTR void name##_##SUF(jam_sim *s)                                          \
+    {                                                                                  \
+        int ncon = pass1(s, F);                                                        \
+        force_zero(s, F);                                                              \
+        pass2_##SUF(s, ncon, H, F, D);                                                 \
+    }
+#ifdef JAM_X86_SIMD
+#define KERNEL(name, H, F, D)                                                          \
+    KERNEL_W(name, w1, , H, F, D)                                                      \
+    KERNEL_W(name, w2, , H, F, D)                                                      \
+    KERNEL_W(name, w4, __attribute__((target("avx2"))), H, F, D)                       \
+    KERNEL_W(name, w8, __attribute__((target("avx512f"))), H, F, D)                    \
+    static const jam_force_fn name[4] = {name##_w1, name##_w2, name##_w4, name##_w8};
+#else
+#define KERNEL(name, H, F, D)                                                          \
+    KERNEL_W(name, w1, , H, F, D)                                                      \
+    static const jam_force_fn name[4] = {name##_w1, name##_w1, name##_w1, name##_w1};
+#endif
 KERNEL(forces_hertz, 1, 0, 0)
 KERNEL(forces_hertz_fric, 1, 1, 0)
 KERNEL(forces_hertz_dash, 1, 0, 1)
@@ -154,17 +268,41 @@ KERNEL(forces_linear_fric, 0, 1, 0)
 KERNEL(forces_linear_dash, 0, 0, 1)
 KERNEL(forces_linear_fric_dash, 0, 1, 1)
 
+/* Widest vector unit here: 0..3 for W = 1, 2, 4, 8.  JAM_SIMD=1|2|4|8 in the
+ * environment caps it (for tests: every width gives the same bits). */
+static int simd_level(void)
+{
+    int level = 0;
+#ifdef JAM_X86_SIMD
+    level = 1;
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2"))
+        level = 2;
+    if (__builtin_cpu_supports("avx512f"))
+        level = 3;
+#endif
+    const char *e = getenv("JAM_SIMD");
+    if (e && *e) {
+        int cap = atoi(e), lv = cap >= 8 ? 3 : cap >= 4 ? 2 : cap >= 2 ? 1 : 0;
+        if (lv < level)
+            level = lv;
+    }
+    return level;
+}
+
 static void choose_kernel(jam_sim *s)
 {
-    static const struct { jam_force_fn fn; const char *name; } K[2][2][2] = {
+    static const struct { const jam_force_fn *fn; const char *name; } K[2][2][2] = {
         {{{forces_linear, "linear"}, {forces_linear_dash, "linear+dashpot"}},
          {{forces_linear_fric, "linear+coulomb"}, {forces_linear_fric_dash, "linear+coulomb+dashpot"}}},
         {{{forces_hertz, "hertz"}, {forces_hertz_dash, "hertz+dashpot"}},
          {{forces_hertz_fric, "hertz+mindlin-coulomb"}, {forces_hertz_fric_dash, "hertz+mindlin-coulomb+dashpot"}}},
     };
     int h = s->sc.normal_law == JAM_LAW_HERTZ, f = s->friction, d = s->sc.damp_contact > 0;
-    s->forces = K[h][f][d].fn;
-    s->force_kernel = K[h][f][d].name;
+    int level = simd_level();
+    s->forces = K[h][f][d].fn[level];
+    s->force_kernel = K[h][f][d].name;   /* the same for every vector width */
+    s->simd = 1 << level;
 }
 
 /* ---- set-up ----------------------------------------------------------- */
@@ -185,7 +323,8 @@ void jam_sim_free(jam_sim *s)
     free(s->x); free(s->y); free(s->vx); free(s->vy); free(s->w);
     free(s->fx); free(s->fy); free(s->tq); free(s->r0);
     free(s->invm0); free(s->invI0);
-    free(s->c_pair); free(s->c_dx); free(s->c_dy); free(s->c_d2);
+    free(s->c_pair); free(s->c_i); free(s->c_j);
+    free(s->c_dx); free(s->c_dy); free(s->c_d2); free(s->c_Ri); free(s->c_Rj);
     jam_nlist_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
@@ -400,19 +539,24 @@ jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing 
 
 /* ---- integration ------------------------------------------------------ */
 
-/* The force loop's scratch must hold every listed pair. */
+/* The force loop's scratch must hold every listed pair, plus padding to a
+ * whole vector. */
 static jam_status ensure_scratch(jam_sim *s)
 {
-    int need = s->nl.npairs;
+    int need = s->nl.npairs + 8;
     if (need <= s->c_cap)
         return JAM_OK;
     int cap = need + need / 4 + 64;
-    int *cpair = realloc(s->c_pair, (size_t)cap * sizeof *cpair);
-    if (cpair)
-        s->c_pair = cpair;
-    double **arr[] = {&s->c_dx, &s->c_dy, &s->c_d2};
-    int ok = cpair != NULL;
+    int ok = 1;
+    int **iarr[] = {&s->c_pair, &s->c_i, &s->c_j};
     for (size_t k = 0; k < 3 && ok; k++) {
+        int *q = realloc(*iarr[k], (size_t)cap * sizeof *q);
+        if (q)
+            *iarr[k] = q;
+        ok = q != NULL;
+    }
+    double **arr[] = {&s->c_dx, &s->c_dy, &s->c_d2, &s->c_Ri, &s->c_Rj};
+    for (size_t k = 0; k < 5 && ok; k++) {
         double *q = realloc(*arr[k], (size_t)cap * sizeof *q);
         if (q)
             *arr[k] = q;

@@ -54,8 +54,10 @@ struct jam_sim {
     double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
     double disp;                 /* bound on any grain's move since the last list build */
     int c_cap;                   /* capacity of the compacted-contact scratch */
-    int *c_pair;                 /* pair index of each touching pair          */
+    int *c_pair, *c_i, *c_j;     /* pair index and grains of each touching pair */
     double *c_dx, *c_dy, *c_d2;  /* its separation                            */
+    double *c_Ri, *c_Rj;         /* its radii                                 */
+    int simd;                    /* vector width the force loop uses (1, 2, 4, 8) */
 };
 
 /* A fresh dilute random state for the scene's (mu, p_target), seeded by seed. */
