@@ -77,7 +77,7 @@ TABLES := $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/zero.tsv $(OUT)/musca
 # Figures: each script reads only tables.  Fig. 2 is drawn at the paper's
 # p = 2e-5 when the scene has it, else at the scene's lowest pressure.
 FIGDIR   := $(OUT)/figures
-FIG_DEPS := figures/common.gp $(wildcard figures/distinct.gp)
+FIG_DEPS := figures/common.gp figures/distinct.gp figures/header.gp
 FIG2_P   := $(if $(filter 2e-5,$(SCENE_PS)),2e-5,$(lastword $(SCENE_PS)))
 FIG2_SC_MUS := $(filter 0.001 0.316 1,$(SCENE_MUS))
 FIG2_SC_MUS := $(if $(FIG2_SC_MUS),$(FIG2_SC_MUS),$(wordlist 1,3,$(SCENE_MUS)))

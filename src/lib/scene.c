@@ -155,7 +155,19 @@ static jam_status set_row(jam_scene *s, const param_row *r, const char *value)
     switch (r->type) {
     case T_INT: *(int *)base = (int)v; break;
     case T_LONG: *(long *)base = (long)v; break;
-    case T_ULONG: *(unsigned long *)base = strtoul(value, NULL, 10); break;
+    case T_ULONG: {
+        /* all digits: exact up to 2^64; otherwise (e.g. 2.385e6) the checked
+         * double, exact below 2^53 */
+        size_t nd = strspn(value, "0123456789");
+        if (value[nd] == '\0' || isspace((unsigned char)value[nd]))
+            *(unsigned long *)base = strtoul(value, NULL, 10);
+        else if (v < 9007199254740992.0)
+            *(unsigned long *)base = (unsigned long)v;
+        else
+            return JAM_FAIL(JAM_ERR_INPUT, "key '%s': %s: write integers above 2^53 in digits",
+                            r->name, value);
+        break;
+    }
     case T_DBL: *(double *)base = v; break;
     default: break;
     }
@@ -226,6 +238,9 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     jam_status st = JAM_OK;
     double pmu = 0, pp = 0;
     int want_point = point_mu && point_p;
+    enum { MAX_OVERRIDES = 32 };
+    static _Thread_local char over_text[MAX_OVERRIDES][512];
+    int over_line[MAX_OVERRIDES], n_over = 0;
     if (want_point && (!parse_double(point_mu, &pmu) || !parse_double(point_p, &pp))) {
         fclose(f);
         return JAM_FAIL(JAM_ERR_INPUT, "point mu='%s' p='%s' is not numeric", point_mu, point_p);
@@ -256,8 +271,17 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
             st = assign(&probe, path, lineno, p + 8 + used);
             if (st)
                 break;
-            if (want_point && omu == pmu && op == pp)
-                *s = probe;
+            /* Applied after every base line, so that a base line further
+             * down cannot undo an override. */
+            if (want_point && omu == pmu && op == pp) {
+                if (n_over == MAX_OVERRIDES) {
+                    st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: more than %d overrides for one point",
+                                  path, lineno, MAX_OVERRIDES);
+                    break;
+                }
+                over_line[n_over] = lineno;
+                snprintf(over_text[n_over++], sizeof over_text[0], "%s", p + 8 + used);
+            }
             continue;
         }
         if ((st = assign(s, path, lineno, p)) != JAM_OK)
@@ -266,6 +290,8 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     if (!st && ferror(f))
         st = JAM_FAIL(JAM_ERR_IO, "%s: read error", path);
     fclose(f);
+    for (int k = 0; k < n_over && !st; k++)
+        st = assign(s, path, over_line[k], over_text[k]);
     if (!st)
         st = jam_scene_validate(s);
     if (!st && want_point) {

@@ -1,7 +1,8 @@
 /* jam_simulate — make one packing of a scene at one (mu, p, realization),
  * or evaluate / advance a configuration made elsewhere.
  *
- * Exit codes: 0 converged (or --from run done), 2 usage, 3 bad input,
+ * Exit codes: 0 converged (or a --from run that finished its steps or its
+ * evaluation), 2 usage, 3 bad input,
  * 4 I/O error, 5 numerical failure, 6 not converged (file written and
  * flagged), 7 interrupted (checkpoint written), 8 out of memory. */
 #include <getopt.h>
@@ -173,6 +174,7 @@ int main(int argc, char **argv)
         st = jam_sim_init_random(&sim, &sc, seed);
     }
     if (st) {
+        jam_sim_free(&sim);   /* safe after a failed init */
         free(stamp);
         return fail(st, o.log, &o, t0, c0);
     }
@@ -256,8 +258,8 @@ int main(int argc, char **argv)
         free(stamp);
         return fail(st, o.log, &o, t0, c0);
     }
-    if (o.from)
-        sim.converged = sim.converged || o.evaluate;
+    if (o.from && o.evaluate)
+        sim.converged = 1;   /* a force evaluation has nothing to converge */
     st = write_result(&sim, &sc, &o, seed);
     if (st) {
         jam_sim_free(&sim);
@@ -267,7 +269,9 @@ int main(int argc, char **argv)
     if (o.ckpt)
         unlink(o.ckpt);
     double wall = jam_wall_seconds() - t0, cpu = jam_cpu_seconds() - c0;
-    jam_status final = sim.converged ? JAM_OK : JAM_NOT_CONVERGED;
+    /* A --from run asked for a number of steps, not for convergence: it
+     * succeeded when it did them (the file still says converged or not). */
+    jam_status final = sim.converged || o.from ? JAM_OK : JAM_NOT_CONVERGED;
     jam_event_begin(&ev, "finish");
     jam_event_str(&ev, "tool", "jam_simulate");
     jam_event_str(&ev, "target", o.out);
