@@ -12,9 +12,19 @@ static hid_t no_times_gcpl(void)
     return p;
 }
 
+/* Before the library initialises: no exit handler.  After a failed
+ * H5Fclose (a full disk) HDF5 1.10's handler closes the half-closed file
+ * again and crashes (SIGSEGV), hiding the tool's exit code; every file here
+ * is closed explicitly, so the handler has nothing to do. */
+static void h5_init(void)
+{
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
+
 hid_t jam_h5_create(const char *path)
 {
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    h5_init();
     hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
     H5Pset_obj_track_times(fcpl, 0);
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -28,7 +38,7 @@ hid_t jam_h5_create(const char *path)
 
 hid_t jam_h5_open_read(const char *path)
 {
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    h5_init();
     return H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
 }
 

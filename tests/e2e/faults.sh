@@ -314,12 +314,12 @@ on_full() {
 }
 FD=${mnt:-$OUT}
 on_full "$SIM" --scene "$TINY" --mu 0.01 --p 1e-3 -o "$FD/p.h5" --quiet 2> "$root/stderr"; rc=$?
-known "full disk, packing: exit 4 (got $rc)" '[ $rc -eq 4 ]'
+check "full disk, packing: exit 4 (got $rc)" '[ $rc -eq 4 ]'
 check "full disk, packing: says so" 'grep -q "p.h5: close failed (disk full?)" "$root/stderr"'
 check "full disk, packing: nothing under the final name, no temporary" '[ ! -e "$FD/p.h5" ] && [ -z "$(ls -A "$FD")" ]'
 rm -rf "$FD"/*
 on_full "$EXT" "$GOOD" -o "$FD/s.h5" --tsv "$FD/s.tsv" 2> "$root/stderr"; rc=$?
-known "full disk, statistics: exit 4 (got $rc)" '[ $rc -eq 4 ] && grep -q "disk full" "$root/stderr"'
+check "full disk, statistics: exit 4 (got $rc)" '[ $rc -eq 4 ] && grep -q "disk full" "$root/stderr"'
 check "full disk, statistics: no .h5, no .tsv, no temporary" '[ -z "$(ls -A "$FD")" ]'
 rm -rf "$FD"/*
 printf 'n = 64\nhold_steps = 500\ntol_force = 1e-4\ncheckpoint_every = 1000\n' > "$root/in/ck.scene"
