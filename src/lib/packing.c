@@ -202,8 +202,10 @@ jam_status jam_packing_write(const char *path, const jam_packing *pk)
     if (st)
         return st;
     hid_t f = jam_h5_create(tmp);
-    if (f < 0)
+    if (f < 0) {
+        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
         return JAM_FAIL(JAM_ERR_IO, "%s: cannot create file", tmp);
+    }
     st = write_body(f, pk);
     if (H5Fclose(f) < 0 && !st)
         st = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);

@@ -340,7 +340,7 @@ if [ $have_cc = 1 ]; then
   fault() { JAM_FAULT=$1 LD_PRELOAD=$root/shim.so "${@:2}"; }
   for f in enospc-write:1 enospc-write:3 eio-fsync; do
     fault $f "$SIM" --scene "$TINY" --mu 0.01 --p 1e-3 -o "$OUT/p.h5" --quiet 2> "$root/stderr"; rc=$?
-    known "injected $f, packing: exit 4 (got $rc), nothing left" \
+    check "injected $f, packing: exit 4 (got $rc), nothing left" \
       '[ $rc -eq 4 ] && [ -z "$(ls -A "$OUT")" ] || { head -c 300 "$root/stderr"; ls "$OUT"; false; }'
     rm -rf "$OUT"/*
     fault $f "$EXT" "$GOOD" -o "$OUT/s.h5" --tsv "$OUT/s.tsv" 2> "$root/stderr"; rc=$?
