@@ -229,6 +229,18 @@ static herr_t collect_attr(hid_t loc, const char *name, const H5A_info_t *info,
     return jam_meta_set(m, name, buf) == JAM_OK ? 0 : -1;
 }
 
+/* Every number a packing holds is finite: NaN or Inf read from a file would
+ * pass unseen into a simulation or the statistics. */
+static jam_status check_finite(const char *path, const char *name, const double *v,
+                               int rows, int cols)
+{
+    for (size_t k = 0; k < (size_t)rows * (size_t)cols; k++)
+        if (!isfinite(v[k]))
+            return JAM_FAIL(JAM_ERR_INPUT, "%s: %s has a non-finite value (%g in row %zu)",
+                            path, name, v[k], k / (size_t)cols);
+    return JAM_OK;
+}
+
 static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
 {
     jam_status st = JAM_OK;
@@ -259,6 +271,10 @@ static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
     TRY(jam_h5_read_dbl(f, "/particles/grains/radius", pk->r, n, 1));
     TRY(jam_h5_read_dbl(f, "/particles/grains/velocity", v, n, 2));
     TRY(jam_h5_read_dbl(f, "/particles/grains/omega", pk->omega, n, 1));
+    TRY(check_finite(path, "/particles/grains/position", xy, n, 2));
+    TRY(check_finite(path, "/particles/grains/radius", pk->r, n, 1));
+    TRY(check_finite(path, "/particles/grains/velocity", v, n, 2));
+    TRY(check_finite(path, "/particles/grains/omega", pk->omega, n, 1));
     for (int i = 0; i < n; i++) {
         pk->x[i] = xy[2 * i];
         pk->y[i] = xy[2 * i + 1];
@@ -270,6 +286,9 @@ static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
     TRY(jam_h5_read_dbl(f, "/contacts/normal_force", pk->fn, nc, 1));
     TRY(jam_h5_read_dbl(f, "/contacts/tangential_force", pk->ft, nc, 1));
     TRY(jam_h5_read_dbl(f, "/contacts/overlap", pk->overlap, nc, 1));
+    TRY(check_finite(path, "/contacts/normal_force", pk->fn, nc, 1));
+    TRY(check_finite(path, "/contacts/tangential_force", pk->ft, nc, 1));
+    TRY(check_finite(path, "/contacts/overlap", pk->overlap, nc, 1));
     for (int c = 0; c < nc; c++) {
         pk->ci[c] = pairs[2 * c];
         pk->cj[c] = pairs[2 * c + 1];

@@ -251,11 +251,11 @@ if [ $have_cc = 1 ]; then
   sim_from "a dataset missing" 3 "dataset /particles/grains/radius missing" --from "$root/in/norad.h5" --evaluate
   ext "a dataset missing" 3 "dataset /particles/grains/radius missing" "$root/in/norad.h5"
   $M nan "$GOOD" "$root/in/nanv.h5" /particles/grains/velocity
-  K=known sim_from "a NaN velocity" 3 "nanv.h5: /particles/grains/velocity has a non-finite value" --from "$root/in/nanv.h5" --evaluate
+  sim_from "a NaN velocity" 3 "nanv.h5: /particles/grains/velocity has a non-finite value" --from "$root/in/nanv.h5" --evaluate
   $M nan "$GOOD" "$root/in/nanf.h5" /contacts/normal_force
-  ext "a NaN contact force" 3 "non-finite" "$root/in/nanf.h5"
+  ext "a NaN contact force" 3 "nanf.h5: /contacts/normal_force has a non-finite value" "$root/in/nanf.h5"
   $M nan "$GOOD" "$root/in/nanx.h5" /particles/grains/position
-  K=known sim_from "a NaN position" 3 "nanx.h5: /particles/grains/position has a non-finite value" --from "$root/in/nanx.h5" --evaluate
+  sim_from "a NaN position" 3 "nanx.h5: /particles/grains/position has a non-finite value" --from "$root/in/nanx.h5" --evaluate
   $M empty "$GOOD" "$root/in/none.h5"
   K=known sim_from "no grains (--p 1e-3)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --p 1e-3 --evaluate
   K=known sim_from "no grains (--steps 10)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --steps 10

@@ -603,6 +603,49 @@ static void test_long_runs(void **state)
     jam_packing_free(&pk);
 }
 
+/* ---- bad input files ------------------------------------------------------------- */
+
+/* A packing file with a NaN or Inf anywhere is refused by the reader, naming
+ * the file, the dataset and the row; nothing is handed on. */
+static void test_reader_refuses_non_finite(void **state)
+{
+    (void)state;
+    char path[300];
+    snprintf(path, sizeof path, "%s/bad.h5", fx_dir);
+    jam_packing pk = fx_packing(3, 10.0);
+    for (int i = 0; i < 3; i++)
+        fx_put(&pk, i, 2.0 + 3.0 * i, 3.0, 0.5);
+    assert_ok(jam_packing_alloc_contacts(&pk, 1));
+    pk.ci[0] = 0;
+    pk.cj[0] = 1;
+    pk.fn[0] = 1e-3;
+    pk.overlap[0] = 1e-2;
+    struct { double *at; const char *name; } cases[] = {
+        {&pk.vx[1], "/particles/grains/velocity"}, {&pk.omega[2], "/particles/grains/omega"},
+        {&pk.y[2], "/particles/grains/position"},  {&pk.r[0], "/particles/grains/radius"},
+        {&pk.fn[0], "/contacts/normal_force"},     {&pk.ft[0], "/contacts/tangential_force"},
+        {&pk.overlap[0], "/contacts/overlap"},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        double keep = *cases[k].at;
+        *cases[k].at = k % 2 ? INFINITY : NAN;
+        assert_ok(jam_packing_write(path, &pk));
+        jam_packing in;
+        assert_int_equal(jam_packing_read(path, &in), JAM_ERR_INPUT);
+        assert_non_null(strstr(jam_last_error(), path));
+        assert_non_null(strstr(jam_last_error(), cases[k].name));
+        assert_non_null(strstr(jam_last_error(), "non-finite"));
+        assert_null(in.x);   /* left empty */
+        *cases[k].at = keep;
+    }
+    assert_ok(jam_packing_write(path, &pk));   /* and the clean one reads */
+    jam_packing in;
+    assert_ok(jam_packing_read(path, &in));
+    assert_int_equal(in.n, 3);
+    jam_packing_free(&in);
+    jam_packing_free(&pk);
+}
+
 /* ---- known bugs (skipped unless JAM_KNOWN_BUGS=1) ----------------------------------- */
 
 /* sim.c, controller: at p_t = 1e-7 a frictionless run fails with "state became
@@ -755,6 +798,8 @@ int main(void)
         cmocka_unit_test(test_overlapped_start_energy),
         cmocka_unit_test(test_dt_near_limit),
         cmocka_unit_test(test_long_runs),
+        cmocka_unit_test_setup_teardown(test_reader_refuses_non_finite, fx_setup_dir,
+                                        fx_teardown_dir),
         cmocka_unit_test(test_known_bug_controller_low_pressure),
         cmocka_unit_test(test_known_bug_dt_fraction_top_of_range),
         cmocka_unit_test(test_known_bug_box_check_assumes_rs_below_1_1),
