@@ -1,7 +1,7 @@
 #!/bin/bash
 # tests/bench/run.sh — cost benchmarks of the simulator, with LAMMPS side by side.
 #
-#   BUILD=build bash tests/bench/run.sh            # full: about 5 minutes
+#   BUILD=build bash tests/bench/run.sh            # full: 4-5 minutes CPU (idle machine)
 #   BUILD=build QUICK=1 bash tests/bench/run.sh    # smoke test: about 40 s
 # Also: REPEATS, PSTEPS, SIZES="256 1000", MUS="0.1", CONV_POINTS="0.1:2e-5" ("" skips
 # that part), BENCH_CPU, BENCH_DATA.
@@ -101,7 +101,7 @@ lammps() {   # lammps N MU STEPS -> loop CPU seconds
 
 {
     echo "# jam bench  $(date -u +%Y-%m-%dT%H:%M:%SZ)  host $(hostname)  cpu $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
-    echo "# code $(cat "$BUILD/code_version.txt" 2> /dev/null || echo '?')  lammps: ${LMP:-none}  pinned to cpu $CPU  repeats $REPEATS  particle-steps per run $PSTEPS${QUICK:+  QUICK=$QUICK}"
+    echo "# code $(cat "$BUILD/code_version.txt" 2> /dev/null || echo '?')  lammps: ${LMP:-none}  pinned to cpu $CPU  repeats $REPEATS  particle-steps per run $PSTEPS$([ "$QUICK" = 1 ] && echo "  QUICK=1")"
     echo "# 1. cost from the jammed state (bench.scene: Hertz-Mindlin + dashpots, no drag); ns per particle-step, medians"
     printf '# %s\t%s\t%s\t%s\t%s\t%s\t%s\n' N mu steps dt_ours ours_ns lammps_ns lammps/ours
 } | tee "$res"
