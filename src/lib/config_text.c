@@ -31,7 +31,7 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
         int k = sscanf(line, "%lf %lf %lf %c", &a, &b, &c, &extra);
         if (k <= 0)
             continue;
-        if (k != 3 || !isfinite(a) || !isfinite(b) || !(c > 0)) {
+        if (k != 3 || !isfinite(a) || !isfinite(b) || !(c > 0) || !isfinite(c)) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'x y radius' with radius > 0",
                           path, lineno);
             break;
@@ -54,8 +54,8 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
     fclose(f);
     if (!buf)
         return JAM_FAIL(JAM_ERR_NOMEM, "%s: too many grains", path);
-    if (!st && !(L > 0))
-        st = JAM_FAIL(JAM_ERR_INPUT, "%s: no '# ... L = <box>' header line", path);
+    if (!st && !(L > 0 && isfinite(L)))
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: no '# ... L = <box>' header line with a finite box > 0", path);
     if (!st && n < 2)
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: fewer than 2 grains", path);
     if (!st)
@@ -87,7 +87,7 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
             int k = sscanf(line, "%lf %lf", &a, &b);
             if (k <= 0)
                 continue;
-            if (k != 2 || i >= n) {
+            if (k != 2 || i >= n || !isfinite(a) || !isfinite(b)) {
                 st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'vx vy' (one line per grain, %d grains)",
                               vel_path, lineno, n);
                 break;

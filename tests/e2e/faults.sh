@@ -279,14 +279,14 @@ done
 
 # ---- text configurations with non-finite numbers ----
 printf '# L = inf\n1 1 0.5\n3 3 0.5\n5 5 0.5\n' > "$root/in/infbox.txt"
-K=known sim_from "a text box L = inf" 3 "no '# ... L = <box>' header line" --from "$root/in/infbox.txt" --evaluate
+sim_from "a text box L = inf" 3 "no '# ... L = <box>' header line" --from "$root/in/infbox.txt" --evaluate
 printf '# L = 10\n1 1 inf\n3 3 0.5\n5 5 0.5\n' > "$root/in/infr.txt"
-K=known sim_from "a text radius inf" 3 "infr.txt:2: expected 'x y radius' with radius > 0" --from "$root/in/infr.txt" --evaluate
+sim_from "a text radius inf" 3 "infr.txt:2: expected 'x y radius' with radius > 0" --from "$root/in/infr.txt" --evaluate
 printf '# L = 10\n1 1 0.5\n3 3 0.5\n5 5 0.5\n' > "$root/in/ok.txt"
 printf '0 0\nnan 0\n0 0\n' > "$root/in/nan.vel"
-K=known sim_from "a velocity nan" 3 "nan.vel:2: expected 'vx vy'" --from "$root/in/ok.txt" --vel "$root/in/nan.vel" --evaluate
+sim_from "a velocity nan" 3 "nan.vel:2: expected 'vx vy'" --from "$root/in/ok.txt" --vel "$root/in/nan.vel" --evaluate
 printf '0 0\n0 -inf\n0 0\n' > "$root/in/inf.vel"
-K=known sim_from "a velocity -inf" 3 "inf.vel:2: expected 'vx vy'" --from "$root/in/ok.txt" --vel "$root/in/inf.vel" --steps 10
+sim_from "a velocity -inf" 3 "inf.vel:2: expected 'vx vy'" --from "$root/in/ok.txt" --vel "$root/in/inf.vel" --steps 10
 
 # ---- outputs that cannot be written ----
 mkdir -p "$OUT/isdir.h5"
