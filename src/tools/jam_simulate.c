@@ -166,6 +166,12 @@ int main(int argc, char **argv)
         st = len > 3 && strcmp(o.from + len - 3, ".h5") == 0
                  ? jam_packing_read(o.from, &in)
                  : jam_config_text_read(o.from, o.vel, &in);
+        /* as the text reader requires: a packing file may hold no grains,
+         * which the simulator cannot take (it reads the first grain's mass) */
+        if (!st && in.n < 2) {
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s: %d grains (at least 2 needed)", o.from, in.n);
+            jam_packing_free(&in);
+        }
         if (!st) {
             st = jam_sim_init_from(&sim, &sc, &in);
             jam_packing_free(&in);

@@ -257,8 +257,8 @@ if [ $have_cc = 1 ]; then
   $M nan "$GOOD" "$root/in/nanx.h5" /particles/grains/position
   sim_from "a NaN position" 3 "nanx.h5: /particles/grains/position has a non-finite value" --from "$root/in/nanx.h5" --evaluate
   $M empty "$GOOD" "$root/in/none.h5"
-  K=known sim_from "no grains (--p 1e-3)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --p 1e-3 --evaluate
-  K=known sim_from "no grains (--steps 10)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --steps 10
+  sim_from "no grains (--p 1e-3)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --p 1e-3 --evaluate
+  sim_from "no grains (--steps 10)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --steps 10
   ext "no grains" 3 "packing has no particles" "$root/in/none.h5"
 fi
 # metadata overwritten at several offsets: refused (exit 3) or, where only
