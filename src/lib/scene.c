@@ -57,7 +57,7 @@ static const param_row TABLE[] = {
      "rms initial velocity per component of the dilute gas"},
     {"dt_fraction", T_DBL, OFF(dt_fraction), "0.02", "1", 1e-4, 0.2, 1, NULL,
      "time step as a fraction of the shortest contact period"},
-    {"skin", T_DBL, OFF(skin), "0.15", "<d>", 0.01, 2, 0, NULL,
+    {"skin", T_DBL, OFF(skin), "0.1", "<d>", 0.01, 2, 0, NULL,
      "Verlet-list skin (cost only: results do not depend on it)"},
     {"tol_pressure", T_DBL, OFF(tol_pressure), "1e-4", "1", 1e-12, 1, 1, NULL,
      "stop: |p/p_t - 1| below this"},
@@ -267,6 +267,8 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
                               "%s:%d: expected 'override MU P key = value'", path, lineno);
                 break;
             }
+            char text[512];
+            snprintf(text, sizeof text, "%s", p + 8 + used);  /* assign() cuts its input */
             jam_scene probe = *s;   /* check the assignment even if not ours */
             st = assign(&probe, path, lineno, p + 8 + used);
             if (st)
@@ -280,7 +282,7 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
                     break;
                 }
                 over_line[n_over] = lineno;
-                snprintf(over_text[n_over++], sizeof over_text[0], "%s", p + 8 + used);
+                snprintf(over_text[n_over++], sizeof over_text[0], "%s", text);
             }
             continue;
         }
