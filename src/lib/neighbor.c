@@ -15,15 +15,20 @@ jam_status jam_nlist_init(jam_nlist *nl, int n, int with_history)
     if (!nl->x0 || !nl->y0 || !nl->next)
         return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list for %d grains", n);
     if (with_history)
+    {
         nl->ft = calloc(1, sizeof *nl->ft);   /* marks "history wanted" */
+        nl->ap = calloc(1, sizeof *nl->ap);
+        if (!nl->ft || !nl->ap)
+            return JAM_FAIL(JAM_ERR_NOMEM, "contact history");
+    }
     return JAM_OK;
 }
 
 void jam_nlist_free(jam_nlist *nl)
 {
-    free(nl->pi); free(nl->pj); free(nl->ft); free(nl->touch);
+    free(nl->pi); free(nl->pj); free(nl->ft); free(nl->ap); free(nl->touch);
     free(nl->x0); free(nl->y0); free(nl->head); free(nl->next); free(nl->cand);
-    free(nl->old_pi); free(nl->old_pj); free(nl->old_ft); free(nl->old_touch);
+    free(nl->old_pi); free(nl->old_pj); free(nl->old_ft); free(nl->old_ap); free(nl->old_touch);
     memset(nl, 0, sizeof *nl);
 }
 
@@ -55,7 +60,8 @@ static int push_pair(jam_nlist *nl, int i, int j)
         if (!grow((void **)&nl->pi, sizeof(int), nc) ||
             !grow((void **)&nl->pj, sizeof(int), nc) ||
             !grow((void **)&nl->touch, 1, nc) ||
-            (nl->ft && !grow((void **)&nl->ft, sizeof(double), nc)))
+            (nl->ft && (!grow((void **)&nl->ft, sizeof(double), nc) ||
+                        !grow((void **)&nl->ap, sizeof(double), nc))))
             return 0;
         nl->cap = nc;
     }
@@ -63,7 +69,7 @@ static int push_pair(jam_nlist *nl, int i, int j)
     nl->pj[nl->npairs] = j;
     nl->touch[nl->npairs] = 0;
     if (nl->ft)
-        nl->ft[nl->npairs] = 0.0;
+        nl->ft[nl->npairs] = nl->ap[nl->npairs] = 0.0;
     nl->npairs++;
     return 1;
 }
@@ -79,7 +85,8 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
         if (!grow((void **)&nl->old_pi, sizeof(int), old_n) ||
             !grow((void **)&nl->old_pj, sizeof(int), old_n) ||
             !grow((void **)&nl->old_touch, 1, old_n) ||
-            (nl->ft && !grow((void **)&nl->old_ft, sizeof(double), old_n)))
+            (nl->ft && (!grow((void **)&nl->old_ft, sizeof(double), old_n) ||
+                        !grow((void **)&nl->old_ap, sizeof(double), old_n))))
             return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list copy");
         nl->old_cap = old_n;
     }
@@ -87,8 +94,10 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
         memcpy(nl->old_pi, nl->pi, (size_t)old_n * sizeof(int));
         memcpy(nl->old_pj, nl->pj, (size_t)old_n * sizeof(int));
         memcpy(nl->old_touch, nl->touch, (size_t)old_n);
-        if (nl->ft)
+        if (nl->ft) {
             memcpy(nl->old_ft, nl->ft, (size_t)old_n * sizeof(double));
+            memcpy(nl->old_ap, nl->ap, (size_t)old_n * sizeof(double));
+        }
     }
 
     double cut = 2.0 * rs * r0max + skin_abs;
@@ -149,8 +158,10 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
             b++;
         else {
             nl->touch[b] = nl->old_touch[a];
-            if (nl->ft)
+            if (nl->ft) {
                 nl->ft[b] = nl->old_ft[a];
+                nl->ap[b] = nl->old_ap[a];
+            }
             a++;
             b++;
         }

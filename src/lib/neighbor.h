@@ -13,6 +13,7 @@ typedef struct {
     int npairs, cap;
     int *pi, *pj;
     double *ft;             /* tangential force history (NULL: frictionless) */
+    double *ap;             /* contact radius at the last evaluation (with ft) */
     unsigned char *touch;   /* 1 if the pair overlapped at the last evaluation */
     /* state at the last build, for the rebuild test */
     double *x0, *y0;
@@ -21,7 +22,7 @@ typedef struct {
     /* scratch */
     int n, *head, *next, *cand, ncand_cap;
     int *old_pi, *old_pj, old_cap;
-    double *old_ft;
+    double *old_ft, *old_ap;
     unsigned char *old_touch;
 } jam_nlist;
 

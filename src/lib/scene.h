@@ -28,6 +28,7 @@ typedef struct {
     int normal_law;         /* jam_normal_law                             */
     double k_n;             /* linear spring stiffness (units E<d>)       */
     double kt_ratio;        /* k_t / k_n                                  */
+    int mindlin_rescale;    /* 1: scale F_t by a/a_prev on unloading      */
     double mu;              /* friction (set per point)                   */
     double p_target;        /* target pressure p/(E<d>) (set per point)   */
     /* damping */

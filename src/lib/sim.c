@@ -46,7 +46,7 @@ pass1(jam_sim *s, const int FRIC)
     const double L = s->L, hL = 0.5 * L, rs = s->rs;
     const double *restrict x = s->x, *restrict y = s->y, *restrict r0 = s->r0;
     const int *restrict pi = s->nl.pi, *restrict pj = s->nl.pj;
-    double *restrict hist = s->nl.ft;
+    double *restrict hist = s->nl.ft, *restrict ap = s->nl.ap;
     unsigned char *restrict touch = s->nl.touch;
     int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j;
     double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy, *restrict cd2 = s->c_d2;
@@ -63,7 +63,7 @@ pass1(jam_sim *s, const int FRIC)
         changes += t ^ was;
         touch[p] = (unsigned char)t;
         if (FRIC && was > t)
-            hist[p] = 0.0;   /* a lost contact forgets its spring (rare: a branch) */
+            hist[p] = ap[p] = 0.0;   /* a lost contact forgets its spring (rare: a branch) */
         cp[ncon] = p;
         ci[ncon] = i;
         cj[ncon] = j;
@@ -94,7 +94,7 @@ pass1(jam_sim *s, const int FRIC)
 /* Per-block inputs gathered for the lanes, and outputs. */
 typedef struct {
     double vxi[BLK], vxj[BLK], vyi[BLK], vyj[BLK], wi[BLK], wj[BLK];
-    double imi[BLK], imj[BLK], h[BLK];
+    double imi[BLK], imj[BLK], h[BLK], ap[BLK];
     double gx[BLK], gy[BLK], ti[BLK], tj[BLK], vir[BLK], fn[BLK], dl[BLK], k[BLK];
 } block_buf;
 
@@ -112,7 +112,8 @@ pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DAS
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;      \
     const double *restrict invm0 = s->invm0;                                           \
     double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;          \
-    double *restrict hist = s->nl.ft;                                                  \
+    double *restrict hist = s->nl.ft, *restrict aprev = s->nl.ap;                      \
+    const int rescale = HERTZ && FRIC && s->sc.mindlin_rescale;                        \
     const int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j; \
     const double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy;                    \
     const double *restrict cd2 = s->c_d2, *restrict cRi = s->c_Ri, *restrict cRj = s->c_Rj; \
@@ -129,6 +130,7 @@ pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DAS
                 if (FRIC) {                                                            \
                     B.wi[b] = w[i]; B.wj[b] = w[j];                                    \
                     B.h[b] = hist[cp[c]];                                              \
+                    B.ap[b] = aprev[cp[c]];                                            \
                 }                                                                      \
                 if (DASH) {                                                            \
                     B.imi[b] = invm0[i]; B.imj[b] = invm0[j];                          \
@@ -163,11 +165,19 @@ pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DAS
                 const V ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;                  \
                 const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                    \
                              VLOAD(V, B.wi + b) * ri + VLOAD(V, B.wj + b) * rj;        \
-                /* Incremental Mindlin: dF_t = -k_t(a) v_t dt; a change of a alone     \
-                 * leaves F_t unchanged (no spurious energy on unloading).  The        \
-                 * Coulomb cut uses the elastic F_n. */                                \
+                /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading     \
+                 * rescale below; the Coulomb cut uses the elastic F_n. */             \
                 const V cap = mu * fn;                                                 \
-                V f = VLOAD(V, B.h + b) - kt * vt * dt;                                \
+                V f = VLOAD(V, B.h + b);                                               \
+                if (rescale) {                                                         \
+                    /* Unloading (a < a_prev) scales F_t by a/a_prev, so that the      \
+                     * spring energy F_t^2/(2 k_t(a)) cannot grow as k_t falls         \
+                     * (LAMMPS mindlin_rescale/force).  a_prev = 0: new contact. */    \
+                    const V ratio = k / VLOAD(V, B.ap + b);                            \
+                    f = f * VMIN(ratio, (V){0} + 1.0);                                 \
+                    VSTORE(B.ap + b, k);                                               \
+                }                                                                      \
+                f = f - kt * vt * dt;                                                  \
                 f = VMIN(cap, f);               /* f > cap ? cap : f */                \
                 f = VMAX(-cap, f);              /* f < -cap ? -cap : f */              \
                 VSTORE(B.h + b, f);                                                    \
@@ -197,6 +207,8 @@ pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DAS
             kmax = B.k[b] > kmax ? B.k[b] : kmax;                                      \
             if (FRIC) {                                                                \
                 hist[cp[c]] = B.h[b];                                                  \
+                if (rescale)                                                           \
+                    aprev[cp[c]] = B.ap[b];                                            \
                 tq[i] += B.ti[b];                                                      \
                 tq[j] += B.tj[b];                                                      \
             }                                                                          \
@@ -307,6 +319,8 @@ static void choose_kernel(jam_sim *s)
 
 /* ---- set-up ----------------------------------------------------------- */
 
+static jam_status evaluate_now(jam_sim *s);
+
 static jam_status alloc_state(jam_sim *s, int n)
 {
     s->n = n;
@@ -415,8 +429,8 @@ static jam_status common_setup(jam_sim *s)
         target_scales(s, 4.0, &k, &tc);
         s->dt_cap = step_from_stiffness(s, k * s->sc.kt_ratio > k ? k * s->sc.kt_ratio : k);
     } else {
-        s->t_c = 1.0;
-        s->dt_cap = 0.1;
+        s->t_c = 1.0;   /* no target: drag rates are per unit time */
+        s->dt_cap = 0.1;   /* provisional; set from the configuration below */
     }
     /* Minimum image must see one copy of each neighbour: the box must hold
      * twice the interaction range (rs ends near 1.1 at most when inflating). */
@@ -426,9 +440,22 @@ static jam_status common_setup(jam_sim *s)
                         "n = %d is too small for its box (L = %.3g < 2 x interaction range %.3g)",
                         s->n, s->L, cut);
     jam_status st = jam_nlist_init(&s->nl, s->n, s->friction);
-    if (st)
-        return st;
-    return jam_sim_evaluate(s);
+    if (!st)
+        st = jam_sim_evaluate(s);
+    if (!st && !(s->sc.p_target > 0)) {
+        /* A run from a configuration has no target stiffness: bound the step
+         * by the stiffest contact that can occur — the linear spring, or for
+         * Hertz twice the stiffest present and at least that of a 2% overlap
+         * of the smallest pair — so that a contact forming later is resolved. */
+        double kt = s->sc.kt_ratio > 1 ? s->sc.kt_ratio : 1.0;
+        double kref = s->sc.normal_law == JAM_LAW_HERTZ
+                          ? sqrt(0.5 * s->r0min * 0.02 * s->r0min * s->rs * s->rs)
+                          : s->sc.k_n;
+        if (s->sc.normal_law == JAM_LAW_HERTZ && 2.0 * s->kmax > kref)
+            kref = 2.0 * s->kmax;
+        s->dt_cap = step_from_stiffness(s, kt * kref);
+    }
+    return st;
 }
 
 static double draw_diameter(const jam_scene *sc, gsl_rng *rng)
@@ -590,7 +617,18 @@ static double max_disp(const jam_sim *s)
     return sqrt(dmax2);
 }
 
+/* Forces at the current state.  The step is set to 0 meanwhile, so the
+ * tangential history is not advanced: evaluating twice changes nothing. */
 jam_status jam_sim_evaluate(jam_sim *s)
+{
+    double dt = s->dt;
+    s->dt = 0.0;
+    jam_status st = evaluate_now(s);
+    s->dt = dt;
+    return st;
+}
+
+static jam_status evaluate_now(jam_sim *s)
 {
     if (jam_nlist_stale(&s->nl, s->x, s->y, s->rs, s->r0max, s->L)) {
         jam_status st = rebuild(s);

@@ -13,7 +13,7 @@
 #include "sim.h"
 
 #define CKPT_FORMAT "jam-checkpoint"
-#define CKPT_VERSION 1
+#define CKPT_VERSION 2   /* 2: a_prev stored with F_t */
 
 #define TRY(expr) do { if ((st = (expr)) != JAM_OK) goto done; } while (0)
 
@@ -39,7 +39,7 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
     for (int p = 0; p < s->nl.npairs; p++)
         nt += s->nl.touch[p];
     int *pairs = malloc(2 * (size_t)(nt + 1) * sizeof *pairs);
-    double *ft = calloc((size_t)(nt + 1), sizeof *ft);
+    double *ft = calloc(2 * (size_t)(nt + 1), sizeof *ft);   /* F_t, a_prev */
     double *v[9];
     vec_ptrs((jam_sim *)s, v);
     if (!pairs || !ft) {
@@ -50,7 +50,8 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
         if (s->nl.touch[p]) {
             pairs[2 * c] = s->nl.pi[p];
             pairs[2 * c + 1] = s->nl.pj[p];
-            ft[c] = s->nl.ft ? s->nl.ft[p] : 0.0;
+            ft[2 * c] = s->nl.ft ? s->nl.ft[p] : 0.0;
+            ft[2 * c + 1] = s->nl.ft ? s->nl.ap[p] : 0.0;
             c++;
         }
     TRY(jam_h5_write_format(f, CKPT_FORMAT, CKPT_VERSION));
@@ -66,7 +67,7 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
     for (int k = 0; k < 9; k++)
         TRY(jam_h5_write_dbl(f, VEC_NAMES[k], v[k], s->n, 1));
     TRY(jam_h5_write_int(f, "touch_pairs", pairs, nt, 2));
-    TRY(jam_h5_write_dbl(f, "touch_ft", ft, nt, 1));
+    TRY(jam_h5_write_dbl(f, "touch_ft", ft, nt, 2));
 done:
     free(pairs);
     free(ft);
@@ -116,14 +117,14 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
         TRY(jam_h5_read_dbl(f, VEC_NAMES[k], v[k], s->n, 1));
     TRY(jam_h5_read_dims(f, "touch_ft", &nt, &cols));
     pairs = malloc(2 * (size_t)(nt + 1) * sizeof *pairs);
-    ft = malloc((size_t)(nt + 1) * sizeof *ft);
+    ft = malloc(2 * (size_t)(nt + 1) * sizeof *ft);
     if (!pairs || !ft) {
         st = JAM_FAIL(JAM_ERR_NOMEM, "checkpoint buffers");
         goto done;
     }
     if (nt > 0)
         TRY(jam_h5_read_int(f, "touch_pairs", pairs, nt, 2));
-    TRY(jam_h5_read_dbl(f, "touch_ft", ft, nt, 1));
+    TRY(jam_h5_read_dbl(f, "touch_ft", ft, nt, 2));
     s->L = scal[0];
     s->rs = scal[1];
     s->rs_dot = scal[2];
@@ -150,8 +151,10 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
             goto done;
         }
         s->nl.touch[p] = 1;
-        if (s->nl.ft)
-            s->nl.ft[p] = ft[c];
+        if (s->nl.ft) {
+            s->nl.ft[p] = ft[2 * c];
+            s->nl.ap[p] = ft[2 * c + 1];
+        }
     }
 done:
     free(pairs);

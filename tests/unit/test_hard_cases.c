@@ -44,7 +44,7 @@ static jam_scene hc_scene(double mu, double p)
     sc.p_target = p;
     sc.hold_steps = 500;
     sc.tol_force = 1e-4;
-    sc.max_steps = 400000;
+    sc.max_steps = 1500000;   /* the quench stage (damp_final) is overdamped: slow soft modes */
     return sc;
 }
 
