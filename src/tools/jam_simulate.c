@@ -159,7 +159,7 @@ int main(int argc, char **argv)
     fclose(sf);
 
     unsigned long seed = jam_scene_point_seed(&sc, sc.mu, sc.p_target, o.realization);
-    jam_sim sim;
+    jam_sim sim = {0};   /* jam_sim_free() may run before any init (a --from read error) */
     if (o.from) {
         jam_packing in;
         size_t len = strlen(o.from);
