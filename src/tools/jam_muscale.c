@@ -249,8 +249,16 @@ static jam_status select_range(const options *o, const series *s, double lo,
     for (int k = 0; k < s->n; k++) {
         double x = s->mu[k];
         if (x < lo || (hi_open ? !(x < hi) : !(x <= hi))) continue;
-        if (!isfinite(s->z[k]) || !isfinite(s->phi[k]) || !(s->sz[k] > 0) ||
-            !(s->sphi[k] > 0) || !isfinite(s->sz[k]) || !isfinite(s->sphi[k]))
+        int bad = !isfinite(s->z[k]) || !isfinite(s->phi[k]) || !(s->sz[k] > 0) ||
+                  !(s->sphi[k] > 0) || !isfinite(s->sz[k]) || !isfinite(s->sphi[k]);
+        if (bad && o->allow_nan) {
+            /* --allow-nan: a mu whose p -> 0 value is undetermined is left
+             * out of this law (said on stderr), not a reason to fail it. */
+            fprintf(stderr, "jam_muscale: warning: %s: mu = %g left out (z0 = %g +- %g, "
+                    "phi_pR0 = %g +- %g)\n", law, x, s->z[k], s->sz[k], s->phi[k], s->sphi[k]);
+            continue;
+        }
+        if (bad)
             return JAM_FAIL(JAM_ERR_INPUT,
                             "%s: mu = %g is needed for %s but has z0 = %g +- %g, "
                             "phi_pR0 = %g +- %g (values must be finite, errors > 0)",
