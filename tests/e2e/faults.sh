@@ -7,9 +7,10 @@
 #   scene files   garbage bytes, NUL, overflow, NaN, trailing junk, empty
 #                 value, long line, repeated grid value, phi_init >= phi_guess,
 #                 a directory
-#   HDF5 inputs   to jam_extract and to jam_simulate --from: empty, corrupt
-#                 (metadata overwritten at several offsets: exit 3, never a
-#                 crash), wrong format version, another format (a
+#   HDF5 inputs   to jam_extract and to jam_simulate --from: empty, cut at
+#                 five lengths, corrupt (bytes overwritten at several
+#                 offsets: exit 3, or 0 where only raw numbers were hit —
+#                 never a crash), wrong format version, another format (a
 #                 checkpoint), a dataset missing, NaN values, no grains
 #   text inputs   --from with a non-finite box, radius or velocity
 #   outputs       a full disk (a 16 KiB tmpfs when mount works, else
@@ -44,8 +45,10 @@ known() {   # known NAME CONDITION: the correct behaviour, not yet there
   else echo "KNOWN - $1"; known=$((known+1)); fi
 }
 for t in "$SIM" "$EXT"; do [ -x "$t" ] || { echo "FAIL - $t not built"; exit 1; }; done
-# ASan refuses to start after an LD_PRELOAD library unless told it is fine
+# ASan refuses to start after an LD_PRELOAD library unless told it is fine;
+# LeakSanitizer (SAN=1) would report HDF5's own leaks on corrupt files
 export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0
+export LSAN_OPTIONS=${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$(pwd)/tests/fuzz/lsan.supp
 mkdir -p "$root/in" "$root/out"
 OUT=$root/out
 
@@ -261,6 +264,13 @@ if [ $have_cc = 1 ]; then
   sim_from "no grains (--steps 10)" 3 "none.h5: 0 grains" --from "$root/in/none.h5" --steps 10
   ext "no grains" 3 "packing has no particles" "$root/in/none.h5"
 fi
+# cut at every quarter (and one byte short): refused by both tools
+size=$(stat -c %s "$GOOD")
+for len in 1 $((size / 4)) $((size / 2)) $((size * 3 / 4)) $((size - 1)); do
+  head -c $len "$GOOD" > "$root/in/t$len.h5"
+  sim_from "a packing cut to $len of $size bytes" 3 "t$len.h5:" --from "$root/in/t$len.h5" --evaluate
+  ext "a packing cut to $len of $size bytes" 3 "t$len.h5:" "$root/in/t$len.h5"
+done
 # metadata overwritten at several offsets: refused (exit 3) or, where only
 # raw numbers were hit, read as they are (exit 0) — never a crash
 size=$(stat -c %s "$GOOD")
