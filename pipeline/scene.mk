@@ -113,14 +113,15 @@ verify: $(TABLES) $(BIN)/jam_verify
 point:
 	@[ -n "$(MU)" ] && [ -n "$(P)" ] || { echo "usage: make point MU=<mu> P=<p> [SCENE=..]" >&2; exit 2; }
 	@$(BIN)/jam_scene stamp $(SCENE_FILE) $(MU) $(P) > /dev/null
-	rm -f $(call pt,$(MU),$(P))/r*.h5 $(call pt,$(MU),$(P))/r*.stats.*
-	$(MAKE) --no-print-directory SCENE=$(SCENE) figures
+	rm -f $(addprefix $(call pt,$(MU),$(P))/,r*.h5 r*.stats.* point.tsv cm.tsv scatter.tsv)
+	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call pt,$(MU),$(P))/point.tsv
+	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) figures
 
 # make packing MU=.. P=.. R=..: a picture of one packing.
 PK = $(call pt,$(MU),$(P))/r$(R)
 packing:
 	@[ -n "$(MU)" ] && [ -n "$(P)" ] && [ -n "$(R)" ] || { echo "usage: make packing MU=<mu> P=<p> R=<NN>" >&2; exit 2; }
-	$(MAKE) --no-print-directory SCENE=$(SCENE) $(PK).png
+	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(PK).png
 $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv: $(OUT)/points/%.h5 $(BIN)/jam_packing_tsv
 	$(BIN)/jam_packing_tsv $< --disks $(OUT)/points/$*.disks.tsv --contacts $(OUT)/points/$*.contacts.tsv
 $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv figures/packing.gp $(FIG_DEPS)
