@@ -15,7 +15,8 @@
 #   text inputs   --from with a non-finite box, radius or velocity
 #   outputs       a full disk (a 16 KiB tmpfs when mount works, else
 #                 `ulimit -f` with SIGXFSZ ignored) for packings, statistics
-#                 and checkpoints; an injected ENOSPC / EIO (LD_PRELOAD shim)
+#                 and checkpoints (FULL_DISK=ulimit forces the second); an
+#                 injected ENOSPC / EIO (LD_PRELOAD shim)
 #                 at create, close and fsync; -o naming a directory; a path
 #                 too long for its temporary
 #   kills         SIGKILL inside a packing write, before its rename, inside a
@@ -310,7 +311,8 @@ expect "$SIM" "-o longer than its temporary name allows" 3 "[atomic_file.c:" "$l
 
 # full disk: a real one if we may mount, else a file-size limit
 full=
-if [ "$(id -u)" = 0 ] && mkdir -p "$root/mnt" && mount -t tmpfs -o size=16k tmpfs "$root/mnt" 2>/dev/null; then
+if [ "${FULL_DISK:-tmpfs}" = tmpfs ] && [ "$(id -u)" = 0 ] && mkdir -p "$root/mnt" &&
+   mount -t tmpfs -o size=16k tmpfs "$root/mnt" 2>/dev/null; then
   mnt=$root/mnt full=tmpfs
   echo "note: full disk = a 16 KiB tmpfs"
 else
