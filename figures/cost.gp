@@ -96,7 +96,7 @@ do for [pass = 1:2] {
         set logscale xy; set xrange [XLO:XHI]; set yrange [YLO[q]:YHI[q]]
         set mxtics 10; set format y "10^{%T}"; set xtics font ",8"; set ytics font ",8"
         set xlabel "CPU s per packing" offset 0, 0.5 font ",9"
-        set ylabel "|Δ".qlab(q)."|, s.e." offset (q == 3 ? -1.4 : 0.6), 0 font ",9"
+        set ylabel "|Δ".qlab(q)."|, s.e." offset 0.6, 0 font ",9"
         set errorbars small
         set label 1 "(".word("d e f", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
