@@ -4,10 +4,10 @@
 #                  hold_steps: loose / default / tight) and the time step
 #                  (dt_fraction 0.04 / 0.02 / 0.01) at mu = 1e-3 and 0.1,
 #                  p = 2e-5, N = 500, 4 realizations
-#                  -> build/cost/cost.tsv, cost.pdf, cost.png
+#                  -> $(DATA)/cost/cost.tsv, cost.pdf, cost.png (DATA = build)
 #   make damping   the damping protocol (default, weak, strong, late switch,
 #                  x3, /3) at mu = 0.01 .. 1e3, p = 2e-5, N = 500, 3 realizations
-#                  -> build/damping/damping.tsv, damping.pdf, damping.png
+#                  -> $(DATA)/damping/damping.tsv, damping.pdf, damping.png
 # Scenes: pipeline/scenes/cost_*.scene, pipeline/scenes/damping_*.scene.
 # Columns of the tables: pipeline/cost_table.sh, pipeline/damping_table.sh.
 
@@ -21,9 +21,11 @@ COST_SCENES := cost_loose cost_default cost_tight cost_dt04 cost_dt01
 # The first damping scene is the reference the others are compared with.
 DAMP_SCENES := damping_default damping_weak damping_strong damping_late damping_d3 damping_x3
 
-COST_DIR := $(BUILD)/cost
-DAMP_DIR := $(BUILD)/damping
-srtsv = $(foreach s,$(1),$(BUILD)/$(s)/realizations.tsv)
+# Scene outputs live under $(DATA) (pipeline/scene.mk; default $(BUILD)).
+DATA     ?= $(BUILD)
+COST_DIR := $(DATA)/cost
+DAMP_DIR := $(DATA)/damping
+srtsv = $(foreach s,$(1),$(DATA)/$(s)/realizations.tsv)
 
 # One study scene's realizations.tsv, made by a sub-make of that scene (it
 # knows what is out of date; the table is rewritten only when it changes).
@@ -40,9 +42,9 @@ srtsv = $(foreach s,$(1),$(BUILD)/$(s)/realizations.tsv)
 ifndef STUDY_SUB
 STUDY_RTSV := $(filter-out $(OUT)/realizations.tsv,$(call srtsv,$(COST_SCENES) $(DAMP_SCENES)))
 study-always:
-$(STUDY_RTSV): $(BUILD)/%/realizations.tsv: study-always | $(TOOLS) $(SIM_STAMP)
-	+$(MAKE) --no-print-directory SCENE=$* STUDY_SUB=1 $@
-chain = $(if $(word 2,$(1)),$(eval $(BUILD)/$(word 2,$(1))/realizations.tsv: | $(BUILD)/$(word 1,$(1))/realizations.tsv)$(call chain,$(wordlist 2,$(words $(1)),$(1))))
+$(STUDY_RTSV): $(DATA)/%/realizations.tsv: study-always | $(TOOLS) $(SIM_STAMP)
+	+$(MAKE) --no-print-directory SCENE=$* BUILD=$(BUILD) DATA=$(DATA) STUDY_SUB=1 $@
+chain = $(if $(word 2,$(1)),$(eval $(DATA)/$(word 2,$(1))/realizations.tsv: | $(DATA)/$(word 1,$(1))/realizations.tsv)$(call chain,$(wordlist 2,$(words $(1)),$(1))))
 ifneq ($(filter cost damping,$(MAKECMDGOALS)),)
   $(call chain,$(COST_SCENES))
   $(call chain,$(DAMP_SCENES))
@@ -59,14 +61,14 @@ $(COST_DIR) $(DAMP_DIR):
 
 $(COST_DIR)/cost.tsv: pipeline/cost_table.sh $(call srtsv,$(COST_SCENES)) | $(COST_DIR)
 	pipeline/run_step.sh $(COST_DIR)/events.jsonl cost_table $@ -- \
-	  pipeline/cost_table.sh -b $(BUILD) -o $@ $(COST_SERIES)
+	  pipeline/cost_table.sh -b $(DATA) -o $@ $(COST_SERIES)
 $(COST_DIR)/cost.pdf $(COST_DIR)/cost.png &: figures/cost.gp figures/common.gp $(COST_DIR)/cost.tsv
 	pipeline/run_step.sh $(COST_DIR)/events.jsonl gnuplot $(COST_DIR)/cost.pdf -- \
 	  gnuplot -c $< $(COST_DIR)/cost $(COST_DIR)/cost.tsv
 
 $(DAMP_DIR)/damping.tsv: pipeline/damping_table.sh $(call srtsv,$(DAMP_SCENES)) | $(DAMP_DIR)
 	pipeline/run_step.sh $(DAMP_DIR)/events.jsonl damping_table $@ -- \
-	  pipeline/damping_table.sh -b $(BUILD) -o $@ $(DAMP_SCENES)
+	  pipeline/damping_table.sh -b $(DATA) -o $@ $(DAMP_SCENES)
 $(DAMP_DIR)/damping.pdf $(DAMP_DIR)/damping.png &: figures/damping.gp figures/common.gp $(DAMP_DIR)/damping.tsv
 	pipeline/run_step.sh $(DAMP_DIR)/events.jsonl gnuplot $(DAMP_DIR)/damping.pdf -- \
 	  gnuplot -c $< $(DAMP_DIR)/damping $(DAMP_DIR)/damping.tsv
