@@ -53,6 +53,6 @@ $(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBJAM) | $(BUILD)/bin
 # The version string is rebuilt whenever it changes.
 $(BUILD)/obj/lib/version.o: $(BUILD)/code_version.txt
 $(BUILD)/code_version.txt: FORCE | $(BUILD)/obj/lib
-	echo '$(CODE_VERSION)' > $@.tmp; cmp -s $@.tmp $@ && rm $@.tmp || mv $@.tmp $@
+	echo '$(CODE_VERSION)' > $@.tmp.$$$$; cmp -s $@.tmp.$$$$ $@ && rm $@.tmp.$$$$ || mv $@.tmp.$$$$ $@
 .PHONY: FORCE
 FORCE:
