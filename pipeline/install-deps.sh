@@ -4,6 +4,8 @@
 set -euo pipefail
 pkgs=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev libcmocka-dev gnuplot-nox)
 [ "${WITH_LAMMPS:-0}" = 1 ] && pkgs+=(lammps)
+# HARDENING=1: what `make san-test valgrind-test fuzz` need
+[ "${HARDENING:-0}" = 1 ] && pkgs+=(clang libclang-rt-14-dev valgrind)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
