@@ -4,10 +4,11 @@
  * energy (Hertz (4/15) sqrt(R*) delta^2.5 = integral of F d delta, or
  * k_n delta^2 / 2) + tangential spring energy F_t^2 / (2 k_t).
  *  - undamped and frictionless, velocity Verlet conserves it to O(dt^2);
- *  - with contact dashpots it never increases, step by step, for the linear
- *    law at every mu and for Hertz at small mu.
- * (Hertz at mu >= 0.5 does gain energy with the incremental Mindlin law:
- * see the report of the test-writing session, not committed here.) */
+ *  - with contact dashpots it never increases, step by step, for both laws
+ *    at every mu (Hertz needs the Mindlin unloading rescale: without it an
+ *    undamped collision at mu >= 0.5 gains energy);
+ *  - undamped, a Hertz collision never returns more kinetic energy than it
+ *    got, beyond the O(dt^2) error. */
 #include "sim_fixtures.h"
 
 #include <gsl/gsl_rng.h>
@@ -187,11 +188,48 @@ static void test_energy_error_second_order(void **state)
     gsl_rng_free(r);
 }
 
+static void test_damped_hertz_all_mu(void **state)
+{
+    (void)state;
+    damped_never_gains(JAM_LAW_HERTZ, INFINITY);
+}
+
+/* Undamped, the collision must not return more kinetic energy than it got
+ * (beyond the O(dt^2) Verlet error, < 1e-4 here). */
+static void test_undamped_hertz_no_net_gain(void **state)
+{
+    (void)state;
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    int bad = 0;
+    for (size_t m = 0; m < sizeof MU_LIST / sizeof *MU_LIST; m++) {
+        gsl_rng_set(r, 2385);
+        double worst = -1;
+        for (int t = 0; t < 12; t++) {
+            jam_packing pk = impact(r);
+            jam_scene sc = fx_scene(MU_LIST[m]);
+            sc.dt_fraction = 0.005;
+            impact_result res = run_impact(&sc, &pk);
+            if (res.net > worst)
+                worst = res.net;
+            jam_packing_free(&pk);
+        }
+        print_message("mu %-6g worst KE_after/KE_before - 1 = %+.3e\n", MU_LIST[m], worst);
+        if (!(worst < 1e-4)) {
+            print_error("mu = %g: an undamped collision gained %.3e of its energy\n", MU_LIST[m], worst);
+            bad = 1;
+        }
+    }
+    gsl_rng_free(r);
+    assert_false(bad);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_damped_linear_all_mu),
         cmocka_unit_test(test_damped_hertz_small_mu),
+        cmocka_unit_test(test_damped_hertz_all_mu),
+        cmocka_unit_test(test_undamped_hertz_no_net_gain),
         cmocka_unit_test(test_undamped_frictionless_conserves),
         cmocka_unit_test(test_energy_error_second_order),
     };
