@@ -125,23 +125,21 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     s = jam_cs_analyse(&pk, par, real, in, &st);
     if (s)
         goto done;
-    /* Both outputs are staged before either is renamed, and the HDF5 file is
-     * removed again if the table cannot be committed: an error leaves no
-     * output that Make could mistake for done. */
+    /* The table is committed first and the HDF5 file (the Make target) last,
+     * and the table is removed again if the HDF5 file cannot be written: a
+     * kill or an error never leaves the target without its table. */
     if (tsv) {
         s = write_tsv(&w, tsv, in, &st);
+        if (!s)
+            s = jam_tsv_commit(&w);
         if (s)
             goto done;
     }
     s = jam_cs_write(out, &st, in);
-    if (s)
+    if (s) {
+        if (tsv)
+            unlink(tsv);
         goto done;
-    if (tsv) {
-        s = jam_tsv_commit(&w);
-        if (s) {
-            unlink(out);
-            goto done;
-        }
     }
     warnings(in, &st);
 done:

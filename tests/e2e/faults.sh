@@ -372,11 +372,11 @@ if [ $have_cc = 1 ]; then
     check "... the rerun gives the undisturbed bytes" 'cmp -s "$root/ref.h5" "$OUT/p.h5"'
     rm -rf "$OUT"/*
   done
-  # the packing is the Make target of jam_extract; its table is committed
-  # after it, so a kill in between leaves a target without its table
+  # s.h5 is the Make target of jam_extract; its table is committed first,
+  # so a kill in between never leaves a target without its table
   fault kill-rename:2 "$EXT" "$GOOD" -o "$OUT/s.h5" --tsv "$OUT/s.tsv" 2> /dev/null; rc=$?
   check "jam_extract SIGKILL before its 2nd rename: killed (137)" '[ $rc -eq 137 ]'
-  known "... the target s.h5 does not appear before its table s.tsv" '[ ! -e "$OUT/s.h5" ] || [ -e "$OUT/s.tsv" ]'
+  check "... the target s.h5 does not appear before its table s.tsv" '[ ! -e "$OUT/s.h5" ] && [ -e "$OUT/s.tsv" ]'
   rm -rf "$OUT"/*
 
   # SIGKILL inside a checkpoint write: the previous checkpoint stays whole
