@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "parse_num.h"
+
 typedef enum { T_INT, T_LONG, T_ULONG, T_DBL, T_ENUM, T_LIST } param_type;
 
 typedef struct {
@@ -94,16 +96,6 @@ static const param_row *find_row(const char *key)
     return NULL;
 }
 
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    while (*end && isspace((unsigned char)*end))
-        end++;
-    return end != s && *end == '\0' && errno == 0 && isfinite(*v);
-}
-
 static jam_status set_row(jam_scene *s, const param_row *r, const char *value)
 {
     char *base = (char *)s + r->offset;
@@ -132,7 +124,7 @@ static jam_status set_row(jam_scene *s, const param_row *r, const char *value)
             if (*count >= JAM_MAX_GRID)
                 return JAM_FAIL(JAM_ERR_INPUT, "key '%s': more than %d values",
                                 r->name, JAM_MAX_GRID);
-            if (!parse_double(tok, &v) || v < r->min || v > r->max ||
+            if (!jam_parse_double(tok, &v) || v < r->min || v > r->max ||
                 strlen(tok) >= sizeof text[0])
                 return JAM_FAIL(JAM_ERR_INPUT,
                                 "key '%s': value '%s' is not a number in [%g, %g]",
@@ -147,7 +139,7 @@ static jam_status set_row(jam_scene *s, const param_row *r, const char *value)
         }
         return JAM_OK;
     }
-    if (!parse_double(value, &v))
+    if (!jam_parse_double(value, &v))
         return JAM_FAIL(JAM_ERR_INPUT, "key '%s': '%s' is not a number", r->name, value);
     if (v < r->min || v > r->max)
         return JAM_FAIL(JAM_ERR_INPUT, "key '%s': %s is out of range [%g, %g]",
@@ -243,7 +235,7 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     enum { MAX_OVERRIDES = 32 };
     static _Thread_local char over_text[MAX_OVERRIDES][512];
     int over_line[MAX_OVERRIDES], n_over = 0;
-    if (want_point && (!parse_double(point_mu, &pmu) || !parse_double(point_p, &pp))) {
+    if (want_point && (!jam_parse_double(point_mu, &pmu) || !jam_parse_double(point_p, &pp))) {
         fclose(f);
         return JAM_FAIL(JAM_ERR_INPUT, "point mu='%s' p='%s' is not numeric", point_mu, point_p);
     }
@@ -264,7 +256,7 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
             int used = 0;
             double omu, op;
             if (sscanf(p + 8, "%63s %63s %n", mus, ps, &used) != 2 ||
-                !parse_double(mus, &omu) || !parse_double(ps, &op)) {
+                !jam_parse_double(mus, &omu) || !jam_parse_double(ps, &op)) {
                 st = JAM_FAIL(JAM_ERR_INPUT,
                               "%s:%d: expected 'override MU P key = value'", path, lineno);
                 break;

@@ -12,6 +12,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "parse_num.h"
 #include "point_stats.h"
 #include "status.h"
 #include "tsv.h"
@@ -42,14 +43,6 @@ static const char *usage_text =
     "      2 usage, 3 bad input (not a jam-stats file, wrong version,\n"
     "      truncated/corrupt, mixed mu/p_target/parameters, repeated\n"
     "      realization), 4 I/O error, 8 out of memory.\n";
-
-static int parse_long(const char *s, long *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtol(s, &end, 10);
-    return errno == 0 && end != s && *end == '\0';
-}
 
 static void provenance(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
 {
@@ -266,7 +259,7 @@ int main(int argc, char **argv)
         case 'c': cm = optarg; break;
         case 's': sc = optarg; break;
         case 'b':
-            if (!parse_long(optarg, &v) || v < 1 || v > 10000000) {
+            if (!jam_parse_long(optarg, &v) || v < 1 || v > 10000000) {
                 fprintf(stderr, "jam_aggregate: error: --bootstrap '%s' is not an "
                         "integer in [1, 1e7]\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
@@ -274,7 +267,7 @@ int main(int argc, char **argv)
             par.n_boot = (int)v;
             break;
         case 'S':
-            if (!parse_long(optarg, &v) || v < 0) {
+            if (!jam_parse_long(optarg, &v) || v < 0) {
                 fprintf(stderr, "jam_aggregate: error: --seed '%s' is not an "
                         "integer >= 0\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
@@ -282,7 +275,7 @@ int main(int argc, char **argv)
             par.seed = (unsigned long)v;
             break;
         case OPT_BINS:
-            if (!parse_long(optarg, &v) || v < 2 || v > 100000) {
+            if (!jam_parse_long(optarg, &v) || v < 2 || v > 100000) {
                 fprintf(stderr, "jam_aggregate: error: --bins '%s' is not an "
                         "integer in [2, 100000]\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
@@ -290,7 +283,7 @@ int main(int argc, char **argv)
             par.nbins = (int)v;
             break;
         case OPT_SCMAX:
-            if (!parse_long(optarg, &v) || v < 0) {
+            if (!jam_parse_long(optarg, &v) || v < 0) {
                 fprintf(stderr, "jam_aggregate: error: --scatter-max '%s' is not an "
                         "integer >= 0\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);

@@ -12,6 +12,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "parse_num.h"
 #include "contact_stats.h"
 #include "packing.h"
 #include "status.h"
@@ -41,22 +42,6 @@ static const char *usage_text =
     "exit: 0 ok, 2 usage, 3 bad input (not a jam-packing file, wrong version,\n"
     "      truncated/corrupt, bad values), 4 I/O error, 8 out of memory.\n"
     "On any error no output file is left behind.\n";
-
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return errno == 0 && end != s && *end == '\0' && isfinite(*v);
-}
-
-static int parse_long(const char *s, long *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtol(s, &end, 10);
-    return errno == 0 && end != s && *end == '\0';
-}
 
 static void warnings(const char *in, const jam_contact_stats *st)
 {
@@ -116,7 +101,7 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     if (!have_real) {
         const char *v = jam_meta_get(&pk.meta, "realization");
         real = -1;
-        if (v && !parse_long(v, &real)) {
+        if (v && !jam_parse_long(v, &real)) {
             s = JAM_FAIL(JAM_ERR_INPUT, "%s: parameter realization = '%s' is not "
                          "an integer", in, v);
             goto done;
@@ -175,7 +160,7 @@ int main(int argc, char **argv)
         case 'o': out = optarg; break;
         case 't': tsv = optarg; break;
         case 'r':
-            if (!parse_long(optarg, &real) || real < -1) {
+            if (!jam_parse_long(optarg, &real) || real < -1) {
                 fprintf(stderr, "jam_extract: error: --realization '%s' is not an "
                         "integer >= -1\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
@@ -183,14 +168,14 @@ int main(int argc, char **argv)
             have_real = 1;
             break;
         case 'w':
-            if (!parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
+            if (!jam_parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
                 fprintf(stderr, "jam_extract: error: --weak-cut '%s' is not a "
                         "number >= 0\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
             }
             break;
         case 'z':
-            if (!parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
+            if (!jam_parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
                 fprintf(stderr, "jam_extract: error: --zmin '%s' is not an "
                         "integer in [0, 64]\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
@@ -198,7 +183,7 @@ int main(int argc, char **argv)
             par.z_min = (int)zmin;
             break;
         case OPT_ISO_TOL:
-            if (!parse_double(optarg, &par.iso_tol) || par.iso_tol < 0) {
+            if (!jam_parse_double(optarg, &par.iso_tol) || par.iso_tol < 0) {
                 fprintf(stderr, "jam_extract: error: --iso-tol '%s' is not a "
                         "number >= 0\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);

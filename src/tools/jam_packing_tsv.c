@@ -13,6 +13,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "parse_num.h"
 #include "contact_stats.h"
 #include "packing.h"
 #include "status.h"
@@ -38,22 +39,6 @@ static const char *usage_text =
     "for contacts that are neither weak nor touch a rattler.\n"
     "exit: 0 ok, 2 usage, 3 bad input (not a jam-packing file, bad values),\n"
     "      4 I/O error, 8 out of memory.  On error no output file is left.\n";
-
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return errno == 0 && end != s && *end == '\0' && isfinite(*v);
-}
-
-static int parse_long(const char *s, long *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtol(s, &end, 10);
-    return errno == 0 && end != s && *end == '\0';
-}
 
 static void provenance(jam_tsv_writer *w, const char *in, const jam_packing *pk,
                        const jam_cs_params *par)
@@ -205,21 +190,21 @@ int main(int argc, char **argv)
         case 'd': disks = optarg; break;
         case 'c': contacts = optarg; break;
         case 'e':
-            if (!parse_double(optarg, &par.nm_eps) || !(par.nm_eps > 0 && par.nm_eps < 1)) {
+            if (!jam_parse_double(optarg, &par.nm_eps) || !(par.nm_eps > 0 && par.nm_eps < 1)) {
                 fprintf(stderr, "jam_packing_tsv: error: --eps '%s' is not a number "
                         "in (0, 1)\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
             }
             break;
         case 'w':
-            if (!parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
+            if (!jam_parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
                 fprintf(stderr, "jam_packing_tsv: error: --weak-cut '%s' is not a "
                         "number >= 0\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);
             }
             break;
         case 'z':
-            if (!parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
+            if (!jam_parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
                 fprintf(stderr, "jam_packing_tsv: error: --zmin '%s' is not an "
                         "integer in [0, 64]\n", optarg);
                 return jam_exit_code(JAM_ERR_USAGE);

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "parse_num.h"
 #include "status.h"
 #include "tsv.h"
 
@@ -74,14 +75,6 @@ typedef enum { V_PASS, V_FAIL, V_NOTCHECKED } verdict;
 
 /* --------------------------------------------------------- targets file */
 
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return errno == 0 && end != s && *end == '\0' && isfinite(*v);
-}
-
 static int split_tabs(char *line, char **field, int max)
 {
     int n = 0;
@@ -114,7 +107,7 @@ static int parse_select(const char *s, target *t)
         t->sel = k == 0 ? SEL_ALL : SEL_WMEAN;
         if (s[len] == '\0')
             return 1;
-        if (strncmp(s + len, ",mu>", 4) != 0 || !parse_double(s + len + 4, &t->mu_gt))
+        if (strncmp(s + len, ",mu>", 4) != 0 || !jam_parse_double(s + len + 4, &t->mu_gt))
             return 0;
         t->has_mu_gt = 1;
         return 1;
@@ -135,7 +128,7 @@ static int parse_select(const char *s, target *t)
             if (strncmp(item, tok[k].prefix, len) != 0)
                 continue;
             double lim;
-            if (!parse_double(item + len, &lim))
+            if (!jam_parse_double(item + len, &lim))
                 return 0;
             if (tok[k].is_p) {
                 if (t->p_dir) return 0;
@@ -239,12 +232,12 @@ static jam_status targets_read(const char *path, target_list *tl)
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty name", path, lineno);
             break;
         }
-        if (!parse_double(t->f[F_VALUE], &t->value)) {
+        if (!jam_parse_double(t->f[F_VALUE], &t->value)) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: value '%s' is not a number", path,
                           lineno, t->f[F_VALUE]);
             break;
         }
-        if (!parse_double(t->f[F_TOL], &t->tol) || t->tol <= 0) {
+        if (!jam_parse_double(t->f[F_TOL], &t->tol) || t->tol <= 0) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: tol '%s' is not a number > 0", path,
                           lineno, t->f[F_TOL]);
             break;
