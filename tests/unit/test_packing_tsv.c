@@ -20,17 +20,11 @@
 #include "packing.h"
 #include "tsv.h"
 
-#define assert_close(a, b, tol) assert_close_at((a), (b), (tol), #a, __FILE__, __LINE__)
-static void assert_close_at(double a, double b, double tol, const char *what,
-                            const char *file, int line)
-{
-    if (!(fabs(a - b) <= tol)) {
-        print_error("%s = %.17g, expected %.17g (tolerance %g)\n", what, a, b, tol);
-        _fail(file, line);
-    }
-}
+#define TEST_TMPDIR_NAME "test_packing_tsv"
+#define TEST_TMPDIR_OWN_SETUP
+#include "test_tmpdir.h"
 
-static char dir[256], tool[512], pkpath[512], dpath[512], cpath[512];
+static char tool[512], pkpath[512], dpath[512], cpath[512];
 
 #define MU 0.4817
 #define BOX 9.731
@@ -79,8 +73,7 @@ static void write_packing(void)
 static int setup(void **state)
 {
     (void)state;
-    snprintf(dir, sizeof dir, "/tmp/test_packing_tsv.XXXXXX");
-    if (!mkdtemp(dir))
+    if (tmpdir_make())
         return -1;
     const char *b = getenv("BUILD");
     snprintf(tool, sizeof tool, "%s/bin/jam_packing_tsv", b && *b ? b : "build");
@@ -93,18 +86,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *e;
-        char p[600];
-        while ((e = readdir(d)))
-            if (e->d_name[0] != '.') {
-                snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-                unlink(p);
-            }
-        closedir(d);
-    }
-    rmdir(dir);
+    tmpdir_remove();
     return 0;
 }
 

@@ -24,16 +24,14 @@ static __attribute__((unused)) void assert_close_at(double a, double b, double t
 
 static char dir[256];
 
-static int setup(void **state)
+static int tmpdir_make(void)
 {
-    (void)state;
     snprintf(dir, sizeof dir, "/tmp/" TEST_TMPDIR_NAME ".XXXXXX");
     return mkdtemp(dir) ? 0 : -1;
 }
 
-static int teardown(void **state)
+static void tmpdir_remove(void)
 {
-    (void)state;
     DIR *d = opendir(dir);
     if (d) {
         struct dirent *e;
@@ -46,8 +44,23 @@ static int teardown(void **state)
         closedir(d);
     }
     rmdir(dir);
+}
+
+/* Define TEST_TMPDIR_OWN_SETUP to write setup/teardown around the two above. */
+#ifndef TEST_TMPDIR_OWN_SETUP
+static int setup(void **state)
+{
+    (void)state;
+    return tmpdir_make();
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    tmpdir_remove();
     return 0;
 }
+#endif
 
 static __attribute__((unused)) int count_entries(void)
 {
