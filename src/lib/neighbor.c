@@ -29,6 +29,7 @@ void jam_nlist_free(jam_nlist *nl)
     free(nl->pi); free(nl->pj); free(nl->ft); free(nl->ap); free(nl->touch);
     free(nl->x0); free(nl->y0); free(nl->head); free(nl->next); free(nl->cand);
     free(nl->old_pi); free(nl->old_pj); free(nl->old_ft); free(nl->old_ap); free(nl->old_touch);
+    free(nl->slot_fx); free(nl->slot_fy); free(nl->slot_tq); free(nl->adj_start); free(nl->adj);
     memset(nl, 0, sizeof *nl);
 }
 
@@ -52,25 +53,83 @@ static inline double wrap_d(double d, double L, double invL)
     return d - L * nearbyint(d * invL);
 }
 
+/* Room for `need` pairs plus the padding in every per-pair array. */
+static int reserve(jam_nlist *nl, int need)
+{
+    if (need + JAM_NLIST_PAD <= nl->cap)
+        return 1;
+    int nc = nl->cap ? 2 * nl->cap : 1024;
+    if (nc < need + JAM_NLIST_PAD)
+        nc = need + JAM_NLIST_PAD;
+    if (!grow((void **)&nl->pi, sizeof(int), nc) ||
+        !grow((void **)&nl->pj, sizeof(int), nc) ||
+        !grow((void **)&nl->touch, 1, nc) ||
+        (nl->ft && (!grow((void **)&nl->ft, sizeof(double), nc) ||
+                    !grow((void **)&nl->ap, sizeof(double), nc))))
+        return 0;
+    nl->cap = nc;
+    return 1;
+}
+
 /* Append pair (i, j) to the new list, growing it as needed. */
 static int push_pair(jam_nlist *nl, int i, int j)
 {
-    if (nl->npairs == nl->cap) {
-        int nc = nl->cap ? 2 * nl->cap : 1024;
-        if (!grow((void **)&nl->pi, sizeof(int), nc) ||
-            !grow((void **)&nl->pj, sizeof(int), nc) ||
-            !grow((void **)&nl->touch, 1, nc) ||
-            (nl->ft && (!grow((void **)&nl->ft, sizeof(double), nc) ||
-                        !grow((void **)&nl->ap, sizeof(double), nc))))
-            return 0;
-        nl->cap = nc;
-    }
+    if (!reserve(nl, nl->npairs + 1))
+        return 0;
     nl->pi[nl->npairs] = i;
     nl->pj[nl->npairs] = j;
     nl->touch[nl->npairs] = 0;
     if (nl->ft)
         nl->ft[nl->npairs] = nl->ap[nl->npairs] = 0.0;
     nl->npairs++;
+    return 1;
+}
+
+/* After the pairs are in: pad them to whole vectors, size the force slots
+ * and index each grain's slots in pair order. */
+static int finish_list(jam_nlist *nl)
+{
+    const int n = nl->n, np = nl->npairs;
+    if (!reserve(nl, np))
+        return 0;
+    for (int p = np; p < np + JAM_NLIST_PAD; p++) {
+        nl->pi[p] = np ? nl->pi[np - 1] : 0;
+        nl->pj[p] = np ? nl->pj[np - 1] : (n > 1);
+        nl->touch[p] = 0;
+        if (nl->ft)
+            nl->ft[p] = nl->ap[p] = 0.0;
+    }
+    if (nl->slot_cap < nl->cap) {
+        size_t ns = 2 * (size_t)nl->cap;
+        if (!grow((void **)&nl->slot_fx, sizeof(double), (int)ns) ||
+            !grow((void **)&nl->slot_fy, sizeof(double), (int)ns) ||
+            (nl->ft && !grow((void **)&nl->slot_tq, sizeof(double), (int)ns)))
+            return 0;
+        nl->slot_cap = nl->cap;
+    }
+    nl->jslot = nl->cap;
+    if (nl->adj_cap < 2 * np + 1) {
+        if (!grow((void **)&nl->adj, sizeof(int), 2 * np + 1))
+            return 0;
+        nl->adj_cap = 2 * np + 1;
+    }
+    if (!nl->adj_start && !grow((void **)&nl->adj_start, sizeof(int), n + 1))
+        return 0;
+    /* counting sort by grain; scanning pairs in order keeps pair order */
+    int *start = nl->adj_start;
+    memset(start, 0, (size_t)(n + 1) * sizeof *start);
+    for (int p = 0; p < np; p++) {
+        start[nl->pi[p] + 1]++;
+        start[nl->pj[p] + 1]++;
+    }
+    for (int m = 0; m < n; m++)
+        start[m + 1] += start[m];
+    int *fill = nl->next;   /* free until the next build */
+    memcpy(fill, start, (size_t)n * sizeof *fill);
+    for (int p = 0; p < np; p++) {
+        nl->adj[fill[nl->pi[p]]++] = p;
+        nl->adj[fill[nl->pj[p]]++] = nl->jslot + p;
+    }
     return 1;
 }
 
@@ -166,6 +225,8 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
             b++;
         }
     }
+    if (!finish_list(nl))
+        return JAM_FAIL(JAM_ERR_NOMEM, "force slots for %d pairs", nl->npairs);
     memcpy(nl->x0, x, (size_t)n * sizeof *x);
     memcpy(nl->y0, y, (size_t)n * sizeof *y);
     nl->rs0 = rs;

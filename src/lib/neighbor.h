@@ -1,26 +1,40 @@
 /* neighbor.h — Verlet pair list built from a cell grid, carrying the
- * per-pair contact history (tangential force, in-contact flag).
+ * per-pair contact history (tangential force, in-contact flag), and the
+ * per-grain index of its pairs that the force loop sums over.
  *
- * Pairs are kept sorted by (i, j), i < j.  Forces are summed in that order,
- * and pairs beyond contact contribute nothing, so results do not depend on
- * when the list is rebuilt — which is what makes resumed runs bit-identical. */
+ * Pairs are kept sorted by (i, j), i < j.  Each grain's forces are summed
+ * over its pairs in that order, and pairs beyond contact add exact zeros, so
+ * results do not depend on when the list is rebuilt — which is what makes
+ * resumed runs bit-identical.
+ *
+ * Every per-pair array holds JAM_NLIST_PAD entries past npairs: the force
+ * loop runs over whole vectors.  The padding pairs repeat the last pair;
+ * their flags, history and slots are scratch. */
 #ifndef JAM_NEIGHBOR_H
 #define JAM_NEIGHBOR_H
 
 #include "status.h"
 
+#define JAM_NLIST_PAD 8
+
 typedef struct {
-    int npairs, cap;
+    int npairs, cap;        /* cap >= npairs + JAM_NLIST_PAD */
     int *pi, *pj;
     double *ft;             /* tangential force history (NULL: frictionless) */
     double *ap;             /* contact radius at the last evaluation (with ft) */
     unsigned char *touch;   /* 1 if the pair overlapped at the last evaluation */
+    /* The action of pair p on grain i is kept in slot p, on grain j in slot
+     * jslot + p (force x, y and, with history, torque); grain m's slots, in
+     * pair order, are adj[adj_start[m] .. adj_start[m + 1]). */
+    int jslot;
+    double *slot_fx, *slot_fy, *slot_tq;
+    int *adj_start, *adj;
     /* state at the last build, for the rebuild test */
     double *x0, *y0;
     double rs0, skin_abs;
     long builds;
     /* scratch */
-    int n, *head, *next, *cand, ncand_cap;
+    int n, *head, *next, *cand, ncand_cap, slot_cap, adj_cap;
     int *old_pi, *old_pj, old_cap;
     double *old_ft, *old_ap;
     unsigned char *old_touch;

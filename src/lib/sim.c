@@ -5,6 +5,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,207 +29,194 @@ static inline double wrap_diff(double d, double L, double hL)
  * off costs nothing: with FRIC = 0 no tangential history, torque or spin is
  * touched.
  *
- * Pass 1 runs over every listed pair without branches: it finds the touching
- * ones (updating the in-contact flags, the change count and the history of
- * lost contacts) and compacts them, with their separations and radii, into
- * scratch arrays.  Pass 2 evaluates the contact law on the touching pairs, in
- * blocks: the arithmetic runs on W contacts at once (SSE2/AVX2/AVX-512 lanes,
- * or W = 1), then a scalar loop adds the results in contact order.  Every
- * lane does exactly the scalar operations (IEEE add, multiply, divide, sqrt,
- * and min/max with the semantics of the scalar a < b ? a : b; no FMA), and
- * every sum runs in pair order, so the results are the same to the last bit
- * for every vector width — and as for one plain loop over the pairs. */
-
-static inline __attribute__((always_inline)) int
-pass1(jam_sim *s, const int FRIC)
-{
-    const int np = s->nl.npairs;
-    const double L = s->L, hL = 0.5 * L, rs = s->rs;
-    const double *restrict x = s->x, *restrict y = s->y, *restrict r0 = s->r0;
-    const int *restrict pi = s->nl.pi, *restrict pj = s->nl.pj;
-    double *restrict hist = s->nl.ft, *restrict ap = s->nl.ap;
-    unsigned char *restrict touch = s->nl.touch;
-    int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j;
-    double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy, *restrict cd2 = s->c_d2;
-    double *restrict cRi = s->c_Ri, *restrict cRj = s->c_Rj;
-    long changes = 0;
-    int ncon = 0;
-    for (int p = 0; p < np; p++) {
-        const int i = pi[p], j = pj[p];
-        const double dx = wrap_diff(x[j] - x[i], L, hL);
-        const double dy = wrap_diff(y[j] - y[i], L, hL);
-        const double Ri = rs * r0[i], Rj = rs * r0[j], sum = Ri + Rj;
-        const double d2 = dx * dx + dy * dy;
-        const int t = !(d2 >= sum * sum), was = touch[p];
-        changes += t ^ was;
-        touch[p] = (unsigned char)t;
-        if (FRIC && was > t)
-            hist[p] = ap[p] = 0.0;   /* a lost contact forgets its spring (rare: a branch) */
-        cp[ncon] = p;
-        ci[ncon] = i;
-        cj[ncon] = j;
-        cdx[ncon] = dx;
-        cdy[ncon] = dy;
-        cd2[ncon] = d2;
-        cRi[ncon] = Ri;
-        cRj[ncon] = Rj;
-        ncon += t;
-    }
-    /* pad to a whole vector with copies of the last contact (results unused) */
-    for (int c = ncon; ncon > 0 && c < ncon + 8; c++) {
-        cp[c] = cp[ncon - 1];
-        ci[c] = ci[ncon - 1];
-        cj[c] = cj[ncon - 1];
-        cdx[c] = cdx[ncon - 1];
-        cdy[c] = cdy[ncon - 1];
-        cd2[c] = cd2[ncon - 1];
-        cRi[c] = cRi[ncon - 1];
-        cRj[c] = cRj[ncon - 1];
-    }
-    s->changes += changes;
-    return ncon;
-}
-
-#define BLK 64                  /* contacts per block of pass 2 */
-
-/* Per-block inputs gathered for the lanes, and outputs. */
-typedef struct {
-    double vxi[BLK], vxj[BLK], vyi[BLK], vyj[BLK], wi[BLK], wj[BLK];
-    double imi[BLK], imj[BLK], h[BLK], ap[BLK];
-    double gx[BLK], gy[BLK], ti[BLK], tj[BLK], vir[BLK], fn[BLK], dl[BLK], k[BLK];
-} block_buf;
+ * Pass 1 runs over every listed pair, W pairs at a time (SSE2/AVX2/AVX-512
+ * lanes, or W = 1), without compaction: it gathers both grains' state,
+ * evaluates the contact law, updates the in-contact flags, the history and
+ * the change count, and writes the pair's action on each grain into its two
+ * force slots — exact zeros (a select, not a product) where the pair does
+ * not touch.  Pass 2 adds up each grain's slots in pair order.  Every lane
+ * does exactly the scalar operations (IEEE add, multiply, divide, sqrt, and
+ * min/max with the semantics of the scalar a < b ? a : b; no FMA), and every
+ * sum runs in pair order (the virial lane by lane), so the results are the
+ * same to the last bit for every vector width.  Adding an exact zero leaves
+ * a sum unchanged (sums start at +0 and never become -0), so pairs beyond
+ * contact — which pairs are listed, i.e. when the list was rebuilt — change
+ * nothing. */
 
 #define VLOAD(V, p) __extension__({ V v_; memcpy(&v_, (p), sizeof v_); v_; })
 #define VSTORE(p, v) __extension__({ __typeof__(v) v_ = (v); memcpy((p), &v_, sizeof v_); })
 
-/* Pass 2 for vector type V of W lanes; VSQRT, VMIN(a, b) = a < b ? a : b
- * and VMAX(a, b) = a > b ? a : b lane by lane. */
-#define DEFINE_PASS2(SUF, ATTR, V, W, VSQRT, VMIN, VMAX)                              \
+/* Pass 1 for vector type V of W lanes with index vector VI; VSQRT,
+ * VMIN(a, b) = a < b ? a : b and VMAX(a, b) = a > b ? a : b lane by lane,
+ * VGATHER(base, ip) = base[ip[l]] lane by lane (ip: W indices in memory,
+ * read as scalars), VNEAR(base, off) = base[off] for an index vector 0 <= off < W
+ * (base[0 .. W) readable: the grain arrays are padded); VFLAGS(mask) = the
+ * lanes as bytes 0/1, lane l in byte l. */
+#define DEFINE_PAIRS(SUF, ATTR, V, VI, W, VSQRT, VMIN, VMAX, VGATHER, VNEAR, VFLAGS)  \
 static inline __attribute__((always_inline)) ATTR void                                 \
-pass2_##SUF(jam_sim *s, int ncon, const int HERTZ, const int FRIC, const int DASH)     \
+pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)               \
 {                                                                                      \
+    typedef __typeof__((V){0} < (V){0}) VM;   /* lane mask: all ones or zero */       \
+    jam_nlist *nl = &s->nl;                                                            \
+    const int np = nl->npairs, jslot = nl->jslot;                                      \
+    const double L = s->L, hL = 0.5 * L, rs = s->rs;                                   \
     const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;        \
     const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, m_scale = s->m_scale;  \
+    const double *restrict x = s->x, *restrict y = s->y;                             \
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;      \
-    const double *restrict invm0 = s->invm0;                                           \
-    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;          \
-    double *restrict hist = s->nl.ft, *restrict aprev = s->nl.ap;                      \
+    const double *restrict pr0i = s->pair_r0i, *restrict pr0j = s->pair_r0j;          \
+    const double *restrict pim = s->pair_invm;                                         \
+    const int *restrict pi = nl->pi, *restrict pj = nl->pj;                           \
+    double *restrict hist = nl->ft, *restrict aprev = nl->ap;                          \
+    unsigned char *restrict touch = nl->touch;                                         \
+    double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;                  \
+    double *restrict stq = nl->slot_tq;                                                \
     const int rescale = HERTZ && FRIC && s->sc.mindlin_rescale;                        \
-    const int *restrict cp = s->c_pair, *restrict ci = s->c_i, *restrict cj = s->c_j; \
-    const double *restrict cdx = s->c_dx, *restrict cdy = s->c_dy;                    \
-    const double *restrict cd2 = s->c_d2, *restrict cRi = s->c_Ri, *restrict cRj = s->c_Rj; \
-    double virial = 0, kmax = 0, fn_sum = 0, delta_sum = 0;                           \
-    block_buf B;                                                                       \
-    for (int c0 = 0; c0 < ncon; c0 += BLK) {                                           \
-        const int cnt = ncon - c0 < BLK ? ncon - c0 : BLK;                             \
-        const int padded = (cnt + W - 1) / W * W;                                      \
-        if (DASH || FRIC)                                                              \
-            for (int b = 0; b < padded; b++) {   /* gather (padding: copies) */       \
-                const int c = c0 + b, i = ci[c], j = cj[c];                            \
-                B.vxi[b] = vx[i]; B.vxj[b] = vx[j];                                    \
-                B.vyi[b] = vy[i]; B.vyj[b] = vy[j];                                    \
-                if (FRIC) {                                                            \
-                    B.wi[b] = w[i]; B.wj[b] = w[j];                                    \
-                    B.h[b] = hist[cp[c]];                                              \
-                    B.ap[b] = aprev[cp[c]];                                            \
-                }                                                                      \
-                if (DASH) {                                                            \
-                    B.imi[b] = invm0[i]; B.imj[b] = invm0[j];                          \
-                }                                                                      \
-            }                                                                          \
-        for (int b = 0; b < padded; b += W) {                                          \
-            const int c = c0 + b;                                                      \
-            const V dx = VLOAD(V, cdx + c), dy = VLOAD(V, cdy + c);                    \
-            const V Ri = VLOAD(V, cRi + c), Rj = VLOAD(V, cRj + c), sum = Ri + Rj;    \
-            const V d = VSQRT(VLOAD(V, cd2 + c)), delta = sum - d;                    \
-            const V nx = dx / d, ny = dy / d;                                          \
-            V fn, k;                                                                   \
-            if (HERTZ) {                                                               \
-                const V a = VSQRT(Ri * Rj / sum * delta);   /* contact radius */      \
-                fn = (2.0 / 3.0) * a * delta;   /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */ \
-                k = a;                          /* dF/d delta = 2 E* a */              \
-            } else {                                                                   \
-                fn = kn_lin * delta;                                                   \
-                k = (V){0} + kn_lin;                                                   \
-            }                                                                          \
-            V fnt = fn, ftt = (V){0}, eta = (V){0};                                    \
-            const V vxi = VLOAD(V, B.vxi + b), vxj = VLOAD(V, B.vxj + b);              \
-            const V vyi = VLOAD(V, B.vyi + b), vyj = VLOAD(V, B.vyj + b);              \
-            if (DASH) {                                                                \
-                const V mstar = 1.0 / ((VLOAD(V, B.imi + b) + VLOAD(V, B.imj + b)) * m_scale); \
-                eta = zeta2 * VSQRT(mstar * k);                                        \
-                const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;                      \
-                fnt -= eta * vn;                /* opposes approach/separation */      \
-            }                                                                          \
-            if (FRIC) {                                                                \
-                const V kt = kt_ratio * k;                                             \
-                const V ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;                  \
-                const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                    \
-                             VLOAD(V, B.wi + b) * ri + VLOAD(V, B.wj + b) * rj;        \
-                /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading     \
-                 * rescale below; the Coulomb cut uses the elastic F_n. */             \
-                const V cap = mu * fn;                                                 \
-                V f = VLOAD(V, B.h + b);                                               \
-                if (rescale) {                                                         \
-                    /* Unloading (a < a_prev) scales F_t by a/a_prev, so that the      \
-                     * spring energy F_t^2/(2 k_t(a)) cannot grow as k_t falls         \
-                     * (LAMMPS mindlin_rescale/force).  a_prev = 0: new contact. */    \
-                    const V ratio = k / VLOAD(V, B.ap + b);                            \
-                    f = f * VMIN(ratio, (V){0} + 1.0);                                 \
-                    VSTORE(B.ap + b, k);                                               \
-                }                                                                      \
-                f = f - kt * vt * dt;                                                  \
-                f = VMIN(cap, f);               /* f > cap ? cap : f */                \
-                f = VMAX(-cap, f);              /* f < -cap ? -cap : f */              \
-                VSTORE(B.h + b, f);                                                    \
-                ftt = f;                                                               \
-                if (DASH) {                                                            \
-                    ftt -= eta * vt;                                                   \
-                    ftt = VMIN(cap, ftt);                                              \
-                    ftt = VMAX(-cap, ftt);                                             \
-                }                                                                      \
-                VSTORE(B.ti + b, ri * ftt);                                            \
-                VSTORE(B.tj + b, rj * ftt);                                            \
-                k = VMAX(kt, k);                /* kt > k ? kt : k */                  \
-            }                                                                          \
-            VSTORE(B.k + b, k);                                                        \
-            VSTORE(B.vir + b, d * fn);                                                 \
-            VSTORE(B.fn + b, fn);                                                      \
-            VSTORE(B.dl + b, delta);                                                   \
-            /* on i: -F_n n + F_t t, t = (-n_y, n_x) */                                \
-            VSTORE(B.gx + b, -fnt * nx - ftt * ny);                                    \
-            VSTORE(B.gy + b, -fnt * ny + ftt * nx);                                    \
+    const int sums = s->sums_due;                                                      \
+    const V zero = (V){0};                                                             \
+    VM lane;                                                                           \
+    for (int l = 0; l < W; l++)                                                        \
+        lane[l] = l;                                                                   \
+    double virial = 0, fn_sum = 0, delta_sum = 0;                                      \
+    V kmax = zero;                                                                     \
+    long changes = 0;                                                                  \
+    int ncon = 0;                                                                      \
+    for (int p = 0; p < np; p += W) {                                                  \
+        const VI i = VLOAD(VI, pi + p);                                                \
+        /* The list is sorted by i and rows are short, so the i side is nearly      \
+         * always a window of W grains: one load and a lane permutation each. */      \
+        V xi, yi, vxi = zero, vyi = zero, wi = zero;                                   \
+        const int i0 = pi[p];                                                          \
+        if (pi[p + W - 1] - i0 < W) {                                                  \
+            const VI o = i - i0;                                                       \
+            xi = VNEAR(x + i0, o); yi = VNEAR(y + i0, o);                              \
+            if (DASH || FRIC) { vxi = VNEAR(vx + i0, o); vyi = VNEAR(vy + i0, o); }    \
+            if (FRIC) wi = VNEAR(w + i0, o);                                           \
+        } else {                                                                       \
+            xi = VGATHER(x, pi + p); yi = VGATHER(y, pi + p);                          \
+            if (DASH || FRIC) { vxi = VGATHER(vx, pi + p); vyi = VGATHER(vy, pi + p); }\
+            if (FRIC) wi = VGATHER(w, pi + p);                                         \
         }                                                                              \
-        for (int b = 0; b < cnt; b++) {   /* add up in contact order */               \
-            const int c = c0 + b, i = ci[c], j = cj[c];                                \
-            virial += B.vir[b];                                                        \
-            fn_sum += B.fn[b];                                                         \
-            delta_sum += B.dl[b];                                                      \
-            kmax = B.k[b] > kmax ? B.k[b] : kmax;                                      \
-            if (FRIC) {                                                                \
-                hist[cp[c]] = B.h[b];                                                  \
-                if (rescale)                                                           \
-                    aprev[cp[c]] = B.ap[b];                                            \
-                tq[i] += B.ti[b];                                                      \
-                tq[j] += B.tj[b];                                                      \
+        V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi;                  \
+        dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */      \
+        dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));                        \
+        const V Ri = rs * VLOAD(V, pr0i + p), Rj = rs * VLOAD(V, pr0j + p);            \
+        const V sum = Ri + Rj;                                                         \
+        const V d2 = dx * dx + dy * dy;                                                \
+        const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));                     \
+        {   /* flags as W bytes of 0/1 (padding: 0, 0) */                              \
+            uint64_t was = 0, now = VFLAGS(t);                                         \
+            memcpy(&was, touch + p, W);                                                \
+            memcpy(touch + p, &now, W);                                                \
+            changes += __builtin_popcountll(was ^ now);                                \
+            ncon += __builtin_popcountll(now);                                         \
+        }                                                                              \
+        const V d = VSQRT(d2), delta = sum - d;                                        \
+        const V nx = dx / d, ny = dy / d;                                              \
+        V fn, k;                                                                       \
+        if (HERTZ) {                                                                   \
+            const V a = VSQRT(Ri * Rj / sum * delta);   /* contact radius */          \
+            fn = (2.0 / 3.0) * a * delta;   /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */     \
+            k = a;                          /* dF/d delta = 2 E* a */                  \
+        } else {                                                                       \
+            fn = kn_lin * delta;                                                       \
+            k = zero + kn_lin;                                                         \
+        }                                                                              \
+        V fnt = fn, ftt = zero, eta = zero;                                            \
+        V vxj = zero, vyj = zero;                                                      \
+        if (DASH || FRIC) {                                                            \
+            vxj = VGATHER(vx, pj + p);                                                      \
+            vyj = VGATHER(vy, pj + p);                                                      \
+        }                                                                              \
+        if (DASH) {                                                                    \
+            const V mstar = 1.0 / (VLOAD(V, pim + p) * m_scale);                       \
+            eta = zeta2 * VSQRT(mstar * k);                                            \
+            const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;                          \
+            fnt -= eta * vn;                /* opposes approach/separation */          \
+        }                                                                              \
+        if (FRIC) {                                                                    \
+            const V kt = kt_ratio * k;                                                 \
+            const V ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;                      \
+            const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                        \
+                         wi * ri + VGATHER(w, pj + p) * rj;                                 \
+            /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading         \
+             * rescale below; the Coulomb cut uses the elastic F_n. */                 \
+            const V cap = mu * fn;                                                     \
+            V f = VLOAD(V, hist + p);                                                  \
+            if (rescale) {                                                             \
+                /* Unloading (a < a_prev) scales F_t by a/a_prev, so that the          \
+                 * spring energy F_t^2/(2 k_t(a)) cannot grow as k_t falls             \
+                 * (LAMMPS mindlin_rescale/force).  a_prev = 0: new contact. */        \
+                const V ratio = k / VLOAD(V, aprev + p);                               \
+                f = f * VMIN(ratio, zero + 1.0);                                       \
+                VSTORE(aprev + p, VSEL(t, k, zero));                                   \
             }                                                                          \
-            fx[i] += B.gx[b];                                                          \
-            fy[i] += B.gy[b];                                                          \
-            fx[j] -= B.gx[b];                                                          \
-            fy[j] -= B.gy[b];                                                          \
+            f = f - kt * vt * dt;                                                      \
+            f = VMIN(cap, f);               /* f > cap ? cap : f */                    \
+            f = VMAX(-cap, f);              /* f < -cap ? -cap : f */                  \
+            VSTORE(hist + p, VSEL(t, f, zero));   /* a lost contact forgets it */      \
+            ftt = f;                                                                   \
+            if (DASH) {                                                                \
+                ftt -= eta * vt;                                                       \
+                ftt = VMIN(cap, ftt);                                                  \
+                ftt = VMAX(-cap, ftt);                                                 \
+            }                                                                          \
+            VSTORE(stq + p, VSEL(t, ri * ftt, zero));                                  \
+            VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));                          \
+            k = VMAX(kt, k);                /* kt > k ? kt : k */                      \
+        }                                                                              \
+        kmax = VMAX(VSEL(t, k, zero), kmax);                                           \
+        /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */                 \
+        const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);                              \
+        const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);                              \
+        VSTORE(sfx + p, gx);                                                           \
+        VSTORE(sfy + p, gy);                                                           \
+        VSTORE(sfx + jslot + p, -gx);                                                  \
+        VSTORE(sfy + jslot + p, -gy);                                                  \
+        const V vir = VSEL(t, d * fn, zero);                                           \
+        for (int l = 0; l < W; l++)     /* in pair order */                            \
+            virial += vir[l];                                                          \
+        if (sums) {                     /* for the stopping rule only */               \
+            const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);               \
+            for (int l = 0; l < W; l++) {                                              \
+                fn_sum += fnm[l];                                                      \
+                delta_sum += dlm[l];                                                   \
+            }                                                                          \
         }                                                                              \
     }                                                                                  \
-    const double L = s->L, p = virial / (2.0 * L * L);                                 \
-    s->p_hat = HERTZ ? p / s->rs : p / kn_lin;                                         \
-    s->kmax = kmax;                                                                    \
+    double km = 0;                                                                     \
+    for (int l = 0; l < W; l++)                                                        \
+        km = kmax[l] > km ? kmax[l] : km;                                              \
+    const double p_virial = virial / (2.0 * L * L);                                    \
+    s->p_hat = HERTZ ? p_virial / rs : p_virial / kn_lin;                              \
+    s->kmax = km;                                                                      \
     s->ncontacts = ncon;                                                               \
-    s->fn_sum = fn_sum;                                                                \
-    s->delta_sum = delta_sum;                                                          \
+    if (sums) {                                                                        \
+        s->fn_sum = fn_sum;                                                            \
+        s->delta_sum = delta_sum;                                                      \
+    }                                                                                  \
+    s->changes += changes;                                                             \
 }
 
-#define SCALAR_MIN(a, b) ((a) < (b) ? (a) : (b))
-#define SCALAR_MAX(a, b) ((a) > (b) ? (a) : (b))
-DEFINE_PASS2(w1, , double, 1, sqrt, SCALAR_MIN, SCALAR_MAX)
+/* a where the mask m is set, else b (bit select: exact, NaN-safe) */
+#define VSEL(m, a, b)                                                                  \
+    ((__typeof__(a))(((__typeof__(m))(a) & (m)) | ((__typeof__(m))(b) & ~(m))))
+
+/* W = 1: one-lane vectors, scalar instructions. */
+typedef double jam_v1d __attribute__((vector_size(8)));
+typedef int jam_v1i __attribute__((vector_size(4)));
+#define V1_SQRT(a) ((jam_v1d){sqrt((a)[0])})
+#define V1_MIN(a, b) ((jam_v1d){(a)[0] < (b)[0] ? (a)[0] : (b)[0]})
+#define V1_MAX(a, b) ((jam_v1d){(a)[0] > (b)[0] ? (a)[0] : (b)[0]})
+#define V1_GATHER(base, idx) ((jam_v1d){(base)[(idx)[0]]})
+/* lanes of a mask as bytes 0/1 of a little-endian word, for W <= 4 */
+#define LANE_FLAGS(m) __extension__({                                                 \
+    uint64_t f_ = 0;                                                                   \
+    for (int l_ = 0; l_ < (int)(sizeof(m) / 8); l_++)                                  \
+        f_ |= (uint64_t)((m)[l_] & 1) << (8 * l_);                                     \
+    f_; })
+DEFINE_PAIRS(w1, , jam_v1d, jam_v1i, 1, V1_SQRT, V1_MIN, V1_MAX, V1_GATHER, V1_GATHER,
+             LANE_FLAGS)
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -236,28 +224,69 @@ DEFINE_PASS2(w1, , double, 1, sqrt, SCALAR_MIN, SCALAR_MAX)
 typedef double jam_v2d __attribute__((vector_size(16)));
 typedef double jam_v4d __attribute__((vector_size(32)));
 typedef double jam_v8d __attribute__((vector_size(64)));
-DEFINE_PASS2(w2, , jam_v2d, 2, _mm_sqrt_pd, _mm_min_pd, _mm_max_pd)
-DEFINE_PASS2(w4, __attribute__((target("avx2"))), jam_v4d, 4, _mm256_sqrt_pd,
-             _mm256_min_pd, _mm256_max_pd)
-DEFINE_PASS2(w8, __attribute__((target("avx512f"))), jam_v8d, 8, _mm512_sqrt_pd,
-             _mm512_min_pd, _mm512_max_pd)
+typedef int jam_v2i __attribute__((vector_size(8)));
+typedef int jam_v4i __attribute__((vector_size(16)));
+typedef int jam_v8i __attribute__((vector_size(32)));
+/* Element loads beat the hardware gathers here (AMD Zen 4: about 4 ns per
+ * 8-lane vgatherdpd, 0.3 ns per element load). */
+#define V2_GATHER(base, idx) ((jam_v2d){(base)[(idx)[0]], (base)[(idx)[1]]})
+#define V4_GATHER(base, idx)                                                           \
+    ((jam_v4d){(base)[(idx)[0]], (base)[(idx)[1]], (base)[(idx)[2]], (base)[(idx)[3]]})
+#define V8_GATHER(base, idx)                                                           \
+    ((jam_v8d){(base)[(idx)[0]], (base)[(idx)[1]], (base)[(idx)[2]], (base)[(idx)[3]], \
+               (base)[(idx)[4]], (base)[(idx)[5]], (base)[(idx)[6]], (base)[(idx)[7]]})
+/* a window of W doubles, permuted: AVX2 moves 32-bit halves, AVX-512 lanes */
+#define V4_NEAR(base, off) __extension__({                                             \
+    __m256i q_ = _mm256_slli_epi64(_mm256_cvtepu32_epi64((__m128i)(off)), 1);          \
+    q_ = _mm256_or_si256(q_, _mm256_slli_epi64(_mm256_add_epi64(q_, _mm256_set1_epi64x(1)), 32)); \
+    (jam_v4d)_mm256_permutevar8x32_ps(_mm256_loadu_ps((const float *)(base)), q_); })
+#define V8_NEAR(base, off)                                                             \
+    ((jam_v8d)_mm512_permutexvar_pd(_mm512_cvtepi32_epi64((__m256i)(off)), _mm512_loadu_pd(base)))
+/* AVX-512: one byte per 64-bit lane (vpmovqb) */
+#define V8_FLAGS(m) __extension__({                                                    \
+    uint64_t f_;                                                                       \
+    __m128i b_ = _mm512_cvtepi64_epi8((__m512i)(m) & _mm512_set1_epi64(1));            \
+    memcpy(&f_, &b_, 8);                                                               \
+    f_; })
+DEFINE_PAIRS(w2, , jam_v2d, jam_v2i, 2, _mm_sqrt_pd, _mm_min_pd, _mm_max_pd, V2_GATHER,
+             V2_GATHER, LANE_FLAGS)
+DEFINE_PAIRS(w4, __attribute__((target("avx2"))), jam_v4d, jam_v4i, 4, _mm256_sqrt_pd,
+             _mm256_min_pd, _mm256_max_pd, V4_GATHER, V4_NEAR, LANE_FLAGS)
+DEFINE_PAIRS(w8, __attribute__((target("avx512f"))), jam_v8d, jam_v8i, 8, _mm512_sqrt_pd,
+             _mm512_min_pd, _mm512_max_pd, V8_GATHER, V8_NEAR, V8_FLAGS)
 #endif
 
+/* Pass 2: each grain's force (and torque) is the sum of its slots in pair
+ * order, starting from +0. */
 static inline __attribute__((always_inline)) void
-force_zero(jam_sim *s, const int FRIC)
+sum_slots(jam_sim *s, const int FRIC)
 {
-    memset(s->fx, 0, (size_t)s->n * sizeof *s->fx);
-    memset(s->fy, 0, (size_t)s->n * sizeof *s->fy);
-    if (FRIC)
-        memset(s->tq, 0, (size_t)s->n * sizeof *s->tq);
+    const jam_nlist *nl = &s->nl;
+    const int *restrict start = nl->adj_start, *restrict adj = nl->adj;
+    const double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
+    const double *restrict stq = nl->slot_tq;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    for (int m = 0; m < s->n; m++) {
+        double ax = 0.0, ay = 0.0, at = 0.0;
+        for (int e = start[m]; e < start[m + 1]; e++) {
+            const int q = adj[e];
+            ax += sfx[q];
+            ay += sfy[q];
+            if (FRIC)
+                at += stq[q];
+        }
+        fx[m] = ax;
+        fy[m] = ay;
+        if (FRIC)
+            tq[m] = at;
+    }
 }
 
 #define KERNEL_W(name, SUF, ATTR, H, F, D)                                             \
     static ATTR void name##_##SUF(jam_sim *s)                                          \
     {                                                                                  \
-        int ncon = pass1(s, F);                                                        \
-        force_zero(s, F);                                                              \
-        pass2_##SUF(s, ncon, H, F, D);                                                 \
+        pairs_##SUF(s, H, F, D);                                                       \
+        sum_slots(s, F);                                                               \
     }
 #ifdef JAM_X86_SIMD
 #define KERNEL(name, H, F, D)                                                          \
@@ -324,10 +353,11 @@ static jam_status evaluate_now(jam_sim *s);
 static jam_status alloc_state(jam_sim *s, int n)
 {
     s->n = n;
+    /* padded: the force loop reads windows of up to 8 grains from any i */
     double **arr[] = {&s->x, &s->y, &s->vx, &s->vy, &s->w, &s->fx, &s->fy,
                       &s->tq, &s->r0, &s->invm0, &s->invI0};
     for (size_t k = 0; k < sizeof arr / sizeof *arr; k++)
-        if (!(*arr[k] = calloc((size_t)n, sizeof(double))))
+        if (!(*arr[k] = calloc((size_t)n + JAM_NLIST_PAD, sizeof(double))))
             return JAM_FAIL(JAM_ERR_NOMEM, "state for %d grains", n);
     return JAM_OK;
 }
@@ -337,8 +367,7 @@ void jam_sim_free(jam_sim *s)
     free(s->x); free(s->y); free(s->vx); free(s->vy); free(s->w);
     free(s->fx); free(s->fy); free(s->tq); free(s->r0);
     free(s->invm0); free(s->invI0);
-    free(s->c_pair); free(s->c_i); free(s->c_j);
-    free(s->c_dx); free(s->c_dy); free(s->c_d2); free(s->c_Ri); free(s->c_Rj);
+    free(s->pair_r0i); free(s->pair_r0j); free(s->pair_invm);
     jam_nlist_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
@@ -566,40 +595,47 @@ jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing 
 
 /* ---- integration ------------------------------------------------------ */
 
-/* The force loop's scratch must hold every listed pair, plus padding to a
- * whole vector. */
-static jam_status ensure_scratch(jam_sim *s)
-{
-    int need = s->nl.npairs + 8;
-    if (need <= s->c_cap)
-        return JAM_OK;
-    int cap = need + need / 4 + 64;
-    int ok = 1;
-    int **iarr[] = {&s->c_pair, &s->c_i, &s->c_j};
-    for (size_t k = 0; k < 3 && ok; k++) {
-        int *q = realloc(*iarr[k], (size_t)cap * sizeof *q);
-        if (q)
-            *iarr[k] = q;
-        ok = q != NULL;
-    }
-    double **arr[] = {&s->c_dx, &s->c_dy, &s->c_d2, &s->c_Ri, &s->c_Rj};
-    for (size_t k = 0; k < 5 && ok; k++) {
-        double *q = realloc(*arr[k], (size_t)cap * sizeof *q);
-        if (q)
-            *arr[k] = q;
-        ok = q != NULL;
-    }
-    if (!ok)
-        return JAM_FAIL(JAM_ERR_NOMEM, "force scratch for %d pairs", need);
-    s->c_cap = cap;
-    return JAM_OK;
-}
-
 static jam_status rebuild(jam_sim *s)
 {
     jam_status st = jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
                                     s->L, s->sc.skin * s->rs);
     s->disp = 0.0;
+    return st;
+}
+
+/* Per-pair copies of the grain constants the force loop needs (radii, the
+ * sum of inverse masses), so that it reads them in order instead of
+ * gathering them; renewed after every list build, wherever it happened. */
+static jam_status pair_constants(jam_sim *s)
+{
+    const jam_nlist *nl = &s->nl;
+    if (s->pair_builds == nl->builds && s->pair_cap >= nl->cap)
+        return JAM_OK;
+    if (s->pair_cap < nl->cap) {
+        double **arr[] = {&s->pair_r0i, &s->pair_r0j, &s->pair_invm};
+        for (size_t k = 0; k < 3; k++) {
+            double *q = realloc(*arr[k], (size_t)nl->cap * sizeof *q);
+            if (!q)
+                return JAM_FAIL(JAM_ERR_NOMEM, "pair constants for %d pairs", nl->cap);
+            *arr[k] = q;
+        }
+        s->pair_cap = nl->cap;
+    }
+    for (int p = 0; p < nl->npairs + JAM_NLIST_PAD; p++) {
+        const int i = nl->pi[p], j = nl->pj[p];
+        s->pair_r0i[p] = s->r0[i];
+        s->pair_r0j[p] = s->r0[j];
+        s->pair_invm[p] = s->invm0[i] + s->invm0[j];
+    }
+    s->pair_builds = nl->builds;
+    return JAM_OK;
+}
+
+static jam_status forces(jam_sim *s)
+{
+    jam_status st = pair_constants(s);
+    if (!st)
+        s->forces(s);
     return st;
 }
 
@@ -623,6 +659,7 @@ jam_status jam_sim_evaluate(jam_sim *s)
 {
     double dt = s->dt;
     s->dt = 0.0;
+    s->sums_due = 1;
     jam_status st = evaluate_now(s);
     s->dt = dt;
     return st;
@@ -637,11 +674,7 @@ static jam_status evaluate_now(jam_sim *s)
     } else {
         s->disp = max_disp(s);
     }
-    jam_status st = ensure_scratch(s);
-    if (st)
-        return st;
-    s->forces(s);
-    return JAM_OK;
+    return forces(s);
 }
 
 /* Evaluation inside the integrator: s->disp bounds every grain's move since
@@ -656,14 +689,11 @@ static jam_status evaluate_step(jam_sim *s)
         s->disp = max_disp(s);
         if (2.0 * s->disp + growth >= 0.999 * nl->skin_abs) {
             jam_status st = rebuild(s);
-            if (!st)
-                st = ensure_scratch(s);
             if (st)
                 return st;
         }
     }
-    s->forces(s);
-    return JAM_OK;
+    return forces(s);
 }
 
 double jam_sim_kinetic(const jam_sim *s)
@@ -824,9 +854,7 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
     } else {
         s->disp = max_disp(s);
     }
-    jam_status st = ensure_scratch(s);
-    if (st)
-        return st;
+    jam_status st;
     /* Rounding in x + dt v: a few ulps of L per step, added to the bound. */
     const double ulp_move = 8.0 * s->L * 2.220446049250313e-16;
     for (long k = 0; k < nsteps && !s->converged; k++) {
@@ -843,6 +871,7 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
             s->rs += s->dt * s->rs_dot;
             jam_sim_update_mass_scale(s);
         }
+        s->sums_due = (s->step + 1) % CHECK_EVERY == 0;
         st = evaluate_step(s);
         if (st)
             return st;

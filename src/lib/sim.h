@@ -37,7 +37,8 @@ struct jam_sim {
     double kmax;                 /* stiffest spring                           */
     long changes;                /* contacts made or broken since last check  */
     int ncontacts;
-    double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap) */
+    double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap),  */
+    int sums_due;                /* ... computed only when this is set        */
     /* damping */
     int stage;                   /* 0: damp_initial, 1: damp_final            */
     double t_c;                  /* contact time of the smallest pair at p_t  */
@@ -50,13 +51,13 @@ struct jam_sim {
     jam_force_fn forces;         /* specialised force loop, chosen once       */
     const char *force_kernel;    /* its name                                  */
     jam_nlist nl;
-    /* internal: cached constants and scratch of the force loop */
+    /* internal: cached constants of the force loop */
     double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
     double disp;                 /* bound on any grain's move since the last list build */
-    int c_cap;                   /* capacity of the compacted-contact scratch */
-    int *c_pair, *c_i, *c_j;     /* pair index and grains of each touching pair */
-    double *c_dx, *c_dy, *c_d2;  /* its separation                            */
-    double *c_Ri, *c_Rj;         /* its radii                                 */
+    double *pair_r0i, *pair_r0j; /* per listed pair: R0 of i and j, ...        */
+    double *pair_invm;           /* ... and 1/m0_i + 1/m0_j                   */
+    int pair_cap;                /* their capacity                            */
+    long pair_builds;            /* the list build they belong to             */
     int simd;                    /* vector width the force loop uses (1, 2, 4, 8) */
 };
 

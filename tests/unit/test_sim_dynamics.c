@@ -254,6 +254,67 @@ static void test_same_seed_same_state(void **state)
     jam_sim_free(&c);
 }
 
+/* The force loop runs W pairs at a time (1, 2, 4 or 8 lanes, JAM_SIMD caps
+ * it): every width must give the same bits, for every kernel. */
+static void test_every_width_same_state(void **state)
+{
+    (void)state;
+    struct { double mu; int law; double dash; } cases[] = {
+        {0.31, JAM_LAW_HERTZ, 0.0}, {0.0, JAM_LAW_HERTZ, 0.0},
+        {0.31, JAM_LAW_HERTZ, 0.2}, {0.5, JAM_LAW_LINEAR, 0.2}, {0.0, JAM_LAW_LINEAR, 0.0},
+    };
+    const char *widths[] = {"1", "2", "4", "8"};
+    for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
+        jam_scene sc = protocol_scene(cases[c].mu, 1e-3, cases[c].law);
+        sc.damp_contact = cases[c].dash;
+        unsigned long seed = jam_scene_point_seed(&sc, sc.mu, sc.p_target, 1);
+        jam_sim ref;
+        for (size_t k = 0; k < 4; k++) {
+            jam_sim s;
+            setenv("JAM_SIMD", widths[k], 1);
+            assert_ok(jam_sim_init_random(&s, &sc, seed));
+            unsetenv("JAM_SIMD");
+            assert_true(s.simd <= atoi(widths[k]));
+            assert_ok(jam_sim_advance(&s, 3000));
+            if (k == 0) {
+                ref = s;
+                assert_true(ref.simd == 1);
+                continue;
+            }
+            if (!same_state(&ref, &s))
+                fail_msg("%s mu = %g: width %d differs from width 1", s.force_kernel,
+                         sc.mu, s.simd);
+            jam_sim_free(&s);
+        }
+        jam_sim_free(&ref);
+    }
+}
+
+/* Which pairs are listed (the skin, hence when the list is rebuilt) must not
+ * change a single bit: pairs beyond contact add exact zeros. */
+static void test_list_rebuilds_do_not_matter(void **state)
+{
+    (void)state;
+    for (int fric = 0; fric < 2; fric++) {
+        jam_scene sc = protocol_scene(fric ? 0.2 : 0.0, 1e-3, JAM_LAW_HERTZ);
+        unsigned long seed = jam_scene_point_seed(&sc, sc.mu, sc.p_target, 3);
+        jam_sim a, b;
+        sc.skin = 0.02;
+        assert_ok(jam_sim_init_random(&a, &sc, seed));
+        sc.skin = 0.4;
+        assert_ok(jam_sim_init_random(&b, &sc, seed));
+        assert_ok(jam_sim_advance(&a, 5000));
+        assert_ok(jam_sim_advance(&b, 5000));
+        print_message("mu = %g: %ld list builds with skin 0.02, %ld with 0.4; %d vs %d pairs\n",
+                      sc.mu, a.nl.builds, b.nl.builds, a.nl.npairs, b.nl.npairs);
+        assert_true(a.nl.builds > 2 * b.nl.builds);   /* the lists really differ */
+        assert_true(b.nl.npairs > a.nl.npairs);
+        assert_true(same_state(&a, &b));
+        jam_sim_free(&a);
+        jam_sim_free(&b);
+    }
+}
+
 static void test_checkpoint_resume(void **state)
 {
     (void)state;
@@ -330,6 +391,8 @@ int main(void)
         cmocka_unit_test(test_protocol_linear),
         cmocka_unit_test(test_protocol_linear_frictionless),
         cmocka_unit_test(test_same_seed_same_state),
+        cmocka_unit_test(test_every_width_same_state),
+        cmocka_unit_test(test_list_rebuilds_do_not_matter),
         cmocka_unit_test_setup_teardown(test_checkpoint_resume, fx_setup_dir, fx_teardown_dir),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
