@@ -43,15 +43,17 @@ static inline double wrap_diff(double d, double L, double hL)
  * contact — which pairs are listed, i.e. when the list was rebuilt — change
  * nothing. */
 
+#define BLK 64                  /* pairs per block of the force loop */
+
 #define VLOAD(V, p) __extension__({ V v_; memcpy(&v_, (p), sizeof v_); v_; })
-#define VSTORE(p, v) __extension__({ __typeof__(v) v_ = (v); memcpy((p), &v_, sizeof v_); })
+#define VSTORE(p, v) __extension__({ __typeof__(v) s_ = (v); memcpy((p), &s_, sizeof s_); })
 
 /* Pass 1 for vector type V of W lanes with index vector VI; VSQRT,
  * VMIN(a, b) = a < b ? a : b and VMAX(a, b) = a > b ? a : b lane by lane,
  * VGATHER(base, ip) = base[ip[l]] lane by lane (ip: W indices in memory,
  * read as scalars), VNEAR(base, off) = base[off] for an index vector 0 <= off < W
- * (base[0 .. W) readable: the grain arrays are padded); VFLAGS(mask) = the
- * lanes as bytes 0/1, lane l in byte l. */
+ * (base[0 .. W) readable: the grain arrays are padded); VFLAGS(mask, out)
+ * stores the lanes as bytes 0/1 (lane l in byte l) into uint64_t out[2]. */
 #define DEFINE_PAIRS(SUF, ATTR, V, VI, W, VSQRT, VMIN, VMAX, VGATHER, VNEAR, VFLAGS)  \
 static inline __attribute__((always_inline)) ATTR void                                 \
 pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)               \
@@ -61,11 +63,11 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
     const int np = nl->npairs, jslot = nl->jslot;                                      \
     const double L = s->L, hL = 0.5 * L, rs = s->rs;                                   \
     const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;        \
-    const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, m_scale = s->m_scale;  \
+    const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, inv_mscale = 1.0 / s->m_scale; \
     const double *restrict x = s->x, *restrict y = s->y;                             \
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;      \
     const double *restrict pr0i = s->pair_r0i, *restrict pr0j = s->pair_r0j;          \
-    const double *restrict pim = s->pair_invm;                                         \
+    const double *restrict prs = s->pair_rstar0, *restrict pms = s->pair_mstar0;     \
     const int *restrict pi = nl->pi, *restrict pj = nl->pj;                           \
     double *restrict hist = nl->ft, *restrict aprev = nl->ap;                          \
     unsigned char *restrict touch = nl->touch;                                         \
@@ -81,107 +83,140 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
     V kmax = zero;                                                                     \
     long changes = 0;                                                                  \
     int ncon = 0;                                                                      \
-    for (int p = 0; p < np; p += W) {                                                  \
-        const VI i = VLOAD(VI, pi + p);                                                \
-        /* The list is sorted by i and rows are short, so the i side is nearly      \
-         * always a window of W grains: one load and a lane permutation each. */      \
-        V xi, yi, vxi = zero, vyi = zero, wi = zero;                                   \
-        const int i0 = pi[p];                                                          \
-        if (pi[p + W - 1] - i0 < W) {                                                  \
-            const VI o = i - i0;                                                       \
-            xi = VNEAR(x + i0, o); yi = VNEAR(y + i0, o);                              \
-            if (DASH || FRIC) { vxi = VNEAR(vx + i0, o); vyi = VNEAR(vy + i0, o); }    \
-            if (FRIC) wi = VNEAR(w + i0, o);                                           \
-        } else {                                                                       \
-            xi = VGATHER(x, pi + p); yi = VGATHER(y, pi + p);                          \
-            if (DASH || FRIC) { vxi = VGATHER(vx, pi + p); vyi = VGATHER(vy, pi + p); }\
-            if (FRIC) wi = VGATHER(w, pi + p);                                         \
-        }                                                                              \
-        V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi;                  \
-        dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */      \
-        dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));                        \
-        const V Ri = rs * VLOAD(V, pr0i + p), Rj = rs * VLOAD(V, pr0j + p);            \
-        const V sum = Ri + Rj;                                                         \
-        const V d2 = dx * dx + dy * dy;                                                \
-        const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));                     \
-        {   /* flags as W bytes of 0/1 (padding: 0, 0) */                              \
-            uint64_t was = 0, now = VFLAGS(t);                                         \
-            memcpy(&was, touch + p, W);                                                \
-            memcpy(touch + p, &now, W);                                                \
-            changes += __builtin_popcountll(was ^ now);                                \
-            ncon += __builtin_popcountll(now);                                         \
-        }                                                                              \
-        const V d = VSQRT(d2), delta = sum - d;                                        \
-        const V nx = dx / d, ny = dy / d;                                              \
-        V fn, k;                                                                       \
-        if (HERTZ) {                                                                   \
-            const V a = VSQRT(Ri * Rj / sum * delta);   /* contact radius */          \
-            fn = (2.0 / 3.0) * a * delta;   /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */     \
-            k = a;                          /* dF/d delta = 2 E* a */                  \
-        } else {                                                                       \
-            fn = kn_lin * delta;                                                       \
-            k = zero + kn_lin;                                                         \
-        }                                                                              \
-        V fnt = fn, ftt = zero, eta = zero;                                            \
-        V vxj = zero, vyj = zero;                                                      \
-        if (DASH || FRIC) {                                                            \
-            vxj = VGATHER(vx, pj + p);                                                      \
-            vyj = VGATHER(vy, pj + p);                                                      \
-        }                                                                              \
-        if (DASH) {                                                                    \
-            const V mstar = 1.0 / (VLOAD(V, pim + p) * m_scale);                       \
-            eta = zeta2 * VSQRT(mstar * k);                                            \
-            const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;                          \
-            fnt -= eta * vn;                /* opposes approach/separation */          \
-        }                                                                              \
-        if (FRIC) {                                                                    \
-            const V kt = kt_ratio * k;                                                 \
-            const V ri = Ri - 0.5 * delta, rj = Rj - 0.5 * delta;                      \
-            const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                        \
-                         wi * ri + VGATHER(w, pj + p) * rj;                                 \
-            /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading         \
-             * rescale below; the Coulomb cut uses the elastic F_n. */                 \
-            const V cap = mu * fn;                                                     \
-            V f = VLOAD(V, hist + p);                                                  \
-            if (rescale) {                                                             \
-                /* Unloading (a < a_prev) scales F_t by a/a_prev, so that the          \
-                 * spring energy F_t^2/(2 k_t(a)) cannot grow as k_t falls             \
-                 * (LAMMPS mindlin_rescale/force).  a_prev = 0: new contact. */        \
-                const V ratio = k / VLOAD(V, aprev + p);                               \
-                f = f * VMIN(ratio, zero + 1.0);                                       \
-                VSTORE(aprev + p, VSEL(t, k, zero));                                   \
+    /* Two stages per block of BLK pairs: geometry and the normal law, then            \
+     * (with friction or dashpots) the velocity-dependent part.  One block's           \
+     * chain of square roots and divisions is longer than the out-of-order             \
+     * window can hide; two shorter loops let it overlap W-pair groups. */             \
+    long tb[BLK];                                                                      \
+    double nxb[BLK], nyb[BLK], fnb[BLK], kb[BLK], rib[BLK], rjb[BLK];                  \
+    for (int p0 = 0; p0 < np; p0 += BLK) {                                             \
+        const int nb = np - p0 < BLK ? np - p0 : BLK;                                  \
+        for (int b = 0; b < nb; b += W) {                                              \
+            const int p = p0 + b;                                                      \
+            /* The list is sorted by i and rows are short, so the i side is nearly  \
+             * always a window of W grains: one load and a lane permutation. */       \
+            V xi, yi;                                                                  \
+            const int i0 = pi[p];                                                      \
+            if (pi[p + W - 1] - i0 < W) {                                              \
+                const VI o = VLOAD(VI, pi + p) - i0;                                   \
+                xi = VNEAR(x + i0, o); yi = VNEAR(y + i0, o);                          \
+            } else {                                                                   \
+                xi = VGATHER(x, pi + p); yi = VGATHER(y, pi + p);                      \
             }                                                                          \
-            f = f - kt * vt * dt;                                                      \
-            f = VMIN(cap, f);               /* f > cap ? cap : f */                    \
-            f = VMAX(-cap, f);              /* f < -cap ? -cap : f */                  \
-            VSTORE(hist + p, VSEL(t, f, zero));   /* a lost contact forgets it */      \
-            ftt = f;                                                                   \
+            V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi;              \
+            dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */  \
+            dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));                    \
+            const V Ri = rs * VLOAD(V, pr0i + p), Rj = rs * VLOAD(V, pr0j + p);        \
+            const V sum = Ri + Rj;                                                     \
+            const V d2 = dx * dx + dy * dy;                                            \
+            const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));                 \
+            {   /* flags as W bytes of 0/1 (padding: 0, 0) */                          \
+                uint64_t was[2] = {0, 0}, now[2] = {0, 0};                             \
+                VFLAGS(t, now);                                                        \
+                memcpy(was, touch + p, W);                                             \
+                memcpy(touch + p, now, W);                                             \
+                for (int k_ = 0; k_ < (W + 7) / 8; k_++) {                             \
+                    changes += __builtin_popcountll(was[k_] ^ now[k_]);                \
+                    ncon += __builtin_popcountll(now[k_]);                             \
+                }                                                                      \
+            }                                                                          \
+            const V d = VSQRT(d2), delta = sum - d, invd = 1.0 / d;                    \
+            const V nx = dx * invd, ny = dy * invd;                                    \
+            V fn, k;                                                                   \
+            if (HERTZ) {                                                               \
+                const V a = VSQRT(rs * VLOAD(V, prs + p) * delta);   /* contact radius */ \
+                fn = (2.0 / 3.0) * a * delta;   /* (4/3)E* sqrt(R*) d^1.5, E* = 1/2 */ \
+                k = a;                          /* dF/d delta = 2 E* a */              \
+            } else {                                                                   \
+                fn = kn_lin * delta;                                                   \
+                k = zero + kn_lin;                                                     \
+            }                                                                          \
+            /* the stiffest spring: k, or k_t = kt_ratio k with friction */           \
+            V kf = k;                                                                  \
+            if (FRIC)                                                                  \
+                kf = VMAX(kt_ratio * k, k);                                            \
+            kmax = VMAX(VSEL(t, kf, zero), kmax);                                      \
+            const V vir = VSEL(t, d * fn, zero);                                       \
+            for (int l = 0; l < W; l++)     /* in pair order */                        \
+                virial += vir[l];                                                      \
+            if (sums) {                     /* for the stopping rule only */           \
+                const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);           \
+                for (int l = 0; l < W; l++) {                                          \
+                    fn_sum += fnm[l];                                                  \
+                    delta_sum += dlm[l];                                               \
+                }                                                                      \
+            }                                                                          \
+            if (FRIC || DASH) {                                                        \
+                VSTORE(tb + b, t);                                                     \
+                VSTORE(nxb + b, nx); VSTORE(nyb + b, ny);                              \
+                VSTORE(fnb + b, fn); VSTORE(kb + b, k);                                \
+                VSTORE(rib + b, Ri - 0.5 * delta);   /* lever arms */                  \
+                VSTORE(rjb + b, Rj - 0.5 * delta);                                     \
+            } else {                                                                   \
+                /* on i: -F_n n; on j the opposite */                                  \
+                const V gx = VSEL(t, -fn * nx, zero), gy = VSEL(t, -fn * ny, zero);    \
+                VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);                              \
+                VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);            \
+            }                                                                          \
+        }                                                                              \
+        for (int b = 0; (FRIC || DASH) && b < nb; b += W) {                            \
+            const int p = p0 + b;                                                      \
+            V vxi, vyi, wi = zero;                                                     \
+            const int i0 = pi[p];                                                      \
+            if (pi[p + W - 1] - i0 < W) {                                              \
+                const VI o = VLOAD(VI, pi + p) - i0;                                   \
+                vxi = VNEAR(vx + i0, o); vyi = VNEAR(vy + i0, o);                      \
+                if (FRIC) wi = VNEAR(w + i0, o);                                       \
+            } else {                                                                   \
+                vxi = VGATHER(vx, pi + p); vyi = VGATHER(vy, pi + p);                  \
+                if (FRIC) wi = VGATHER(w, pi + p);                                     \
+            }                                                                          \
+            const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);              \
+            const VM t = VLOAD(VM, tb + b);                                            \
+            const V nx = VLOAD(V, nxb + b), ny = VLOAD(V, nyb + b);                    \
+            const V fn = VLOAD(V, fnb + b), k = VLOAD(V, kb + b);                      \
+            V fnt = fn, ftt = zero, eta = zero;                                        \
             if (DASH) {                                                                \
-                ftt -= eta * vt;                                                       \
-                ftt = VMIN(cap, ftt);                                                  \
-                ftt = VMAX(-cap, ftt);                                                 \
+                const V mstar = VLOAD(V, pms + p) * inv_mscale;                        \
+                eta = zeta2 * VSQRT(mstar * k);                                        \
+                const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;                      \
+                fnt -= eta * vn;                /* opposes approach/separation */      \
             }                                                                          \
-            VSTORE(stq + p, VSEL(t, ri * ftt, zero));                                  \
-            VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));                          \
-            k = VMAX(kt, k);                /* kt > k ? kt : k */                      \
-        }                                                                              \
-        kmax = VMAX(VSEL(t, k, zero), kmax);                                           \
-        /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */                 \
-        const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);                              \
-        const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);                              \
-        VSTORE(sfx + p, gx);                                                           \
-        VSTORE(sfy + p, gy);                                                           \
-        VSTORE(sfx + jslot + p, -gx);                                                  \
-        VSTORE(sfy + jslot + p, -gy);                                                  \
-        const V vir = VSEL(t, d * fn, zero);                                           \
-        for (int l = 0; l < W; l++)     /* in pair order */                            \
-            virial += vir[l];                                                          \
-        if (sums) {                     /* for the stopping rule only */               \
-            const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);               \
-            for (int l = 0; l < W; l++) {                                              \
-                fn_sum += fnm[l];                                                      \
-                delta_sum += dlm[l];                                                   \
+            if (FRIC) {                                                                \
+                const V kt = kt_ratio * k;                                             \
+                const V ri = VLOAD(V, rib + b), rj = VLOAD(V, rjb + b);                \
+                const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                    \
+                             wi * ri + VGATHER(w, pj + p) * rj;                        \
+                /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading     \
+                 * rescale below; the Coulomb cut uses the elastic F_n. */             \
+                const V cap = mu * fn;                                                 \
+                V f = VLOAD(V, hist + p);                                              \
+                if (rescale) {                                                         \
+                    /* Unloading (a < a_prev) scales F_t by a/a_prev, so that the      \
+                     * spring energy F_t^2/(2 k_t(a)) cannot grow as k_t falls         \
+                     * (LAMMPS mindlin_rescale/force).  a_prev = 0: new contact. */    \
+                    const V ratio = k / VLOAD(V, aprev + p);                           \
+                    f = f * VMIN(ratio, zero + 1.0);                                   \
+                    VSTORE(aprev + p, VSEL(t, k, zero));                               \
+                }                                                                      \
+                f = f - kt * vt * dt;                                                  \
+                f = VMIN(cap, f);               /* f > cap ? cap : f */                \
+                f = VMAX(-cap, f);              /* f < -cap ? -cap : f */              \
+                VSTORE(hist + p, VSEL(t, f, zero));   /* a lost contact forgets it */  \
+                ftt = f;                                                               \
+                if (DASH) {                                                            \
+                    ftt -= eta * vt;                                                   \
+                    ftt = VMIN(cap, ftt);                                              \
+                    ftt = VMAX(-cap, ftt);                                             \
+                }                                                                      \
+                VSTORE(stq + p, VSEL(t, ri * ftt, zero));                              \
+                VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));                      \
             }                                                                          \
+            /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */             \
+            const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);                          \
+            const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);                          \
+            VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);                                  \
+            VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);                \
         }                                                                              \
     }                                                                                  \
     double km = 0;                                                                     \
@@ -210,11 +245,10 @@ typedef int jam_v1i __attribute__((vector_size(4)));
 #define V1_MAX(a, b) ((jam_v1d){(a)[0] > (b)[0] ? (a)[0] : (b)[0]})
 #define V1_GATHER(base, idx) ((jam_v1d){(base)[(idx)[0]]})
 /* lanes of a mask as bytes 0/1 of a little-endian word, for W <= 4 */
-#define LANE_FLAGS(m) __extension__({                                                 \
-    uint64_t f_ = 0;                                                                   \
+#define LANE_FLAGS(m, out) do {                                                        \
     for (int l_ = 0; l_ < (int)(sizeof(m) / 8); l_++)                                  \
-        f_ |= (uint64_t)((m)[l_] & 1) << (8 * l_);                                     \
-    f_; })
+        (out)[0] |= (uint64_t)((m)[l_] & 1) << (8 * l_);                               \
+} while (0)
 DEFINE_PAIRS(w1, , jam_v1d, jam_v1i, 1, V1_SQRT, V1_MIN, V1_MAX, V1_GATHER, V1_GATHER,
              LANE_FLAGS)
 
@@ -243,11 +277,11 @@ typedef int jam_v8i __attribute__((vector_size(32)));
 #define V8_NEAR(base, off)                                                             \
     ((jam_v8d)_mm512_permutexvar_pd(_mm512_cvtepi32_epi64((__m256i)(off)), _mm512_loadu_pd(base)))
 /* AVX-512: one byte per 64-bit lane (vpmovqb) */
-#define V8_FLAGS(m) __extension__({                                                    \
-    uint64_t f_;                                                                       \
+#define V8_FLAGS(m, out) do {                                                          \
     __m128i b_ = _mm512_cvtepi64_epi8((__m512i)(m) & _mm512_set1_epi64(1));            \
-    memcpy(&f_, &b_, 8);                                                               \
-    f_; })
+    memcpy((out), &b_, 8);                                                             \
+} while (0)
+
 DEFINE_PAIRS(w2, , jam_v2d, jam_v2i, 2, _mm_sqrt_pd, _mm_min_pd, _mm_max_pd, V2_GATHER,
              V2_GATHER, LANE_FLAGS)
 DEFINE_PAIRS(w4, __attribute__((target("avx2"))), jam_v4d, jam_v4i, 4, _mm256_sqrt_pd,
@@ -309,8 +343,119 @@ KERNEL(forces_linear_fric, 0, 1, 0)
 KERNEL(forces_linear_dash, 0, 0, 1)
 KERNEL(forces_linear_fric_dash, 0, 1, 1)
 
-/* Widest vector unit here: 0..3 for W = 1, 2, 4, 8.  JAM_SIMD=1|2|4|8 in the
- * environment caps it (for tests: every width gives the same bits). */
+/* The two passes over the grains of a step, W grains at a time (the grain
+ * arrays are padded to whole vectors with zeros, which stay zero).  Each
+ * lane does exactly the scalar operations, so every width gives the same
+ * bits.
+ *
+ * First half: drag over h, half kick, drift over dt with wrapping into
+ * [0, L); returns the largest speed, which bounds the move of every grain.
+ * Second half: half kick, then drag over h.  Global drag over h is applied
+ * exactly, v *= f = exp(-gamma h) (stable for any h). */
+/* Grain i moved by more than a box length in one step: finish wrapping it
+ * (rare: only a blown-up run does, and the checks stop it). */
+static void wrap_far(jam_sim *s, int i)
+{
+    const double L = s->L;
+    double *c[2] = {&s->x[i], &s->y[i]};
+    for (int k = 0; k < 2; k++) {
+        double v = *c[k];
+        if (!isfinite(v))
+            continue;   /* left non-finite: the integrator reports it */
+        v -= L * floor(v / L);
+        *c[k] = v >= L || v < 0.0 ? 0.0 : v;
+    }
+}
+
+#define DEFINE_MOTION(SUF, ATTR, V, W)                                                 \
+static ATTR double drag_kick_drift_##SUF(jam_sim *s, double f, double h, int use_drag) \
+{                                                                                      \
+    typedef __typeof__((V){0} < (V){0}) VM;                                            \
+    const int n = s->n;                                                                \
+    const double L = s->L, dt = s->dt;                                                 \
+    const double ms = s->m_scale * h, Is = s->I_scale * h;                             \
+    double *restrict x = s->x, *restrict y = s->y;                                     \
+    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;            \
+    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;    \
+    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;              \
+    const V zero = (V){0};                                                             \
+    V v2max = zero;                                                                    \
+    for (int i = 0; i < n; i += W) {                                                   \
+        V ux = VLOAD(V, vx + i), uy = VLOAD(V, vy + i);                                \
+        if (use_drag) {                                                                \
+            ux *= f;                                                                   \
+            uy *= f;                                                                   \
+        }                                                                              \
+        const V im = ms * VLOAD(V, invm0 + i);                                         \
+        ux += im * VLOAD(V, fx + i);                                                   \
+        uy += im * VLOAD(V, fy + i);                                                   \
+        VSTORE(vx + i, ux);                                                            \
+        VSTORE(vy + i, uy);                                                            \
+        const V v2 = ux * ux + uy * uy;                                                \
+        v2max = VSEL(v2 > v2max, v2, v2max);                                           \
+        V xi = VLOAD(V, x + i) + dt * ux, yi = VLOAD(V, y + i) + dt * uy;             \
+        /* one box length back (a move is far below L), then rounding at the edge */ \
+        xi = VSEL(xi < 0.0, xi + L, VSEL(xi >= L, xi - L, xi));                        \
+        yi = VSEL(yi < 0.0, yi + L, VSEL(yi >= L, yi - L, yi));                        \
+        xi = VSEL(xi >= L, zero, xi);                                                  \
+        yi = VSEL(yi >= L, zero, yi);                                                  \
+        const VM bad = (xi < 0.0) | (yi < 0.0) | (xi >= L) | (yi >= L);                \
+        VSTORE(x + i, xi);                                                             \
+        VSTORE(y + i, yi);                                                             \
+        for (int l = 0; l < W; l++)                                                    \
+            if (bad[l])   /* a move of more than L: only a blown-up state */           \
+                wrap_far(s, i + l);                                                    \
+    }                                                                                  \
+    if (s->friction)                                                                   \
+        for (int i = 0; i < n; i += W) {                                               \
+            V u = VLOAD(V, w + i);                                                     \
+            if (use_drag)                                                              \
+                u *= f;                                                                \
+            VSTORE(w + i, u + Is * VLOAD(V, invI0 + i) * VLOAD(V, tq + i));            \
+        }                                                                              \
+    double m = 0.0;                                                                    \
+    for (int l = 0; l < W; l++)                                                        \
+        m = v2max[l] > m ? v2max[l] : m;                                               \
+    return sqrt(m);                                                                    \
+}                                                                                      \
+                                                                                       \
+static ATTR void kick_drag_##SUF(jam_sim *s, double f, double h, int use_drag)         \
+{                                                                                      \
+    const int n = s->n;                                                                \
+    const double ms = s->m_scale * h, Is = s->I_scale * h;                             \
+    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;            \
+    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;    \
+    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;              \
+    for (int i = 0; i < n; i += W) {                                                   \
+        const V im = ms * VLOAD(V, invm0 + i);                                         \
+        V ux = VLOAD(V, vx + i) + im * VLOAD(V, fx + i);                               \
+        V uy = VLOAD(V, vy + i) + im * VLOAD(V, fy + i);                               \
+        if (use_drag) {                                                                \
+            ux *= f;                                                                   \
+            uy *= f;                                                                   \
+        }                                                                              \
+        VSTORE(vx + i, ux);                                                            \
+        VSTORE(vy + i, uy);                                                            \
+    }                                                                                  \
+    if (s->friction)                                                                   \
+        for (int i = 0; i < n; i += W) {                                               \
+            V u = VLOAD(V, w + i) + Is * VLOAD(V, invI0 + i) * VLOAD(V, tq + i);       \
+            if (use_drag)                                                              \
+                u *= f;                                                                \
+            VSTORE(w + i, u);                                                          \
+        }                                                                              \
+}
+
+DEFINE_MOTION(w1, , jam_v1d, 1)
+#ifdef JAM_X86_SIMD
+DEFINE_MOTION(w2, , jam_v2d, 2)
+DEFINE_MOTION(w4, __attribute__((target("avx2"))), jam_v4d, 4)
+DEFINE_MOTION(w8, __attribute__((target("avx512f"))), jam_v8d, 8)
+#endif
+
+/* Widest kernel here: 0..3 for W = 1, 2 (SSE2), 4 (AVX2), 8 (AVX-512).
+ * JAM_SIMD=1|2|4|8 in the environment caps it (for tests: every width gives
+ * the same bits). */
 static int simd_level(void)
 {
     int level = 0;
@@ -333,6 +478,17 @@ static int simd_level(void)
 
 static void choose_kernel(jam_sim *s)
 {
+#ifdef JAM_X86_SIMD
+    static const jam_drift_fn drift_fns[4] = {drag_kick_drift_w1, drag_kick_drift_w2,
+                                              drag_kick_drift_w4, drag_kick_drift_w8};
+    static const jam_kick_fn kick_fns[4] = {kick_drag_w1, kick_drag_w2, kick_drag_w4,
+                                            kick_drag_w8};
+#else
+    static const jam_drift_fn drift_fns[4] = {drag_kick_drift_w1, drag_kick_drift_w1,
+                                              drag_kick_drift_w1, drag_kick_drift_w1};
+    static const jam_kick_fn kick_fns[4] = {kick_drag_w1, kick_drag_w1, kick_drag_w1,
+                                            kick_drag_w1};
+#endif
     static const struct { const jam_force_fn *fn; const char *name; } K[2][2][2] = {
         {{{forces_linear, "linear"}, {forces_linear_dash, "linear+dashpot"}},
          {{forces_linear_fric, "linear+coulomb"}, {forces_linear_fric_dash, "linear+coulomb+dashpot"}}},
@@ -342,6 +498,8 @@ static void choose_kernel(jam_sim *s)
     int h = s->sc.normal_law == JAM_LAW_HERTZ, f = s->friction, d = s->sc.damp_contact > 0;
     int level = simd_level();
     s->forces = K[h][f][d].fn[level];
+    s->drift = drift_fns[level];
+    s->kick = kick_fns[level];
     s->force_kernel = K[h][f][d].name;   /* the same for every vector width */
     s->simd = 1 << level;
 }
@@ -367,7 +525,7 @@ void jam_sim_free(jam_sim *s)
     free(s->x); free(s->y); free(s->vx); free(s->vy); free(s->w);
     free(s->fx); free(s->fy); free(s->tq); free(s->r0);
     free(s->invm0); free(s->invI0);
-    free(s->pair_r0i); free(s->pair_r0j); free(s->pair_invm);
+    free(s->pair_r0i); free(s->pair_r0j); free(s->pair_rstar0); free(s->pair_mstar0);
     jam_nlist_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
@@ -603,17 +761,17 @@ static jam_status rebuild(jam_sim *s)
     return st;
 }
 
-/* Per-pair copies of the grain constants the force loop needs (radii, the
- * sum of inverse masses), so that it reads them in order instead of
- * gathering them; renewed after every list build, wherever it happened. */
+/* Per-pair constants of the force loop (both radii, the reduced radius and
+ * mass at rs = 1), read in order instead of gathered and divided each step;
+ * renewed after every list build, wherever it happened. */
 static jam_status pair_constants(jam_sim *s)
 {
     const jam_nlist *nl = &s->nl;
     if (s->pair_builds == nl->builds && s->pair_cap >= nl->cap)
         return JAM_OK;
     if (s->pair_cap < nl->cap) {
-        double **arr[] = {&s->pair_r0i, &s->pair_r0j, &s->pair_invm};
-        for (size_t k = 0; k < 3; k++) {
+        double **arr[] = {&s->pair_r0i, &s->pair_r0j, &s->pair_rstar0, &s->pair_mstar0};
+        for (size_t k = 0; k < 4; k++) {
             double *q = realloc(*arr[k], (size_t)nl->cap * sizeof *q);
             if (!q)
                 return JAM_FAIL(JAM_ERR_NOMEM, "pair constants for %d pairs", nl->cap);
@@ -625,7 +783,8 @@ static jam_status pair_constants(jam_sim *s)
         const int i = nl->pi[p], j = nl->pj[p];
         s->pair_r0i[p] = s->r0[i];
         s->pair_r0j[p] = s->r0[j];
-        s->pair_invm[p] = s->invm0[i] + s->invm0[j];
+        s->pair_rstar0[p] = s->r0[i] * s->r0[j] / (s->r0[i] + s->r0[j]);
+        s->pair_mstar0[p] = 1.0 / (s->invm0[i] + s->invm0[j]);
     }
     s->pair_builds = nl->builds;
     return JAM_OK;
@@ -715,79 +874,6 @@ static double drag_factor(const jam_sim *s, double h)
     return damp > 0 ? exp(-damp / s->t_c * h) : 1.0;
 }
 
-/* First half of a step, one pass over the grains: drag over h, half kick,
- * drift over dt with wrapping into [0, L).  Returns the largest speed, which
- * bounds the move of every grain. */
-static double drag_kick_drift(jam_sim *s, double f, double h, int use_drag)
-{
-    const int n = s->n;
-    const double L = s->L, dt = s->dt;
-    const double ms = s->m_scale * h, Is = s->I_scale * h;
-    double *restrict x = s->x, *restrict y = s->y;
-    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
-    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
-    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;
-    double v2max = 0.0;
-    for (int i = 0; i < n; i++) {
-        double ux = vx[i], uy = vy[i];
-        if (use_drag) {
-            ux *= f;
-            uy *= f;
-        }
-        ux += ms * invm0[i] * fx[i];
-        uy += ms * invm0[i] * fy[i];
-        vx[i] = ux;
-        vy[i] = uy;
-        double v2 = ux * ux + uy * uy;
-        v2max = v2 > v2max ? v2 : v2max;
-        double xi = x[i] + dt * ux, yi = y[i] + dt * uy;
-        if (xi < 0.0 || xi >= L) {
-            xi -= L * floor(xi / L);
-            if (xi >= L) xi = 0.0;   /* floor rounding at the edge */
-        }
-        if (yi < 0.0 || yi >= L) {
-            yi -= L * floor(yi / L);
-            if (yi >= L) yi = 0.0;
-        }
-        x[i] = xi;
-        y[i] = yi;
-    }
-    if (s->friction)
-        for (int i = 0; i < n; i++) {
-            double u = w[i];
-            if (use_drag)
-                u *= f;
-            w[i] = u + Is * invI0[i] * tq[i];
-        }
-    return sqrt(v2max);
-}
-
-/* Second half of a step: half kick, then drag over h. */
-static void kick_drag(jam_sim *s, double f, double h, int use_drag)
-{
-    const int n = s->n;
-    const double ms = s->m_scale * h, Is = s->I_scale * h;
-    double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
-    const double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
-    const double *restrict invm0 = s->invm0, *restrict invI0 = s->invI0;
-    for (int i = 0; i < n; i++) {
-        double ux = vx[i] + ms * invm0[i] * fx[i];
-        double uy = vy[i] + ms * invm0[i] * fy[i];
-        if (use_drag) {
-            ux *= f;
-            uy *= f;
-        }
-        vx[i] = ux;
-        vy[i] = uy;
-    }
-    if (s->friction)
-        for (int i = 0; i < n; i++) {
-            double u = w[i] + Is * invI0[i] * tq[i];
-            if (use_drag)
-                u *= f;
-            w[i] = u;
-        }
-}
 
 /* The paper's controller: rs'' = -4 w0 rs' - w0^2 (p/p_t - 1) rs. */
 static double controller_accel(const jam_sim *s)
@@ -865,7 +951,7 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
         const double f = drag_factor(s, h);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
-        double vmax = drag_kick_drift(s, f, h, use_drag);
+        double vmax = s->drift(s, f, h, use_drag);
         s->disp += s->dt * vmax + ulp_move;
         if (s->controller) {
             s->rs += s->dt * s->rs_dot;
@@ -875,7 +961,7 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
         st = evaluate_step(s);
         if (st)
             return st;
-        kick_drag(s, f, h, use_drag);
+        s->kick(s, f, h, use_drag);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
         s->time += s->dt;

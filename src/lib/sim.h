@@ -17,6 +17,8 @@
 
 typedef struct jam_sim jam_sim;
 typedef void (*jam_force_fn)(jam_sim *s);
+typedef double (*jam_drift_fn)(jam_sim *s, double f, double h, int use_drag);
+typedef void (*jam_kick_fn)(jam_sim *s, double f, double h, int use_drag);
 
 struct jam_sim {
     jam_scene sc;
@@ -49,13 +51,16 @@ struct jam_sim {
     double last_ke, last_fres, last_tres, last_fmean;   /* diagnostics        */
     double m_scale, I_scale;     /* inverse mass factors at the current rs    */
     jam_force_fn forces;         /* specialised force loop, chosen once       */
+    jam_drift_fn drift;          /* the step's two passes over the grains,    */
+    jam_kick_fn kick;            /* ... at the same vector width              */
     const char *force_kernel;    /* its name                                  */
     jam_nlist nl;
     /* internal: cached constants of the force loop */
     double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
     double disp;                 /* bound on any grain's move since the last list build */
     double *pair_r0i, *pair_r0j; /* per listed pair: R0 of i and j, ...        */
-    double *pair_invm;           /* ... and 1/m0_i + 1/m0_j                   */
+    double *pair_rstar0;         /* ... R0i R0j / (R0i + R0j), ...            */
+    double *pair_mstar0;         /* ... and 1 / (1/m0_i + 1/m0_j)             */
     int pair_cap;                /* their capacity                            */
     long pair_builds;            /* the list build they belong to             */
     int simd;                    /* vector width the force loop uses (1, 2, 4, 8) */
