@@ -83,10 +83,10 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
     V kmax = zero;                                                                     \
     long changes = 0;                                                                  \
     int ncon = 0;                                                                      \
-    /* Two stages per block of BLK pairs: geometry and the normal law, then            \
-     * (with friction or dashpots) the velocity-dependent part.  One block's           \
-     * chain of square roots and divisions is longer than the out-of-order             \
-     * window can hide; two shorter loops let it overlap W-pair groups. */             \
+    /* Two stages per block of BLK pairs: geometry and the normal law, then    \
+     * (with friction or dashpots) the velocity-dependent part from a small    \
+     * buffer; the frictionless kernels stop after the first.  (On Zen 4 the   \
+     * split costs nothing measurable either way for the full kernel.) */      \
     long tb[BLK];                                                                      \
     double nxb[BLK], nyb[BLK], fnb[BLK], kb[BLK], rib[BLK], rjb[BLK];                  \
     for (int p0 = 0; p0 < np; p0 += BLK) {                                             \
