@@ -441,8 +441,10 @@ jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
     if (s)
         return s;
     hid_t f = jam_h5_create(tmp);
-    if (f < 0)
+    if (f < 0) {
+        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
         return JAM_FAIL(JAM_ERR_IO, "%s: cannot create file", tmp);
+    }
     s = write_body(f, st, input);
     if (H5Fclose(f) < 0 && !s)
         s = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
@@ -450,7 +452,10 @@ jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
         unlink(tmp);
         return in_file(s, path);
     }
-    return jam_commit_file(tmp, path);
+    s = jam_commit_file(tmp, path);
+    if (s)
+        unlink(tmp);   /* a failed commit never renamed it, and may not have removed it */
+    return s;
 }
 
 /* A count stored as a double must be a non-negative integer that fits. */

@@ -1,6 +1,7 @@
 /* neighbor.c — cell grid -> sorted Verlet pair list with history transfer. */
 #include "neighbor.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -160,9 +161,20 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
     }
 
     double cut = 2.0 * rs * r0max + skin_abs;
-    int nc = (int)floor(L / cut);
-    if (nc < 3)
-        nc = 1;   /* too few cells to be distinct: test all pairs */
+    /* Cells at least cut wide, but no more than a few per grain: a sparse
+     * box (2 grains, L = 1e6) would otherwise ask for ~1e12 cells, and nc * nc
+     * overflows int.  Wider cells find the same pairs, only testing more
+     * candidates; counted in long long and double so nothing wraps. */
+    long long max_cells = 4LL * n;
+    if (max_cells > INT_MAX)
+        max_cells = INT_MAX;
+    double ncd = floor(L / cut), nc_max = floor(sqrt((double)max_cells));
+    while (nc_max * nc_max > (double)max_cells)   /* sqrt may round up */
+        nc_max -= 1.0;
+    if (ncd > nc_max)
+        ncd = nc_max;
+    /* too few cells to be distinct (or L / cut not a number): test all pairs */
+    int nc = ncd >= 3.0 ? (int)ncd : 1;
     double invL = 1.0 / L, cell = L / nc;
     if (!grow((void **)&nl->head, sizeof(int), nc * nc))
         return JAM_FAIL(JAM_ERR_NOMEM, "cell grid %dx%d", nc, nc);

@@ -33,8 +33,10 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
     if (st)
         return st;
     hid_t f = jam_h5_create(tmp);
-    if (f < 0)
+    if (f < 0) {
+        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
         return JAM_FAIL(JAM_ERR_IO, "%s: cannot create checkpoint", tmp);
+    }
     int nt = 0;
     for (int p = 0; p < s->nl.npairs; p++)
         nt += s->nl.touch[p];
@@ -77,7 +79,10 @@ done:
         unlink(tmp);
         return st;
     }
-    return jam_commit_file(tmp, path);
+    st = jam_commit_file(tmp, path);
+    if (st)
+        unlink(tmp);   /* a failed commit never renamed it, and may not have removed it */
+    return st;
 }
 
 jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *path,

@@ -26,8 +26,8 @@
 # Not repeated here: unknown/malformed/out-of-range keys, missing files,
 # truncated packings and usage errors (simulate_errors.sh, test_packing_io,
 # test_contact_stats), SIGINT/SIGTERM + resume (simulate_resume.sh).
-# Cases marked KNOWN document open defects: they print KNOWN and fail only
-# with JAM_KNOWN_BUGS=1.
+# Cases marked KNOWN (none at present) document open defects: they print
+# KNOWN and fail only with JAM_KNOWN_BUGS=1.
 set -u
 BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$(pwd)/$BUILD ;; esac
@@ -338,7 +338,7 @@ printf 'n = 64\nhold_steps = 500\ntol_force = 1e-4\ncheckpoint_every = 1000\n' >
 on_full "$SIM" --scene "$root/in/ck.scene" --mu 0.01 --p 1e-3 -o "$OUT/p.h5" --checkpoint "$FD/p.ck" --quiet 2> "$root/stderr"; rc=$?
 check "full disk, checkpoint: exit 4 (got $rc), says so" '[ $rc -eq 4 ] && grep -Eq "p.ck(.tmp.[0-9]+)?: (close failed .disk full|cannot create checkpoint)" "$root/stderr"'
 check "full disk, checkpoint: no packing; the last whole checkpoint kept, if any" '[ ! -e "$OUT/p.h5" ] && [ -z "$(ls -A "$FD" | grep -vx p.ck | grep -v "^p.ck.tmp.")" ]'
-known "full disk, checkpoint: no temporary left" '[ -z "$(find "$FD" -name "*.tmp.*")" ]'
+check "full disk, checkpoint: no temporary left" '[ -z "$(find "$FD" -name "*.tmp.*")" ]'
 if [ -e "$FD/p.ck" ]; then
   "$SIM" --scene "$root/in/ck.scene" --mu 0.01 --p 1e-3 -o "$root/ckref.h5" --quiet
   cp "$FD/p.ck" "$OUT/p.ck"
@@ -356,7 +356,7 @@ if [ $have_cc = 1 ]; then
       '[ $rc -eq 4 ] && [ -z "$(ls -A "$OUT")" ] || { head -c 300 "$root/stderr"; ls "$OUT"; false; }'
     rm -rf "$OUT"/*
     fault $f "$EXT" "$GOOD" -o "$OUT/s.h5" --tsv "$OUT/s.tsv" 2> "$root/stderr"; rc=$?
-    known "injected $f, statistics: exit 4 (got $rc), nothing left" \
+    check "injected $f, statistics: exit 4 (got $rc), nothing left" \
       '[ $rc -eq 4 ] && [ -z "$(ls -A "$OUT")" ]'
     rm -rf "$OUT"/*
   done

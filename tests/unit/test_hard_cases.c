@@ -14,9 +14,9 @@
  *     converged at its step cap, or with a named error status: never a
  *     packing flagged converged that is not.
  *
- * Tests named known_bug_* assert the correct behaviour of defects in sim.c /
- * neighbor.c that are not fixed yet; they are skipped unless
- * JAM_KNOWN_BUGS=1 (then they fail until the bug is fixed; see each one). */
+ * Tests named known_bug_* assert the correct behaviour of defects in sim.c
+ * that are not fixed yet; they are skipped unless JAM_KNOWN_BUGS=1 (then they
+ * fail until the bug is fixed; see each one). */
 #include "sim_fixtures.h"
 
 #include <sys/resource.h>
@@ -645,6 +645,32 @@ static void test_reader_refuses_non_finite(void **state)
     jam_packing_free(&pk);
 }
 
+/* neighbor.c, jam_nlist_build: a sparse box (2 grains, L = 1e6) has
+ * floor(L / cut) = 869565 cells a side; squared in int that overflowed (UBSan:
+ * "signed integer overflow: 869565 * 869565"), and the wrapped product still
+ * asked for >= 2.3e8 cells for two grains (peak RSS 0.9-7 GB).  The grid is
+ * capped at a few cells per grain (here: all pairs), so the run stays finite
+ * and small. */
+static void test_sparse_huge_box_grid_capped(void **state)
+{
+    (void)state;
+    jam_scene sc = relax_scene(0.0, JAM_LAW_HERTZ);
+    jam_packing pk = fx_packing(2, 1e6);
+    fx_put(&pk, 0, 10.0, 10.0, 0.5);
+    fx_put(&pk, 1, 10.9, 10.0, 0.5);
+    struct rusage ru0, ru1;
+    getrusage(RUSAGE_SELF, &ru0);
+    jam_sim s;
+    assert_ok(jam_sim_init_from(&s, &sc, &pk));
+    assert_ok(jam_sim_advance(&s, 100));
+    assert_state_finite(&s);
+    getrusage(RUSAGE_SELF, &ru1);
+    print_message("    peak RSS %ld -> %ld MB\n", ru0.ru_maxrss / 1024, ru1.ru_maxrss / 1024);
+    assert_true(ru1.ru_maxrss - ru0.ru_maxrss < 100 * 1024);   /* kB */
+    jam_sim_free(&s);
+    jam_packing_free(&pk);
+}
+
 /* ---- known bugs (skipped unless JAM_KNOWN_BUGS=1) ----------------------------------- */
 
 /* sim.c, controller: at p_t = 1e-7 a frictionless run fails with "state became
@@ -759,32 +785,6 @@ static void test_known_bug_init_from_validation(void **state)
     assert_false(bad);
 }
 
-/* neighbor.c, jam_nlist_build: the cell count nc = floor(L / cut) is squared
- * in int: a sparse box (2 grains, L = 1e6) overflows nc * nc (UBSan: "signed
- * integer overflow: 869565 * 869565"); without UBSan the wrapped product still
- * asks for a grid of >= 2.3e8 cells for two grains (peak RSS 0.9-7 GB seen).
- * Expected: the grid capped near n cells (or all pairs), a finite state. */
-static void test_known_bug_sparse_huge_box(void **state)
-{
-    (void)state;
-    KNOWN_BUG("L = 1e6 with 2 grains overflows the cell count in neighbor.c");
-    jam_scene sc = relax_scene(0.0, JAM_LAW_HERTZ);
-    jam_packing pk = fx_packing(2, 1e6);
-    fx_put(&pk, 0, 10.0, 10.0, 0.5);
-    fx_put(&pk, 1, 10.9, 10.0, 0.5);
-    struct rusage ru0, ru1;
-    getrusage(RUSAGE_SELF, &ru0);
-    jam_sim s;
-    assert_ok(jam_sim_init_from(&s, &sc, &pk));
-    assert_ok(jam_sim_advance(&s, 100));
-    assert_state_finite(&s);
-    getrusage(RUSAGE_SELF, &ru1);
-    print_message("    peak RSS %ld -> %ld MB\n", ru0.ru_maxrss / 1024, ru1.ru_maxrss / 1024);
-    assert_true(ru1.ru_maxrss - ru0.ru_maxrss < 100 * 1024);   /* kB */
-    jam_sim_free(&s);
-    jam_packing_free(&pk);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -799,11 +799,11 @@ int main(void)
         cmocka_unit_test(test_long_runs),
         cmocka_unit_test_setup_teardown(test_reader_refuses_non_finite, fx_setup_dir,
                                         fx_teardown_dir),
+        cmocka_unit_test(test_sparse_huge_box_grid_capped),
         cmocka_unit_test(test_known_bug_controller_low_pressure),
         cmocka_unit_test(test_known_bug_dt_fraction_top_of_range),
         cmocka_unit_test(test_known_bug_box_check_assumes_rs_below_1_1),
         cmocka_unit_test(test_known_bug_init_from_validation),
-        cmocka_unit_test(test_known_bug_sparse_huge_box),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
