@@ -53,6 +53,8 @@ static const param_row TABLE[] = {
      "normal/tangential contact dashpot damping ratio (0 = none)"},
     {"omega0", T_DBL, OFF(omega0), "0.06", "1/t0", 1e-6, 10, 1, NULL,
      "radius controller: rs''=-4 w0 rs' - w0^2 (p/p_t - 1) rs"},
+    {"controller_dt", T_DBL, OFF(controller_dt), "1", "1", 0.01, 1.9, 1, NULL,
+     "time step bound: Omega_c dt <= this, Omega_c the controller's own frequency (unstable above 2)"},
     {"phi_init", T_DBL, OFF(phi_init), "0.3", "1", 0.01, 0.7, 1, NULL,
      "packing fraction of the random dilute start"},
     {"phi_guess", T_DBL, OFF(phi_guess), "0.8", "1", 0.3, 0.95, 1, NULL,

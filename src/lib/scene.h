@@ -38,6 +38,7 @@ typedef struct {
     double damp_contact;    /* contact dashpot damping ratio (0 = off)    */
     /* protocol */
     double omega0;          /* radius controller frequency (1/t0)         */
+    double controller_dt;   /* bound on Omega_c dt of the controller       */
     double phi_init;        /* initial packing fraction                   */
     double phi_guess;       /* jammed fraction guess that sets the box    */
     double v_init;          /* initial rms velocity per component         */

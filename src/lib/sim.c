@@ -79,7 +79,8 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
     VM lane;                                                                           \
     for (int l = 0; l < W; l++)                                                        \
         lane[l] = l;                                                                   \
-    double virial = 0, fn_sum = 0, delta_sum = 0;                                      \
+    const int ctrl = s->controller;                                                    \
+    double virial = 0, dvirial = 0, fn_sum = 0, delta_sum = 0;                         \
     V kmax = zero;                                                                     \
     long changes = 0;                                                                  \
     int ncon = 0;                                                                      \
@@ -103,7 +104,7 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
             } else {                                                                   \
                 xi = VGATHER(x, pi + p); yi = VGATHER(y, pi + p);                      \
             }                                                                          \
-            V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi;              \
+            V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi; \
             dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */  \
             dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));                    \
             const V Ri = rs * VLOAD(V, pr0i + p), Rj = rs * VLOAD(V, pr0j + p);        \
@@ -139,6 +140,11 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
             const V vir = VSEL(t, d * fn, zero);                                       \
             for (int l = 0; l < W; l++)     /* in pair order */                        \
                 virial += vir[l];                                                      \
+            if (ctrl) {                     /* d(virial)/d rs, times rs */             \
+                const V dvir = VSEL(t, d * k * sum, zero);                             \
+                for (int l = 0; l < W; l++)                                            \
+                    dvirial += dvir[l];                                                \
+            }                                                                          \
             if (sums) {                     /* for the stopping rule only */           \
                 const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);           \
                 for (int l = 0; l < W; l++) {                                          \
@@ -171,7 +177,7 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
                 vxi = VGATHER(vx, pi + p); vyi = VGATHER(vy, pi + p);                  \
                 if (FRIC) wi = VGATHER(w, pi + p);                                     \
             }                                                                          \
-            const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);              \
+            const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);  \
             const VM t = VLOAD(VM, tb + b);                                            \
             const V nx = VLOAD(V, nxb + b), ny = VLOAD(V, nyb + b);                    \
             const V fn = VLOAD(V, fnb + b), k = VLOAD(V, kb + b);                      \
@@ -186,7 +192,7 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
                 const V kt = kt_ratio * k;                                             \
                 const V ri = VLOAD(V, rib + b), rj = VLOAD(V, rjb + b);                \
                 const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +                    \
-                             wi * ri + VGATHER(w, pj + p) * rj;                        \
+                             wi * ri + VGATHER(w, pj + p) * rj;                 \
                 /* Incremental Mindlin: dF_t = -k_t(a) v_t dt, with the unloading     \
                  * rescale below; the Coulomb cut uses the elastic F_n. */             \
                 const V cap = mu * fn;                                                 \
@@ -224,6 +230,10 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
         km = kmax[l] > km ? kmax[l] : km;                                              \
     const double p_virial = virial / (2.0 * L * L);                                    \
     s->p_hat = HERTZ ? p_virial / rs : p_virial / kn_lin;                              \
+    if (ctrl) {   /* rs d(p_hat)/d rs at fixed centres: the controller's stiffness */  \
+        const double dp = dvirial / (2.0 * L * L);                                     \
+        s->p_slope = HERTZ ? dp / rs - s->p_hat : dp / kn_lin;                         \
+    }                                                                                  \
     s->kmax = km;                                                                      \
     s->ncontacts = ncon;                                                               \
     if (sums) {                                                                        \
@@ -602,6 +612,20 @@ static double step_from_stiffness(const jam_sim *s, double k)
     return s->sc.dt_fraction * 2.0 * M_PI / sqrt(w2);
 }
 
+/* Two grains on one centre have no contact normal (0/0). */
+static jam_status check_distinct_centres(const jam_sim *s)
+{
+    const double L = s->L, hL = 0.5 * L;
+    for (int p = 0; p < s->nl.npairs; p++) {
+        const int i = s->nl.pi[p], j = s->nl.pj[p];
+        const double dx = wrap_diff(s->x[j] - s->x[i], L, hL);
+        const double dy = wrap_diff(s->y[j] - s->y[i], L, hL);
+        if (dx * dx + dy * dy == 0.0)
+            return JAM_FAIL(JAM_ERR_INPUT, "grains %d and %d have the same centre", i, j);
+    }
+    return JAM_OK;
+}
+
 static jam_status common_setup(jam_sim *s)
 {
     set_masses(s);
@@ -620,8 +644,18 @@ static jam_status common_setup(jam_sim *s)
         s->dt_cap = 0.1;   /* provisional; set from the configuration below */
     }
     /* Minimum image must see one copy of each neighbour: the box must hold
-     * twice the interaction range (rs ends near 1.1 at most when inflating). */
-    double cut = 2.0 * s->r0max * (s->controller ? 1.1 : s->rs) + s->sc.skin;
+     * twice the interaction range (plus the skin, for margin) at the rs the
+     * run will reach.  Inflating, rs ends near sqrt(phi / phi_guess) with phi
+     * below about 0.92 for disks up to p ~ 1e-2.  Should rs still outgrow
+     * the box (contact range 2 R0max rs >= L / 2), jam_sim_advance stops. */
+    double rs_expect = s->rs;
+    if (s->controller) {
+        rs_expect = sqrt(0.92 / s->sc.phi_guess);
+        if (rs_expect < 1.1)
+            rs_expect = 1.1;
+    }
+    s->rs_limit = s->L / (4.0 * s->r0max);
+    double cut = 2.0 * s->r0max * rs_expect + s->sc.skin;
     if (s->L < 2.0 * cut)
         return JAM_FAIL(JAM_ERR_INPUT,
                         "n = %d is too small for its box (L = %.3g < 2 x interaction range %.3g)",
@@ -629,6 +663,8 @@ static jam_status common_setup(jam_sim *s)
     jam_status st = jam_nlist_init(&s->nl, s->n, s->friction);
     if (!st)
         st = jam_sim_evaluate(s);
+    if (!st)
+        st = check_distinct_centres(s);
     if (!st && !(s->sc.p_target > 0)) {
         /* A run from a configuration has no target stiffness: bound the step
          * by the stiffest contact that can occur — the linear spring, or for
@@ -730,6 +766,11 @@ jam_status jam_sim_init_random(jam_sim *s, const jam_scene *sc, unsigned long se
 jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing *pk)
 {
     memset(s, 0, sizeof *s);
+    if (pk->n < 1)
+        return JAM_FAIL(JAM_ERR_INPUT, "the configuration has no grains");
+    if (!(pk->box > 0) || !isfinite(pk->box))
+        return JAM_FAIL(JAM_ERR_INPUT, "box edge L = %g is not a positive finite number",
+                        pk->box);
     s->sc = *sc;
     s->sc.n = pk->n;
     jam_status st = alloc_state(s, pk->n);
@@ -739,8 +780,12 @@ jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing 
     s->rs = 1.0;
     s->controller = 0;
     for (int i = 0; i < s->n; i++) {
-        if (!(pk->r[i] > 0) || !isfinite(pk->x[i]) || !isfinite(pk->y[i]))
+        if (!(pk->r[i] > 0) || !isfinite(pk->r[i]) || !isfinite(pk->x[i]) ||
+            !isfinite(pk->y[i]))
             return JAM_FAIL(JAM_ERR_INPUT, "grain %d: bad radius or position", i);
+        if (!isfinite(pk->vx[i]) || !isfinite(pk->vy[i]) ||
+            (s->sc.mu > 0 && !isfinite(pk->omega[i])))
+            return JAM_FAIL(JAM_ERR_INPUT, "grain %d: non-finite velocity", i);
         s->x[i] = pk->x[i] - s->L * floor(pk->x[i] / s->L);
         s->y[i] = pk->y[i] - s->L * floor(pk->y[i] / s->L);
         s->r0[i] = pk->r[i];
@@ -916,11 +961,23 @@ static void check_stop(jam_sim *s)
         s->converged = 1;
 }
 
+/* The step: the bound from the stiffest contact, and the controller's.  The
+ * controller is integrated explicitly like the grains; linearised about the
+ * target it is an oscillator rs'' = -Omega_c^2 (rs - rs*) with
+ * Omega_c^2 = w0^2 (rs dp/drs) / p_t, which grows like p^(-1/3) for Hertz (at
+ * p = 1e-7, Omega_c ~ 10/t0 against a contact step ~ 0.3 t0: unstable
+ * without this bound, which only bites below p ~ 1e-6 at the defaults). */
 static void choose_dt(jam_sim *s)
 {
     double dt = s->dt_cap;
     if (s->kmax > 0) {
         double d = step_from_stiffness(s, s->kmax);
+        if (d < dt)
+            dt = d;
+    }
+    if (s->controller && s->p_slope > 0) {
+        double w2 = s->sc.omega0 * s->sc.omega0 * s->p_slope / s->sc.p_target;
+        double d = s->sc.controller_dt / sqrt(w2);
         if (d < dt)
             dt = d;
     }
@@ -971,6 +1028,11 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
                 return JAM_FAIL(JAM_ERR_NUMERIC,
                                 "step %ld: state became non-finite (p = %g, rs = %g)",
                                 s->step, s->p_hat, s->rs);
+            if (s->rs >= s->rs_limit)
+                return JAM_FAIL(JAM_ERR_INPUT,
+                                "step %ld: the grains grew past the box's range (rs = %.4g > "
+                                "%.4g): n = %d is too small for phi_guess = %g",
+                                s->step, s->rs, s->rs_limit, s->n, s->sc.phi_guess);
             check_stop(s);
             if (!isfinite(s->last_ke))
                 return JAM_FAIL(JAM_ERR_NUMERIC, "step %ld: kinetic energy non-finite", s->step);

@@ -30,6 +30,7 @@ struct jam_sim {
     double *invm0, *invI0;       /* inverse mass and inertia at rs = 1        */
     double r0max, r0min;
     double rs, rs_dot;           /* common radius scale and its rate          */
+    double rs_limit;             /* rs at which contacts reach L/2 (checked)  */
     int controller;              /* 1: rs follows the pressure controller     */
     int friction;                /* mu > 0: tangential forces and rotation    */
     double dt, time;
@@ -37,6 +38,7 @@ struct jam_sim {
     /* from the last force evaluation */
     double p_hat;                /* dimensionless pressure p/(E <d>)          */
     double kmax;                 /* stiffest spring                           */
+    double p_slope;              /* rs d(p_hat)/d rs (with the controller)    */
     long changes;                /* contacts made or broken since last check  */
     int ncontacts;
     double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap),  */

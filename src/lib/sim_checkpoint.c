@@ -13,7 +13,7 @@
 #include "sim.h"
 
 #define CKPT_FORMAT "jam-checkpoint"
-#define CKPT_VERSION 2   /* 2: a_prev stored with F_t */
+#define CKPT_VERSION 3   /* 2: a_prev stored with F_t; 3: the controller's p slope */
 
 #define TRY(expr) do { if ((st = (expr)) != JAM_OK) goto done; } while (0)
 
@@ -64,8 +64,8 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
     TRY(jam_h5_attr_int(f, "hold", s->hold));
     TRY(jam_h5_attr_int(f, "changes", s->changes));
     TRY(jam_h5_attr_int(f, "controller", s->controller));
-    double sc[] = {s->L, s->rs, s->rs_dot, s->dt, s->time, s->p_hat, s->kmax};
-    TRY(jam_h5_write_dbl(f, "scalars", sc, 7, 1));
+    double sc[] = {s->L, s->rs, s->rs_dot, s->dt, s->time, s->p_hat, s->kmax, s->p_slope};
+    TRY(jam_h5_write_dbl(f, "scalars", sc, 8, 1));
     for (int k = 0; k < 9; k++)
         TRY(jam_h5_write_dbl(f, VEC_NAMES[k], v[k], s->n, 1));
     TRY(jam_h5_write_int(f, "touch_pairs", pairs, nt, 2));
@@ -114,8 +114,8 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
         goto done;
     }
     (void)sc;
-    double scal[7];
-    TRY(jam_h5_read_dbl(f, "scalars", scal, 7, 1));
+    double scal[8];
+    TRY(jam_h5_read_dbl(f, "scalars", scal, 8, 1));
     double *v[9];
     vec_ptrs(s, v);
     for (int k = 0; k < 9; k++)
@@ -137,6 +137,7 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
     s->time = scal[4];
     s->p_hat = scal[5];
     s->kmax = scal[6];
+    s->p_slope = scal[7];
     s->step = step;
     s->stage = (int)stage;
     s->hold = hold;

@@ -671,59 +671,40 @@ static void test_sparse_huge_box_grid_capped(void **state)
     jam_packing_free(&pk);
 }
 
-/* ---- known bugs (skipped unless JAM_KNOWN_BUGS=1) ----------------------------------- */
-
-/* sim.c, controller: at p_t = 1e-7 a frictionless run fails with "state became
- * non-finite (p = -0, rs = -0.098)" around step 12000-27000 (all 6 seeds
- * tried; also at 1e-8 with mu = 1).  The time step is set by the contact
- * stiffness only, but the controller's own frequency is
- * w0 sqrt(d(p/p_t)/d ln rs) ~ w0 sqrt(1.5/delta_rel); with delta_rel ~ 4e-5
- * at 1e-7 that is ~ 11/t0, and at dt ~ 0.32 the explicit update of rs is
- * unstable (w dt ~ 3.6 > 2): each jamming contact event kicks rs_dot by
- * -w0^2 (p/p_t) rs dt, rs rings with growing amplitude and is driven
- * through zero.  Expected: converged, or flagged not converged. */
-static void test_known_bug_controller_low_pressure(void **state)
+/* The radius controller at vanishing pressure.  Linearised, it is an
+ * oscillator of frequency Omega_c = w0 sqrt(rs dp/drs / p_t), ~ 11/t0 at
+ * p_t = 1e-7, while the contact step is ~ 0.3 t0: integrated explicitly at
+ * that step rs rang with growing amplitude and was driven through zero
+ * ("state became non-finite (p = -0, rs = -0.098)", every seed, also at 1e-8
+ * with mu = 1).  The step now also obeys Omega_c dt <= controller_dt: the
+ * pressure must be held at its target, the state finite. */
+static void test_controller_stiff_low_pressure(void **state)
 {
     (void)state;
-    KNOWN_BUG("p_t = 1e-7, mu = 0: the radius controller is integrated unstably (rs < 0)");
-    jam_scene sc = hc_scene(0.0, 1e-7);
-    sc.max_steps = 300000;
-    run_result r = run_protocol(&sc, 1);
-    assert_int_equal(r.st, JAM_OK);
-}
-
-/* sim.c, step_from_stiffness: the adaptive step bounds the frequency of one
- * isolated pair (w^2 = k_max 2/m_min (1 + rotation)), but a grain pressed by
- * z stiff contacts has modes up to ~z/2 times stiffer.  Friction adds the
- * rotational factor 3.5 and hides it; frictionless Hertz from a heavily
- * overlapping start at dt_fraction = 0.2 (inside the parser's range) gains
- * energy 40-50x in 3000 damped steps for 3 of 5 seeds (0.18: none).
- * Expected: no energy gain anywhere in the accepted range. */
-static void test_known_bug_dt_fraction_top_of_range(void **state)
-{
-    (void)state;
-    KNOWN_BUG("dt_fraction = 0.2 (accepted) heats a frictionless overlapped packing");
-    for (unsigned long seed = 3; seed <= 5; seed++) {
-        jam_packing pk = overlapped_packing(64, 1.1, 0.2, seed);
-        jam_scene sc = relax_scene(0.0, JAM_LAW_HERTZ);
-        sc.p_target = 1e-6;
-        sc.dt_fraction = 0.2;
-        energy_run r = relax(&pk, sc, 3000, 0);
-        print_message("    seed %lu: max E/E0 %.3g\n", seed, r.max_over_e0);
-        assert_true(r.max_over_e0 <= 1.0);
-        jam_packing_free(&pk);
+    const struct { double mu, p; } cases[] = {{0.0, 1e-7}, {0.0, 1e-8}, {1.0, 1e-8}};
+    for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
+        jam_scene sc = hc_scene(cases[c].mu, cases[c].p);
+        sc.max_steps = 300000;
+        for (unsigned long seed = 1; seed <= 2; seed++) {
+            run_result r = run_protocol(&sc, seed);
+            print_message("    mu = %g, p = %g, seed %lu: %s, %ld steps, p/p_t - 1 = %.2g\n",
+                          cases[c].mu, cases[c].p, seed, r.converged ? "converged" : "at the cap",
+                          r.steps, r.p_ratio);
+            assert_int_equal(r.st, JAM_OK);
+            assert_true(fabs(r.p_ratio) < 0.01);
+        }
     }
 }
 
-/* sim.c, common_setup: the box check assumes rs ends below 1.1, but rs ends
- * near sqrt(phi_J / phi_guess), 1.6-1.7 at phi_guess = 0.3 (in range).  N = 3
- * and 4 pass the check, then grow until grains overlap through two periodic
- * images at once; the minimum image sees one, the packing is wrong (written
- * not converged here, by luck).  Expected: refused, or a valid packing. */
-static void test_known_bug_box_check_assumes_rs_below_1_1(void **state)
+/* The box must hold twice the interaction range at the largest rs of the
+ * run, and rs ends near sqrt(phi / phi_guess): 1.6-1.7 at phi_guess = 0.3
+ * (in range).  The check assumed rs <= 1.1, so N = 3 and 4 passed it and grew
+ * until grains overlapped through two periodic images at once.  Now such
+ * runs are refused up front, or stopped (as bad input) if rs outgrows the
+ * bound. */
+static void test_box_check_covers_growth(void **state)
 {
     (void)state;
-    KNOWN_BUG("phi_guess = 0.3: small boxes pass the check and end with L < 2 x range");
     for (int n = 3; n <= 6; n++) {
         jam_scene sc = hc_scene(0.0, 1e-3);
         sc.n = n;
@@ -735,17 +716,13 @@ static void test_known_bug_box_check_assumes_rs_below_1_1(void **state)
     }
 }
 
-/* sim.c, jam_sim_init_from: accepts states it cannot simulate.  n = 0 with
- * p_target > 0 reads invm0[0] of an empty array (heap-buffer-overflow in
- * target_scales under ASan); a NaN box passes the check `L < 2 cut` (false
- * for NaN); two grains on the same centre give n = l/|l| = 0/0 and NaN
- * forces at once (advance then stops with a numerical error after 10 steps,
- * but jam_sim_evaluate / --evaluate returns OK); NaN velocities are taken as
- * they are.  Expected: JAM_ERR_INPUT naming the grain, or a finite state. */
-static void test_known_bug_init_from_validation(void **state)
+/* jam_sim_init_from refuses states it cannot simulate, naming the problem:
+ * no grains (target_scales read past an empty array), a NaN box (passed
+ * `L < 2 cut`), two grains on one centre (normal 0/0: NaN forces that
+ * --evaluate returned as OK), NaN velocities. */
+static void test_init_from_refuses_unusable(void **state)
 {
     (void)state;
-    KNOWN_BUG("jam_sim_init_from: n = 0, NaN box, coincident centres, NaN velocities");
     jam_scene sc = relax_scene(0.5, JAM_LAW_HERTZ);
     jam_sim s;
     int bad = 0;
@@ -754,7 +731,7 @@ static void test_known_bug_init_from_validation(void **state)
         fx_put(&pk, i, 2.0 + 3.0 * i, 3.0, 0.5);
     pk.x[1] = pk.x[0];                          /* coincident centres */
     jam_status st = jam_sim_init_from(&s, &sc, &pk);
-    if (!(st == JAM_ERR_INPUT || (isfinite(s.fx[0]) && isfinite(s.fx[1])))) {
+    if (!(st == JAM_ERR_INPUT && strstr(jam_last_error(), "same centre"))) {
         print_error("coincident centres: %s, F_x = %g\n", jam_status_name(st), s.fx[0]);
         bad = 1;
     }
@@ -785,6 +762,32 @@ static void test_known_bug_init_from_validation(void **state)
     assert_false(bad);
 }
 
+/* ---- known bugs (skipped unless JAM_KNOWN_BUGS=1) ----------------------------------- */
+
+/* sim.c, step_from_stiffness: the adaptive step bounds the frequency of one
+ * isolated pair (w^2 = k_max 2/m_min (1 + rotation)), but a grain pressed by
+ * z stiff contacts has modes up to ~z/2 times stiffer.  Friction adds the
+ * rotational factor 3.5 and hides it; frictionless Hertz from a heavily
+ * overlapping start at dt_fraction = 0.2 (inside the parser's range) gains
+ * energy 40-50x in 3000 damped steps for 3 of 5 seeds (0.18: none).
+ * Expected: no energy gain anywhere in the accepted range. */
+static void test_known_bug_dt_fraction_top_of_range(void **state)
+{
+    (void)state;
+    KNOWN_BUG("dt_fraction = 0.2 (accepted) heats a frictionless overlapped packing");
+    for (unsigned long seed = 3; seed <= 5; seed++) {
+        jam_packing pk = overlapped_packing(64, 1.1, 0.2, seed);
+        jam_scene sc = relax_scene(0.0, JAM_LAW_HERTZ);
+        sc.p_target = 1e-6;
+        sc.dt_fraction = 0.2;
+        energy_run r = relax(&pk, sc, 3000, 0);
+        print_message("    seed %lu: max E/E0 %.3g\n", seed, r.max_over_e0);
+        assert_true(r.max_over_e0 <= 1.0);
+        jam_packing_free(&pk);
+    }
+}
+
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -800,10 +803,10 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_reader_refuses_non_finite, fx_setup_dir,
                                         fx_teardown_dir),
         cmocka_unit_test(test_sparse_huge_box_grid_capped),
-        cmocka_unit_test(test_known_bug_controller_low_pressure),
+        cmocka_unit_test(test_controller_stiff_low_pressure),
+        cmocka_unit_test(test_box_check_covers_growth),
+        cmocka_unit_test(test_init_from_refuses_unusable),
         cmocka_unit_test(test_known_bug_dt_fraction_top_of_range),
-        cmocka_unit_test(test_known_bug_box_check_assumes_rs_below_1_1),
-        cmocka_unit_test(test_known_bug_init_from_validation),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
