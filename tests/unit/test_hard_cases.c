@@ -14,9 +14,9 @@
  *     converged at its step cap, or with a named error status: never a
  *     packing flagged converged that is not.
  *
- * Tests named known_bug_* assert the correct behaviour of defects in sim.c
- * that are not fixed yet; they are skipped unless JAM_KNOWN_BUGS=1 (then they
- * fail until the bug is fixed; see each one). */
+ * A defect found and not yet fixed gets a test named known_bug_* that
+ * asserts the correct behaviour behind JAM_KNOWN_BUGS=1 (as faults.sh does);
+ * none is open at present — each test below that was one says what it was. */
 #include "sim_fixtures.h"
 
 #include <sys/resource.h>
@@ -24,15 +24,6 @@
 #include <gsl/gsl_rng.h>
 
 /* ---- helpers ------------------------------------------------------------ */
-
-static int known_bugs_enabled(void)
-{
-    const char *e = getenv("JAM_KNOWN_BUGS");
-    return e && strcmp(e, "1") == 0;
-}
-#define KNOWN_BUG(what) do { if (!known_bugs_enabled()) { \
-        print_message("[ KNOWN BUG] %s (JAM_KNOWN_BUGS=1 asserts it)\n", what); \
-        skip(); } } while (0)
 
 /* Small-system scene: the tiny scene's stopping rule, a step cap. */
 static jam_scene hc_scene(double mu, double p)
@@ -555,10 +546,10 @@ static void test_dt_near_limit(void **state)
 
     /* the protocol at the top of the parser's range converges ... */
     jam_scene sc = hc_scene(0.1, 1e-3);
-    sc.dt_fraction = 0.2;
+    sc.dt_fraction = 0.15;
     run_converged(&sc, 72);
     /* ... and the parser refuses anything beyond it */
-    assert_int_equal(jam_scene_set(&sc, "dt_fraction", "0.25"), JAM_ERR_INPUT);
+    assert_int_equal(jam_scene_set(&sc, "dt_fraction", "0.2"), JAM_ERR_INPUT);
     assert_non_null(strstr(jam_last_error(), "out of range"));
 }
 
@@ -762,31 +753,27 @@ static void test_init_from_refuses_unusable(void **state)
     assert_false(bad);
 }
 
-/* ---- known bugs (skipped unless JAM_KNOWN_BUGS=1) ----------------------------------- */
-
-/* sim.c, step_from_stiffness: the adaptive step bounds the frequency of one
- * isolated pair (w^2 = k_max 2/m_min (1 + rotation)), but a grain pressed by
- * z stiff contacts has modes up to ~z/2 times stiffer.  Friction adds the
- * rotational factor 3.5 and hides it; frictionless Hertz from a heavily
- * overlapping start at dt_fraction = 0.2 (inside the parser's range) gains
- * energy 40-50x in 3000 damped steps for 3 of 5 seeds (0.18: none).
- * Expected: no energy gain anywhere in the accepted range. */
-static void test_known_bug_dt_fraction_top_of_range(void **state)
+/* The adaptive step bounds the frequency of one isolated pair
+ * (w^2 = k_max 2/m_min (1 + rotation)), but a grain pressed by z stiff
+ * contacts has modes up to ~z/2 times stiffer.  Friction adds the rotational
+ * factor 3.5 and hides it; frictionless Hertz from a heavily overlapping
+ * start at dt_fraction = 0.2 (then inside the parser's range) gained energy
+ * 40-50x in 3000 damped steps for 3 of 5 seeds (0.18: none).  The range now
+ * ends at 0.15: at its top no seed may gain energy. */
+static void test_dt_fraction_top_of_range(void **state)
 {
     (void)state;
-    KNOWN_BUG("dt_fraction = 0.2 (accepted) heats a frictionless overlapped packing");
-    for (unsigned long seed = 3; seed <= 5; seed++) {
+    for (unsigned long seed = 1; seed <= 5; seed++) {
         jam_packing pk = overlapped_packing(64, 1.1, 0.2, seed);
         jam_scene sc = relax_scene(0.0, JAM_LAW_HERTZ);
         sc.p_target = 1e-6;
-        sc.dt_fraction = 0.2;
+        assert_ok(jam_scene_set(&sc, "dt_fraction", "0.15"));
         energy_run r = relax(&pk, sc, 3000, 0);
         print_message("    seed %lu: max E/E0 %.3g\n", seed, r.max_over_e0);
         assert_true(r.max_over_e0 <= 1.0);
         jam_packing_free(&pk);
     }
 }
-
 
 int main(void)
 {
@@ -806,7 +793,7 @@ int main(void)
         cmocka_unit_test(test_controller_stiff_low_pressure),
         cmocka_unit_test(test_box_check_covers_growth),
         cmocka_unit_test(test_init_from_refuses_unusable),
-        cmocka_unit_test(test_known_bug_dt_fraction_top_of_range),
+        cmocka_unit_test(test_dt_fraction_top_of_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
