@@ -28,9 +28,11 @@ static void fsync_path(const char *p, int flags)
 jam_status jam_commit_file(const char *tmp, const char *path)
 {
     int fd = open(tmp, O_RDONLY);
-    if (fd < 0)
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot reopen temporary: %s", tmp,
-                        strerror(errno));
+    if (fd < 0) {
+        int e = errno;
+        unlink(tmp);   /* whatever is there is not a committed file */
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot reopen temporary: %s", tmp, strerror(e));
+    }
     if (fsync(fd) != 0) {
         int e = errno;
         close(fd);
