@@ -66,9 +66,11 @@ $(OUT)/points.tsv: $(POINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(POINT_DIRS:%=%/point.tsv)
 $(OUT)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) $(BIN)/jam_tsvcat
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
-$(OUT)/zero.tsv: $(OUT)/points.tsv $(OUT)/realizations.tsv $(BIN)/jam_extrapolate
+# (grid.mk carries extrapolate_p_max: a scene edit reruns this cheap step)
+$(OUT)/zero.tsv: $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/grid.mk $(BIN)/jam_extrapolate
 	$(STEP) jam_extrapolate $@ -- $(BIN)/jam_extrapolate --points $(OUT)/points.tsv \
-	  --realizations $(OUT)/realizations.tsv --law $(SCENE_LAW) -o $@ --allow-nan
+	  --realizations $(OUT)/realizations.tsv --law $(SCENE_LAW) --p-max $(SCENE_EXTRAP_P_MAX) \
+	  -o $@ --allow-nan
 $(OUT)/muscale.tsv: $(OUT)/zero.tsv $(BIN)/jam_muscale
 	$(STEP) jam_muscale $@ -- $(BIN)/jam_muscale --zero $< -o $@ --allow-nan
 

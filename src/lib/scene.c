@@ -87,6 +87,8 @@ static const param_row TABLE[] = {
      "friction coefficients of the grid (0 = frictionless)"},
     {"p_list", T_LIST, OFF(p_list), "", "E<d>", 1e-12, 1, 0, NULL,
      "target pressures p/(E<d>) of the grid"},
+    {"extrapolate_p_max", T_DBL, OFF(extrapolate_p_max), "1", "E<d>", 1e-12, 1, 0, NULL,
+     "analysis: the p -> 0 extrapolation uses only pressures <= this (default: all)"},
 };
 #define NROWS ((int)(sizeof TABLE / sizeof *TABLE))
 

@@ -55,6 +55,7 @@ typedef struct {
     /* grid and seeds */
     unsigned long seed;
     int realizations;
+    double extrapolate_p_max;   /* analysis: p -> 0 fits use p <= this       */
     int n_mu, n_p;
     double mu_list[JAM_MAX_GRID], p_list[JAM_MAX_GRID];
     char mu_text[JAM_MAX_GRID][32], p_text[JAM_MAX_GRID][32];

@@ -72,5 +72,6 @@ int main(int argc, char **argv)
         printf(" %02d", r);
     printf("\nSCENE_N := %d\n", s.n);
     printf("SCENE_LAW := %s\n", s.normal_law == JAM_LAW_HERTZ ? "hertz" : "linear");
+    printf("SCENE_EXTRAP_P_MAX := %.17g\n", s.extrapolate_p_max);
     return 0;
 }

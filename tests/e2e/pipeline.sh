@@ -24,6 +24,12 @@ for f in 1 2 3 4; do
     "[ -s $root/w/tiny/figures/fig$f.pdf ] && [ -s $root/w/tiny/figures/fig$f.png ]"
 done
 
+check "the p -> 0 fit uses the scene's extrapolate_p_max (default: all pressures)" \
+  'grep -qx "# p_max: 1" "$root/w/tiny/zero.tsv"'
+printf 'mu_list = 0.1\np_list = 1e-3 1e-4\nextrapolate_p_max = 5e-4\n' > "$root/pmax.scene"
+check "jam_scene grid passes extrapolate_p_max to Make" \
+  '"$BUILD/bin/jam_scene" grid "$root/pmax.scene" | grep -qx "SCENE_EXTRAP_P_MAX := 0.00050000000000000001"'
+
 out=$(mk DATA="$root/w" -j2 figures 2>&1)
 check "a second make figures does nothing" '! printf "%s" "$out" | grep -qE "jam_simulate|jam_extract|jam_aggregate|gnuplot -c"'
 

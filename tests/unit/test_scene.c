@@ -296,7 +296,7 @@ static void test_stamp(void **state)
     char *s0 = stamp_of(&a);
     const char *nonphys[][2] = {{"skin", "0.3"}, {"checkpoint_every", "77"},
                                 {"realizations", "30"}, {"mu_list", "0.1 1"},
-                                {"p_list", "2e-5"}};
+                                {"p_list", "2e-5"}, {"extrapolate_p_max", "5e-4"}};
     for (size_t k = 0; k < sizeof nonphys / sizeof *nonphys; k++) {
         jam_scene b = a;
         assert_ok(jam_scene_set(&b, nonphys[k][0], nonphys[k][1]));
