@@ -244,6 +244,7 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
     nl->rs0 = rs;
     nl->skin_abs = skin_abs;
     nl->builds++;
+    nl->rebuilt = 1;
     return JAM_OK;
 }
 

@@ -33,6 +33,7 @@ typedef struct {
     double *x0, *y0;
     double rs0, skin_abs;
     long builds;
+    int rebuilt;            /* set by every build; cleared by the user of the list */
     /* scratch */
     int n, *head, *next, *cand, ncand_cap, slot_cap, adj_cap;
     int *old_pi, *old_pj, old_cap;

@@ -811,8 +811,8 @@ static jam_status rebuild(jam_sim *s)
  * renewed after every list build, wherever it happened. */
 static jam_status pair_constants(jam_sim *s)
 {
-    const jam_nlist *nl = &s->nl;
-    if (s->pair_builds == nl->builds && s->pair_cap >= nl->cap)
+    jam_nlist *nl = &s->nl;
+    if (!nl->rebuilt && s->pair_cap >= nl->cap)
         return JAM_OK;
     if (s->pair_cap < nl->cap) {
         double **arr[] = {&s->pair_r0i, &s->pair_r0j, &s->pair_rstar0, &s->pair_mstar0};
@@ -831,7 +831,7 @@ static jam_status pair_constants(jam_sim *s)
         s->pair_rstar0[p] = s->r0[i] * s->r0[j] / (s->r0[i] + s->r0[j]);
         s->pair_mstar0[p] = 1.0 / (s->invm0[i] + s->invm0[j]);
     }
-    s->pair_builds = nl->builds;
+    nl->rebuilt = 0;
     return JAM_OK;
 }
 

@@ -63,8 +63,7 @@ struct jam_sim {
     double *pair_r0i, *pair_r0j; /* per listed pair: R0 of i and j, ...        */
     double *pair_rstar0;         /* ... R0i R0j / (R0i + R0j), ...            */
     double *pair_mstar0;         /* ... and 1 / (1/m0_i + 1/m0_j)             */
-    int pair_cap;                /* their capacity                            */
-    long pair_builds;            /* the list build they belong to             */
+    int pair_cap;                /* their capacity (renewed when nl.rebuilt)  */
     int simd;                    /* vector width the force loop uses (1, 2, 4, 8) */
 };
 
