@@ -52,8 +52,8 @@ static inline double wrap_diff(double d, double L, double hL)
  * VMIN(a, b) = a < b ? a : b and VMAX(a, b) = a > b ? a : b lane by lane,
  * VGATHER(base, ip) = base[ip[l]] lane by lane (ip: W indices in memory,
  * read as scalars), VNEAR(base, off) = base[off] for an index vector 0 <= off < W
- * (base[0 .. W) readable: the grain arrays are padded); VFLAGS(mask, out)
- * stores the lanes as bytes 0/1 (lane l in byte l) into uint64_t out[2]. */
+ * (base[0 .. W) readable: the grain arrays are padded); VFLAGS(mask) = the
+ * lanes as bytes 0/1 of a little-endian word (lane l in byte l). */
 #define DEFINE_PAIRS(SUF, ATTR, V, VI, W, VSQRT, VMIN, VMAX, VGATHER, VNEAR, VFLAGS)  \
 static inline __attribute__((always_inline)) ATTR void                                 \
 pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)               \
@@ -96,14 +96,10 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
             const int p = p0 + b;                                                      \
             /* The list is sorted by i and rows are short, so the i side is nearly  \
              * always a window of W grains: one load and a lane permutation. */       \
-            V xi, yi;                                                                  \
-            const int i0 = pi[p];                                                      \
-            if (pi[p + W - 1] - i0 < W) {                                              \
-                const VI o = VLOAD(VI, pi + p) - i0;                                   \
-                xi = VNEAR(x + i0, o); yi = VNEAR(y + i0, o);                          \
-            } else {                                                                   \
-                xi = VGATHER(x, pi + p); yi = VGATHER(y, pi + p);                      \
-            }                                                                          \
+            const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;                       \
+            const VI o = VLOAD(VI, pi + p) - i0;                                       \
+            const V xi = near ? VNEAR(x + i0, o) : VGATHER(x, pi + p);                 \
+            const V yi = near ? VNEAR(y + i0, o) : VGATHER(y, pi + p);                 \
             V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi; \
             dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */  \
             dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));                    \
@@ -112,14 +108,11 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
             const V d2 = dx * dx + dy * dy;                                            \
             const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));                 \
             {   /* flags as W bytes of 0/1 (padding: 0, 0) */                          \
-                uint64_t was[2] = {0, 0}, now[2] = {0, 0};                             \
-                VFLAGS(t, now);                                                        \
-                memcpy(was, touch + p, W);                                             \
-                memcpy(touch + p, now, W);                                             \
-                for (int k_ = 0; k_ < (W + 7) / 8; k_++) {                             \
-                    changes += __builtin_popcountll(was[k_] ^ now[k_]);                \
-                    ncon += __builtin_popcountll(now[k_]);                             \
-                }                                                                      \
+                uint64_t was = 0, now = VFLAGS(t);                                     \
+                memcpy(&was, touch + p, W);                                            \
+                memcpy(touch + p, &now, W);                                            \
+                changes += __builtin_popcountll(was ^ now);                            \
+                ncon += __builtin_popcountll(now);                                     \
             }                                                                          \
             const V d = VSQRT(d2), delta = sum - d, invd = 1.0 / d;                    \
             const V nx = dx * invd, ny = dy * invd;                                    \
@@ -167,16 +160,11 @@ pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)        
         }                                                                              \
         for (int b = 0; (FRIC || DASH) && b < nb; b += W) {                            \
             const int p = p0 + b;                                                      \
-            V vxi, vyi, wi = zero;                                                     \
-            const int i0 = pi[p];                                                      \
-            if (pi[p + W - 1] - i0 < W) {                                              \
-                const VI o = VLOAD(VI, pi + p) - i0;                                   \
-                vxi = VNEAR(vx + i0, o); vyi = VNEAR(vy + i0, o);                      \
-                if (FRIC) wi = VNEAR(w + i0, o);                                       \
-            } else {                                                                   \
-                vxi = VGATHER(vx, pi + p); vyi = VGATHER(vy, pi + p);                  \
-                if (FRIC) wi = VGATHER(w, pi + p);                                     \
-            }                                                                          \
+            const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;   /* as above */      \
+            const VI o = VLOAD(VI, pi + p) - i0;                                       \
+            const V vxi = near ? VNEAR(vx + i0, o) : VGATHER(vx, pi + p);              \
+            const V vyi = near ? VNEAR(vy + i0, o) : VGATHER(vy, pi + p);              \
+            const V wi = !FRIC ? zero : near ? VNEAR(w + i0, o) : VGATHER(w, pi + p);  \
             const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);  \
             const VM t = VLOAD(VM, tb + b);                                            \
             const V nx = VLOAD(V, nxb + b), ny = VLOAD(V, nyb + b);                    \
@@ -255,10 +243,11 @@ typedef int jam_v1i __attribute__((vector_size(4)));
 #define V1_MAX(a, b) ((jam_v1d){(a)[0] > (b)[0] ? (a)[0] : (b)[0]})
 #define V1_GATHER(base, idx) ((jam_v1d){(base)[(idx)[0]]})
 /* lanes of a mask as bytes 0/1 of a little-endian word, for W <= 4 */
-#define LANE_FLAGS(m, out) do {                                                        \
+#define LANE_FLAGS(m) __extension__({                                                 \
+    uint64_t f_ = 0;                                                                   \
     for (int l_ = 0; l_ < (int)(sizeof(m) / 8); l_++)                                  \
-        (out)[0] |= (uint64_t)((m)[l_] & 1) << (8 * l_);                               \
-} while (0)
+        f_ |= (uint64_t)((m)[l_] & 1) << (8 * l_);                                     \
+    f_; })
 DEFINE_PAIRS(w1, , jam_v1d, jam_v1i, 1, V1_SQRT, V1_MIN, V1_MAX, V1_GATHER, V1_GATHER,
              LANE_FLAGS)
 
@@ -287,10 +276,11 @@ typedef int jam_v8i __attribute__((vector_size(32)));
 #define V8_NEAR(base, off)                                                             \
     ((jam_v8d)_mm512_permutexvar_pd(_mm512_cvtepi32_epi64((__m256i)(off)), _mm512_loadu_pd(base)))
 /* AVX-512: one byte per 64-bit lane (vpmovqb) */
-#define V8_FLAGS(m, out) do {                                                          \
+#define V8_FLAGS(m) __extension__({                                                    \
+    uint64_t f_;                                                                       \
     __m128i b_ = _mm512_cvtepi64_epi8((__m512i)(m) & _mm512_set1_epi64(1));            \
-    memcpy((out), &b_, 8);                                                             \
-} while (0)
+    memcpy(&f_, &b_, 8);                                                               \
+    f_; })
 
 DEFINE_PAIRS(w2, , jam_v2d, jam_v2i, 2, _mm_sqrt_pd, _mm_min_pd, _mm_max_pd, V2_GATHER,
              V2_GATHER, LANE_FLAGS)
@@ -353,15 +343,6 @@ KERNEL(forces_linear_fric, 0, 1, 0)
 KERNEL(forces_linear_dash, 0, 0, 1)
 KERNEL(forces_linear_fric_dash, 0, 1, 1)
 
-/* The two passes over the grains of a step, W grains at a time (the grain
- * arrays are padded to whole vectors with zeros, which stay zero).  Each
- * lane does exactly the scalar operations, so every width gives the same
- * bits.
- *
- * First half: drag over h, half kick, drift over dt with wrapping into
- * [0, L); returns the largest speed, which bounds the move of every grain.
- * Second half: half kick, then drag over h.  Global drag over h is applied
- * exactly, v *= f = exp(-gamma h) (stable for any h). */
 /* Grain i moved by more than a box length in one step: finish wrapping it
  * (rare: only a blown-up run does, and the checks stop it). */
 static void wrap_far(jam_sim *s, int i)
@@ -377,6 +358,15 @@ static void wrap_far(jam_sim *s, int i)
     }
 }
 
+/* The two passes over the grains of a step, W grains at a time (the grain
+ * arrays are padded to whole vectors with zeros, which stay zero).  Each
+ * lane does exactly the scalar operations, so every width gives the same
+ * bits.
+ *
+ * First half: drag over h, half kick, drift over dt with wrapping into
+ * [0, L); returns the largest speed, which bounds the move of every grain.
+ * Second half: half kick, then drag over h.  Global drag over h is applied
+ * exactly, v *= f = exp(-gamma h) (stable for any h). */
 #define DEFINE_MOTION(SUF, ATTR, V, W)                                                 \
 static ATTR double drag_kick_drift_##SUF(jam_sim *s, double f, double h, int use_drag) \
 {                                                                                      \
