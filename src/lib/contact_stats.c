@@ -10,7 +10,6 @@
 
 #include <hdf5.h>
 
-#include "atomic_file.h"
 #include "h5util.h"
 
 const double jam_cs_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
@@ -433,29 +432,22 @@ done:
     return s;
 }
 
+typedef struct {
+    const jam_contact_stats *st;
+    const char *input;
+} cs_body_ctx;
+
+static jam_status cs_body(hid_t f, const void *ctx)
+{
+    const cs_body_ctx *c = ctx;
+    return write_body(f, c->st, c->input);
+}
+
 jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
                         const char *input)
 {
-    char tmp[4200];
-    jam_status s = jam_tmp_name(path, tmp, sizeof tmp);
-    if (s)
-        return s;
-    hid_t f = jam_h5_create(tmp);
-    if (f < 0) {
-        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot create file", tmp);
-    }
-    s = write_body(f, st, input);
-    if (H5Fclose(f) < 0 && !s)
-        s = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
-    if (s) {
-        unlink(tmp);
-        return in_file(s, path);
-    }
-    s = jam_commit_file(tmp, path);
-    if (s)
-        unlink(tmp);   /* a failed commit never renamed it, and may not have removed it */
-    return s;
+    cs_body_ctx c = {st, input};
+    return in_file(jam_h5_write_atomic(path, "file", cs_body, &c), path);
 }
 
 /* A count stored as a double must be a non-negative integer that fits. */

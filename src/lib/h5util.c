@@ -1,8 +1,11 @@
 /* h5util.c — reproducible HDF5 writing and checked reading. */
 #include "h5util.h"
 
+#include <unistd.h>
+
 #include <string.h>
 
+#include "atomic_file.h"
 #include "version.h"
 
 static hid_t no_times_gcpl(void)
@@ -246,4 +249,26 @@ jam_status jam_h5_check_format(hid_t file, const char *path, const char *format,
                         "%s: %s format version %ld is not supported (this code reads %ld)",
                         path, format, v, version);
     return JAM_OK;
+}
+
+jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_fn body,
+                               const void *ctx)
+{
+    char tmp[4200];
+    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
+    if (st)
+        return st;
+    hid_t f = jam_h5_create(tmp);
+    if (f < 0) {
+        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot create %s", tmp, what);
+    }
+    st = body(f, ctx);
+    if (H5Fclose(f) < 0 && !st)
+        st = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
+    if (!st)
+        st = jam_commit_file(tmp, path);
+    if (st)
+        unlink(tmp);   /* never renamed: what is left there is no committed file */
+    return st;
 }

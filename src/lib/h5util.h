@@ -34,6 +34,14 @@ jam_status jam_h5_get_attr_str(hid_t loc, const char *name, char *buf, size_t si
 jam_status jam_h5_get_attr_int(hid_t loc, const char *name, long *v);
 jam_status jam_h5_get_attr_dbl(hid_t loc, const char *name, double *v);
 
+/* Write PATH atomically: body(file, ctx) fills a new file created under a
+ * temporary name (jam_h5_create), which is then closed, fsynced and renamed
+ * (jam_commit_file).  On any failure the temporary is removed and PATH is
+ * left as it was; WHAT names the kind of file in the create error. */
+typedef jam_status (*jam_h5_body_fn)(hid_t file, const void *ctx);
+jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_fn body,
+                               const void *ctx);
+
 /* Check @format and @format_version on the root; names what it found. */
 jam_status jam_h5_check_format(hid_t file, const char *path, const char *format,
                                long version);

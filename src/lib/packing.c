@@ -8,7 +8,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "atomic_file.h"
 #include "h5util.h"
 #include "version.h"
 
@@ -195,25 +194,14 @@ done:
     return st;
 }
 
+static jam_status packing_body(hid_t f, const void *pk)
+{
+    return write_body(f, pk);
+}
+
 jam_status jam_packing_write(const char *path, const jam_packing *pk)
 {
-    char tmp[4200];
-    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
-    if (st)
-        return st;
-    hid_t f = jam_h5_create(tmp);
-    if (f < 0) {
-        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot create file", tmp);
-    }
-    st = write_body(f, pk);
-    if (H5Fclose(f) < 0 && !st)
-        st = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
-    if (st) {
-        unlink(tmp);
-        return st;
-    }
-    return jam_commit_file(tmp, path);
+    return jam_h5_write_atomic(path, "file", packing_body, pk);
 }
 
 /* ---- reading ---------------------------------------------------------- */

@@ -6,9 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
-#include "atomic_file.h"
 #include "h5util.h"
 #include "sim.h"
 
@@ -26,17 +24,16 @@ static double **vec_ptrs(jam_sim *s, double **v)
     return v;
 }
 
-jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const char *stamp)
+typedef struct {
+    const jam_sim *s;
+    const char *stamp;
+} ckpt_ctx;
+
+static jam_status checkpoint_body(hid_t f, const void *ctx)
 {
-    char tmp[4200];
-    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
-    if (st)
-        return st;
-    hid_t f = jam_h5_create(tmp);
-    if (f < 0) {
-        unlink(tmp);   /* HDF5 may have created it before failing (full disk) */
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot create checkpoint", tmp);
-    }
+    const jam_sim *s = ((const ckpt_ctx *)ctx)->s;
+    const char *stamp = ((const ckpt_ctx *)ctx)->stamp;
+    jam_status st = JAM_OK;
     int nt = 0;
     for (int p = 0; p < s->nl.npairs; p++)
         nt += s->nl.touch[p];
@@ -73,16 +70,13 @@ jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const ch
 done:
     free(pairs);
     free(ft);
-    if (H5Fclose(f) < 0 && !st)
-        st = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
-    if (st) {
-        unlink(tmp);
-        return st;
-    }
-    st = jam_commit_file(tmp, path);
-    if (st)
-        unlink(tmp);   /* a failed commit never renamed it, and may not have removed it */
     return st;
+}
+
+jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path, const char *stamp)
+{
+    ckpt_ctx c = {s, stamp};
+    return jam_h5_write_atomic(path, "checkpoint", checkpoint_body, &c);
 }
 
 jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *path,
