@@ -45,6 +45,19 @@ typedef struct {
     long steps;
 } options;
 
+/* The fields that name the packing, first in every start and finish event. */
+static void begin_point_event(jam_event *ev, const char *what, const options *o,
+                              const jam_scene *sc)
+{
+    jam_event_begin(ev, what);
+    jam_event_str(ev, "tool", "jam_simulate");
+    jam_event_str(ev, "target", o->out);
+    jam_event_str(ev, "scene", sc->name);
+    jam_event_num(ev, "mu", sc->mu);
+    jam_event_num(ev, "p", sc->p_target);
+    jam_event_int(ev, "realization", o->realization);
+}
+
 static int fail(jam_status st, const char *log, const options *o, double t0, double c0)
 {
     fprintf(stderr, "jam_simulate: error: %s\n", jam_last_error());
@@ -201,13 +214,7 @@ int main(int argc, char **argv)
     }
 
     jam_event ev;
-    jam_event_begin(&ev, "start");
-    jam_event_str(&ev, "tool", "jam_simulate");
-    jam_event_str(&ev, "target", o.out);
-    jam_event_str(&ev, "scene", sc.name);
-    jam_event_num(&ev, "mu", sc.mu);
-    jam_event_num(&ev, "p", sc.p_target);
-    jam_event_int(&ev, "realization", o.realization);
+    begin_point_event(&ev, "start", &o, &sc);
     jam_event_int(&ev, "seed", (long)seed);
     jam_event_int(&ev, "n", sim.n);
     jam_event_str(&ev, "kernel", sim.force_kernel);
@@ -278,13 +285,7 @@ int main(int argc, char **argv)
     /* A --from run asked for a number of steps, not for convergence: it
      * succeeded when it did them (the file still says converged or not). */
     jam_status final = sim.converged || o.from ? JAM_OK : JAM_NOT_CONVERGED;
-    jam_event_begin(&ev, "finish");
-    jam_event_str(&ev, "tool", "jam_simulate");
-    jam_event_str(&ev, "target", o.out);
-    jam_event_str(&ev, "scene", sc.name);
-    jam_event_num(&ev, "mu", sc.mu);
-    jam_event_num(&ev, "p", sc.p_target);
-    jam_event_int(&ev, "realization", o.realization);
+    begin_point_event(&ev, "finish", &o, &sc);
     jam_event_int(&ev, "n", sim.n);
     jam_event_int(&ev, "steps", sim.step);
     jam_event_num(&ev, "wall_s", wall);
