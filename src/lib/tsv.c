@@ -12,6 +12,7 @@
 #include <libgen.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -281,6 +282,17 @@ jam_status jam_tsv_open(jam_tsv_writer *w, const char *path)
         return st;
     }
     return JAM_OK;
+}
+
+void jam_tsv_warn(jam_tsv_writer *w, const char *tool, const char *fmt, ...)
+{
+    char buf[1200];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "%s: warning: %s\n", tool, buf);
+    jam_tsv_comment(w, "warning: %s", buf);
 }
 
 void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)

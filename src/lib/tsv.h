@@ -44,6 +44,10 @@ typedef struct {
 jam_status jam_tsv_open(jam_tsv_writer *w, const char *path);
 void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+/* A warning that travels with the data: "TOOL: warning: ..." on stderr and
+ * "# warning: ..." among the table's comments. */
+void jam_tsv_warn(jam_tsv_writer *w, const char *tool, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 /* Column doc lines then the header row; names and docs are parallel arrays. */
 void jam_tsv_columns(jam_tsv_writer *w, int ncols, const char *const *names,
                      const char *const *docs);

@@ -220,26 +220,12 @@ static jam_status build_group(const options *o, const jam_table *pt,
 /* Output row layout: mu, n_p, then NPERX columns per X. */
 #define NCOL (2 + NX * NPERX)
 
+/* Warnings go to stderr and, so that they travel with the data, into the
+ * output's comments (jam_tsv_warn). */
 typedef struct {
     jam_tsv_writer *w;
-    int nwarn;
 } warn_sink;
-
-/* Warnings go to stderr and, so that they travel with the data, into the
- * output's comments. */
-static void warn(warn_sink *ws, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-static void warn(warn_sink *ws, const char *fmt, ...)
-{
-    char buf[1200];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "jam_extrapolate: warning: %s\n", buf);
-    jam_tsv_comment(ws->w, "warning: %s", buf);
-    ws->nwarn++;
-}
+#define warn(ws, ...) jam_tsv_warn((ws)->w, "jam_extrapolate", __VA_ARGS__)
 
 static jam_status do_mu(const options *o, const jam_table *pt,
                         const point_cols *pc, const jam_table *rt,
@@ -501,7 +487,7 @@ static jam_status run(const options *o)
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
-    warn_sink ws = {&w, 0};
+    warn_sink ws = {&w};
     for (int m = 0; m < nmu && !st; m++)
         st = do_mu(o, &pt, &pc, &rt, &rc, mus[m], &ws, rows + (size_t)m * NCOL);
     if (!st) {

@@ -129,24 +129,12 @@ static const char *const col_name[NCOL] = {COLS(AS_NAME)};
 #define AS_DOC(n, d) d,
 static const char *const col_doc[NCOL] = {COLS(AS_DOC)};
 
+/* Warnings go to stderr and, so that they travel with the data, into the
+ * output's comments (jam_tsv_warn). */
 typedef struct {
     jam_tsv_writer *w;
-    int nwarn;
 } warn_sink;
-
-static void warn(warn_sink *ws, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-static void warn(warn_sink *ws, const char *fmt, ...)
-{
-    char buf[1200];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "jam_muscale: warning: %s\n", buf);
-    jam_tsv_comment(ws->w, "warning: %s", buf);
-    ws->nwarn++;
-}
+#define warn(ws, ...) jam_tsv_warn((ws)->w, "jam_muscale", __VA_ARGS__)
 
 /* The zero-pressure series sorted by mu. */
 typedef struct {
@@ -345,7 +333,7 @@ static jam_status run(const options *o)
                     "effective variance, errors of zinf and phiinf propagated",
                     o->large_mu_min, o->plateau_mu_min);
     jam_tsv_comment(&w, "standard errors from the covariance, not rescaled by chi2/dof");
-    warn_sink ws = {&w, 0};
+    warn_sink ws = {&w};
     jam_fit fz, fp, f;
     int m;
 
