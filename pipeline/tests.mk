@@ -6,13 +6,16 @@ E2E       := $(sort $(wildcard tests/e2e/*.sh))
 
 $(BUILD)/tests:
 	mkdir -p $@
+# The bench states are found relative to the repository root, where the
+# tests run (run_tests.sh is started from here).
 $(BUILD)/tests/%: tests/unit/%.c $(LIBJAM) $(wildcard src/lib/*.h tests/unit/*.h) | $(BUILD)/tests
-	$(CC) $(CFLAGS_BASE) -Itests/unit $< $(LIBJAM) $(LDLIBS_BASE) -lcmocka -o $@
+	$(CC) $(CFLAGS_BASE) -Itests/unit -DJAM_BENCH_STATES='"tests/bench/states"' $< $(LIBJAM) \
+	  $(LDLIBS_BASE) -lcmocka -o $@
 
 .PHONY: test unit-test e2e-test
 unit-test: $(TEST_BINS) $(TOOLS)
 	@BUILD=$(BUILD) pipeline/run_tests.sh $(TEST_BINS)
-e2e-test: $(TOOLS)
+e2e-test: $(TEST_BINS) $(TOOLS)   # scratch_tmpdir.sh runs a few unit programs
 	@BUILD=$(BUILD) pipeline/run_tests.sh -- $(E2E)
 test: $(TEST_BINS) $(TOOLS)
 	@BUILD=$(BUILD) pipeline/run_tests.sh $(TEST_BINS) -- $(E2E)

@@ -1,6 +1,6 @@
 /* config_text.h — plain-text configurations made elsewhere: one line
  * "x y radius" per grain, '#' header lines of which one gives the box as
- * "L = <value>" (the format of shared/bench/lammps/conf_N*.txt), and an
+ * "L = <value>" (the format of tests/bench/states/conf_N*.txt), and an
  * optional velocity file with "vx vy" lines. */
 #ifndef JAM_CONFIG_TEXT_H
 #define JAM_CONFIG_TEXT_H

@@ -7,8 +7,8 @@
 # that part), BENCH_CPU, BENCH_DATA.
 #
 # 1. ns per particle-step at N = 256, 1000, 4000, mu = 0 and 0.1, from the jammed
-#    states of the peer benchmark (BENCH_DATA, default ../shared/bench/lammps),
-#    with the physics of its deck (tests/bench/bench.scene: Hertz-Mindlin,
+#    states in tests/bench/states (BENCH_DATA to use others; README.md there),
+#    with the physics of the LAMMPS deck in.hm2d.lmp (bench.scene: Hertz-Mindlin,
 #    contact dashpots, no global drag, dt = 0.1).  Ours and LAMMPS alternate,
 #    each pinned to one core (taskset -c BENCH_CPU, default the last CPU) with
 #    OMP_NUM_THREADS=1; medians of REPEATS runs (default 5, QUICK 1), each run
@@ -36,7 +36,7 @@ BUILD=${BUILD:-build}
 case "$BUILD" in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
 QUICK=${QUICK:-0}
 SIM=$BUILD/bin/jam_simulate
-DATA=${BENCH_DATA:-$ROOT/../shared/bench/lammps}
+DATA=${BENCH_DATA:-$HERE/states}
 CPU=${BENCH_CPU:-$(($(nproc) - 1))}
 if [ "$QUICK" = 1 ]; then
     REPEATS=${REPEATS:-1}; PSTEPS=${PSTEPS:-2000000}; CONV_CAP=200000
@@ -56,8 +56,14 @@ export OMP_NUM_THREADS=1
 PIN=(taskset -c "$CPU")
 command -v taskset > /dev/null || PIN=()
 mkdir -p "$BUILD/bench"
-tmp=$(mktemp -d)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/jam_bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
+# LAMMPS reads its own data format: made from the same text files, in scratch
+if [ -n "$LMP" ]; then
+    for N in $SIZES; do
+        bash "$HERE/conf_to_lmp.sh" "$DATA/conf_N$N.txt" "$DATA/conf_N$N.vel" > "$tmp/conf_N$N.lmp"
+    done
+fi
 res=$tmp/results.txt
 
 median() { sort -g | awk '{a[NR] = $1} END {if (NR == 0) print "nan"; else if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
@@ -91,7 +97,7 @@ ours() {   # ours N MU STEPS|evaluate -> cpu seconds
 lammps() {   # lammps N MU STEPS -> loop CPU seconds
     local N=$1 mu=$2 steps=$3 model=granular
     [ "$mu" = 0 ] && model=nofric
-    (cd "$tmp" && "${PIN[@]}" "$LMP" -in "$DATA/in.hm2d.lmp" -var data "$DATA/conf_N$N.lmp" \
+    (cd "$tmp" && "${PIN[@]}" "$LMP" -in "$HERE/in.hm2d.lmp" -var data "$tmp/conf_N$N.lmp" \
         -var model "$model" -var mu "$mu" -var steps "$steps" -var thermo "$steps" \
         -log none -echo none > "$tmp/lmp.out" 2>&1) || { echo "run.sh: lmp failed" >&2; tail -5 "$tmp/lmp.out" >&2; echo nan; return 0; }
     # CPU seconds of the loop: its wall time times the CPU use LAMMPS reports

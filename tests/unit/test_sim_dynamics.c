@@ -1,5 +1,5 @@
 /* test_sim_dynamics.c — many-grain dynamics through the public API:
- *  - a relaxed 256-grain packing (shared/bench), set moving with a drift and
+ *  - a relaxed 256-grain packing (tests/bench/states), set moving with a drift and
  *    advanced with contact dashpots only: total momentum is conserved to
  *    rounding and the centre of mass moves at P/M;
  *  - the same with global drag: P(t) = P(0) exp(-gamma t / t_c) exactly;
@@ -14,8 +14,10 @@
 
 #include "config_text.h"
 
-#define BENCH_CONF "/work/shared/bench/lammps/conf_N256.txt"
-#define BENCH_VEL "/work/shared/bench/lammps/conf_N256.vel"
+/* JAM_BENCH_STATES: tests/bench/states, relative to the repository root
+ * where `make test` runs (pipeline/tests.mk) */
+#define BENCH_CONF JAM_BENCH_STATES "/conf_N256.txt"
+#define BENCH_VEL JAM_BENCH_STATES "/conf_N256.vel"
 
 static void momentum(const jam_sim *s, double *px, double *py, double *scale)
 {
@@ -35,10 +37,9 @@ static void momentum(const jam_sim *s, double *px, double *py, double *scale)
 static jam_packing bench_moving(void)
 {
     jam_packing pk;
-    if (access(BENCH_CONF, R_OK) != 0 || access(BENCH_VEL, R_OK) != 0) {
-        print_message("skipped: %s not found\n", BENCH_CONF);
-        skip();
-    }
+    /* part of the repository: missing means a broken checkout, not a skip */
+    if (access(BENCH_CONF, R_OK) != 0 || access(BENCH_VEL, R_OK) != 0)
+        fail_msg("%s or its .vel not readable (run from the repository root)", BENCH_CONF);
     assert_ok(jam_config_text_read(BENCH_CONF, BENCH_VEL, &pk));
     assert_int_equal(pk.n, 256);
     for (int i = 0; i < pk.n; i++) {   /* a drift so that P != 0, and some spin */

@@ -3,12 +3,14 @@
  * + jam_sim_evaluate) on hand-built packings with analytic answers: Hertz
  * F = (2/3) sqrt(R*) delta^1.5 and its stiffness sqrt(R* delta), the linear
  * spring, the minimum image across the periodic edges, and a relaxed 256-grain
- * packing made by an independent generator (shared/bench). */
+ * packing made by an independent generator (tests/bench/states). */
 #include "sim_fixtures.h"
 
 #include "config_text.h"
 
-#define BENCH_CONF "/work/shared/bench/lammps/conf_N256.txt"
+/* JAM_BENCH_STATES: tests/bench/states, relative to the repository root
+ * where `make test` runs (pipeline/tests.mk) */
+#define BENCH_CONF JAM_BENCH_STATES "/conf_N256.txt"
 
 /* Two grains touching along the unit vector at angle theta, plus a far
  * grain; returns the packing.  Grain 1 sits at grain 0 + (R0+R1-delta) n. */
@@ -175,16 +177,15 @@ static void test_minimum_image(void **state)
     }
 }
 
-/* A relaxed 256-grain Hertz packing from shared/bench (made with its own
- * Hertz code): every grain's net force vanishes, the contact count matches
+/* A relaxed 256-grain Hertz packing from tests/bench/states (gen_packing.py,
+ * its own Hertz code): every grain's net force vanishes, the contact count matches
  * its header (546), and forces and pressure match a test-side O(N^2) sum. */
 static void test_bench_packing(void **state)
 {
     (void)state;
-    if (access(BENCH_CONF, R_OK) != 0) {
-        print_message("skipped: %s not found\n", BENCH_CONF);
-        skip();
-    }
+    /* part of the repository: missing means a broken checkout, not a skip */
+    if (access(BENCH_CONF, R_OK) != 0)
+        fail_msg("%s not readable (run from the repository root)", BENCH_CONF);
     jam_packing pk;
     assert_ok(jam_config_text_read(BENCH_CONF, NULL, &pk));
     assert_int_equal(pk.n, 256);
