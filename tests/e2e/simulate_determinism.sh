@@ -8,10 +8,10 @@ set -u
 BUILD=${BUILD:-build}
 SIM=$(cd "$BUILD/bin" && pwd)/jam_simulate
 SCENE=$(pwd)/pipeline/scenes/tiny.scene
-CONF=/work/shared/bench/lammps/conf_N256.txt
-root=$(mktemp -d)
+CONF=$(pwd)/tests/bench/states/conf_N256.txt   # run from the repository root
+root=$(mktemp -d "${TMPDIR:-/tmp}/simulate_determinism.XXXXXX")
 trap 'rm -rf "$root"' EXIT
-fails=0
+fails=0 skipped=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
 # h5val FILE OBJECT: the values of an attribute (/g/name as -a) or dataset (-d), one per line
 h5val() {
@@ -52,9 +52,11 @@ if command -v h5dump > /dev/null; then
      [ -n "$(h5val "$root/a/r0.h5" /contacts/tangential_force | grep -v "^-*0$")" ]'
   check "converged flag set" '[ "$(h5val "$root/a/r0.h5" /observables/converged)" = 1 ]'
 else
-  echo "skip - h5dump (hdf5-tools) not installed"
+  echo "skip - h5dump (hdf5-tools) not installed: the checks of the file contents did not run"
+  skipped=1
 fi
 
+check "the bench state is in the repository" '[ -r "$CONF" ] && [ -r "${CONF%.txt}.vel" ]'
 if [ -r "$CONF" ]; then
   for d in a b; do
     "$SIM" --scene "$SCENE" --from "$CONF" --vel "${CONF%.txt}.vel" --mu 0.3 --steps 1500 \
@@ -70,9 +72,8 @@ if [ -r "$CONF" ]; then
   check "--from --evaluate exits 0" '[ "$(cat $root/a/ev.rc)" = 0 ]'
   check "--from --evaluate: same bytes" 'cmp -s "$root/a/ev.h5" "$root/b/ev.h5"'
   check "--evaluate and --steps differ" '! cmp -s "$root/a/adv.h5" "$root/a/ev.h5"'
-else
-  echo "skip - $CONF not found"
 fi
 
 [ $fails -eq 0 ] && echo "simulate_determinism: all passed" || echo "simulate_determinism: $fails failed"
-[ $fails -eq 0 ]
+[ $fails -eq 0 ] || exit 1
+[ "$skipped" = 0 ] || exit 77   # counted as skipped by pipeline/run_tests.sh
