@@ -95,14 +95,15 @@ static inline void fx_put(jam_packing *pk, int i, double x, double y, double r)
     pk->r[i] = r;
 }
 
-/* Scratch directory, removed (flat) afterwards. */
+/* Scratch directory under $TMPDIR (unset: /tmp), removed (flat) afterwards. */
 static char fx_dir[256];
 
 static inline int fx_setup_dir(void **state)
 {
     (void)state;
-    snprintf(fx_dir, sizeof fx_dir, "/tmp/jam_test.XXXXXX");
-    return mkdtemp(fx_dir) ? 0 : -1;
+    const char *tmp = getenv("TMPDIR");
+    int len = snprintf(fx_dir, sizeof fx_dir, "%s/jam_test.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    return len < (int)sizeof fx_dir && mkdtemp(fx_dir) ? 0 : -1;
 }
 
 static inline int fx_count_entries(void)

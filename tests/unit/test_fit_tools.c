@@ -27,8 +27,9 @@ static int setup(void **state)
     (void)state;
     const char *b = getenv("BUILD");
     snprintf(bindir, sizeof bindir, "%s/bin", b && *b ? b : "build");
-    snprintf(dir, sizeof dir, "/tmp/test_fit_tools.XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
+    const char *tmp = getenv("TMPDIR");
+    int len = snprintf(dir, sizeof dir, "%s/test_fit_tools.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    return len < (int)sizeof dir && mkdtemp(dir) ? 0 : -1;
 }
 
 static int teardown(void **state)

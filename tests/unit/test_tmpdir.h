@@ -1,7 +1,8 @@
 /* test_tmpdir.h — the scratch folder of a cmocka test program: setup()
- * makes /tmp/<TEST_TMPDIR_NAME>.XXXXXX, teardown() empties and removes it,
- * count_entries() says how many files are in it (to prove nothing was left
- * behind); and assert_close(), a double comparison with a tolerance.
+ * makes $TMPDIR/<TEST_TMPDIR_NAME>.XXXXXX (TMPDIR unset: /tmp), teardown()
+ * empties and removes it, count_entries() says how many files are in it (to
+ * prove nothing was left behind); and assert_close(), a double comparison
+ * with a tolerance.
  * Define TEST_TMPDIR_NAME before including; include after cmocka.h. */
 #ifndef TEST_TMPDIR_H
 #define TEST_TMPDIR_H
@@ -26,8 +27,9 @@ static char dir[256];
 
 static int tmpdir_make(void)
 {
-    snprintf(dir, sizeof dir, "/tmp/" TEST_TMPDIR_NAME ".XXXXXX");
-    return mkdtemp(dir) ? 0 : -1;
+    const char *tmp = getenv("TMPDIR");
+    int len = snprintf(dir, sizeof dir, "%s/" TEST_TMPDIR_NAME ".XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    return len < (int)sizeof dir && mkdtemp(dir) ? 0 : -1;
 }
 
 static void tmpdir_remove(void)
