@@ -180,6 +180,33 @@ jam_status jam_scene_set(jam_scene *s, const char *key, const char *value)
     return set_row(s, r, value);
 }
 
+jam_status jam_scene_parse_arg(const char *option, const char *key, const char *text,
+                               double *v)
+{
+    int is_index = strcmp(key, "realization") == 0;
+    const char *row_key = is_index ? "realizations"
+                          : strcmp(key, "mu") == 0 ? "mu_list"
+                          : strcmp(key, "p") == 0  ? "p_list"
+                                                   : key;
+    const param_row *r = find_row(row_key);
+    if (!r || r->type == T_ENUM)   /* a caller's mistake, not the user's */
+        return JAM_FAIL(JAM_ERR_USAGE, "%s: '%s' is not a numeric scene quantity", option, key);
+    /* an index runs from 0 to the largest count minus one */
+    double lo = is_index ? 0 : r->min, hi = is_index ? r->max - 1 : r->max;
+    int integer = r->type != T_DBL && r->type != T_LIST;
+    char why[64];
+    if (is_index)
+        snprintf(why, sizeof why, "a packing index");
+    else if (r->type == T_LIST)
+        snprintf(why, sizeof why, "the range of %s", row_key);
+    else
+        snprintf(why, sizeof why, "the range of scene key %s", row_key);
+    if (!jam_parse_double(text, v) || *v < lo || *v > hi || (integer && *v != floor(*v)))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s '%s': not %s in [%g, %g] (%s)", option, text,
+                        integer ? "an integer" : "a number", lo, hi, why);
+    return JAM_OK;
+}
+
 void jam_scene_defaults(jam_scene *s)
 {
     memset(s, 0, sizeof *s);
@@ -239,9 +266,10 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     enum { MAX_OVERRIDES = 32 };
     static _Thread_local char over_text[MAX_OVERRIDES][512];
     int over_line[MAX_OVERRIDES], n_over = 0;
-    if (want_point && (!jam_parse_double(point_mu, &pmu) || !jam_parse_double(point_p, &pp))) {
+    if (want_point && ((st = jam_scene_parse_arg("point mu", "mu", point_mu, &pmu)) ||
+                       (st = jam_scene_parse_arg("point p", "p", point_p, &pp)))) {
         fclose(f);
-        return JAM_FAIL(JAM_ERR_INPUT, "point mu='%s' p='%s' is not numeric", point_mu, point_p);
+        return st;
     }
     while (fgets(line, sizeof line, f)) {
         lineno++;

@@ -3,7 +3,8 @@
  * A scene file is `key = value` lines ('#' starts a comment).  Every key is
  * a row of the table in scene.c (name, type, default, unit, range, doc, and
  * whether it changes the physics of a packing); an unknown key is an error.
- * Lines `override MU P key = value` change one key for one (mu, p) point. */
+ * Lines `override MU P key = value` change one key for one (mu, p) point;
+ * the point's mu and p are checked against the ranges of mu_list / p_list. */
 #ifndef JAM_SCENE_H
 #define JAM_SCENE_H
 
@@ -68,6 +69,13 @@ void jam_scene_defaults(jam_scene *s);
  * override lines of that point.  Names file, line and key on error. */
 jam_status jam_scene_load(const char *path, jam_scene *s,
                           const char *point_mu, const char *point_p);
+/* A command-line value of a scene quantity, checked as the table checks
+ * it: KEY is a numeric key of the table, or "mu" / "p" (one point of a grid:
+ * the range of mu_list / p_list), or "realization" (a packing's index: an
+ * integer from 0 to the most realizations a scene may have, minus one).  A
+ * refusal is JAM_ERR_INPUT with a message naming OPTION and TEXT. */
+jam_status jam_scene_parse_arg(const char *option, const char *key, const char *text,
+                               double *v);
 /* Set one key from text (range-checked). */
 jam_status jam_scene_set(jam_scene *s, const char *key, const char *value);
 /* Range checks that involve several keys. */

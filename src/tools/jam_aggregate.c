@@ -4,6 +4,7 @@
  * The computation lives in src/lib/point_stats.c. */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,7 +41,7 @@ static const char *usage_text =
     "  -h, --help              this text\n"
     "All outputs are written atomically; on error none is left behind.\n"
     "exit: 0 ok (also when every input is dropped: the row is then nan),\n"
-    "      2 usage, 3 bad input (not a jam-stats file, wrong version,\n"
+    "      2 usage, 3 bad input (a bad option value, not a jam-stats file, wrong version,\n"
     "      truncated/corrupt, mixed mu/p_target/parameters, repeated\n"
     "      realization), 4 I/O error, 8 out of memory.\n";
 
@@ -251,47 +252,37 @@ int main(int argc, char **argv)
     gsl_set_error_handler_off();   /* errors are values, GSL must not abort */
     jam_ps_params par = jam_ps_defaults();
     const char *out = NULL, *cm = NULL, *sc = NULL;
-    long v;
+    long v = 0;
+    jam_status st = JAM_OK;
     int c;
     while ((c = getopt_long(argc, argv, "o:c:s:b:S:h", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
         case 'c': cm = optarg; break;
         case 's': sc = optarg; break;
+        /* a bad number is bad input (exit 3), named with its option */
         case 'b':
-            if (!jam_parse_long(optarg, &v) || v < 1 || v > 10000000) {
-                fprintf(stderr, "jam_aggregate: error: --bootstrap '%s' is not an "
-                        "integer in [1, 1e7]\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--bootstrap", optarg, 1, 10000000, &v);
             par.n_boot = (int)v;
             break;
         case 'S':
-            if (!jam_parse_long(optarg, &v) || v < 0) {
-                fprintf(stderr, "jam_aggregate: error: --seed '%s' is not an "
-                        "integer >= 0\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--seed", optarg, 0, LONG_MAX, &v);
             par.seed = (unsigned long)v;
             break;
         case OPT_BINS:
-            if (!jam_parse_long(optarg, &v) || v < 2 || v > 100000) {
-                fprintf(stderr, "jam_aggregate: error: --bins '%s' is not an "
-                        "integer in [2, 100000]\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--bins", optarg, 2, 100000, &v);
             par.nbins = (int)v;
             break;
         case OPT_SCMAX:
-            if (!jam_parse_long(optarg, &v) || v < 0) {
-                fprintf(stderr, "jam_aggregate: error: --scatter-max '%s' is not an "
-                        "integer >= 0\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--scatter-max", optarg, 0, LONG_MAX, &v);
             par.scatter_max = v;
             break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+        if (st) {
+            fprintf(stderr, "jam_aggregate: error: %s\n", jam_last_error());
+            return jam_exit_code(st);
         }
     }
     const char *why = NULL;
@@ -311,7 +302,7 @@ int main(int argc, char **argv)
         fputs(usage_text, stderr);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    jam_status st = run(out, cm, sc, argc - optind, argv + optind, &par);
+    st = run(out, cm, sc, argc - optind, argv + optind, &par);
     if (st) {
         fprintf(stderr, "jam_aggregate: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

@@ -15,6 +15,7 @@
 #include "parse_num.h"
 #include "contact_stats.h"
 #include "packing.h"
+#include "scene.h"
 #include "status.h"
 #include "tsv.h"
 #include "version.h"
@@ -29,8 +30,8 @@ static const char *usage_text =
     "contact (undefined at mu = 0: N_m = n_m = 0).\n"
     "  -o, --output STATS.h5   jam-stats HDF5 file (required; atomic)\n"
     "  -t, --tsv STATS.tsv     one-row table, columns of FORMATS.md 2 (atomic)\n"
-    "  -r, --realization R     realization index (default: the packing's\n"
-    "                          parameter 'realization', else -1)\n"
+    "  -r, --realization R     realization index, an integer >= 0 (default:\n"
+    "                          the packing's parameter 'realization', else -1)\n"
     "  -w, --weak-cut X        relative weak-force cut (default 1e-3)\n"
     "  -z, --zmin K            rattler rule: fewer than K contacts (default 2)\n"
     "      --iso-tol T         slack of the check z >= 3 + n_m (z >= 4 at\n"
@@ -39,8 +40,9 @@ static const char *usage_text =
     "  -h, --help              this text\n"
     "A failed isostaticity check, m above the Coulomb cone, mu = 0 and a\n"
     "non-converged packing are reported as warnings on stderr (exit 0).\n"
-    "exit: 0 ok, 2 usage, 3 bad input (not a jam-packing file, wrong version,\n"
-    "      truncated/corrupt, bad values), 4 I/O error, 8 out of memory.\n"
+    "exit: 0 ok, 2 usage, 3 bad input (a bad option value; not a jam-packing\n"
+    "      file, wrong version, truncated/corrupt, bad values), 4 I/O error,\n"
+    "      8 out of memory.\n"
     "On any error no output file is left behind.\n";
 
 static void warnings(const char *in, const jam_contact_stats *st)
@@ -153,44 +155,32 @@ int main(int argc, char **argv)
     jam_cs_params par = jam_cs_defaults();
     const char *out = NULL, *tsv = NULL;
     int have_real = 0;
-    long real = -1, zmin;
+    long real = -1, zmin = 0;
+    double num = 0;
+    jam_status st = JAM_OK;
     int c;
     while ((c = getopt_long(argc, argv, "o:t:r:w:z:h", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
         case 't': tsv = optarg; break;
+        /* a bad number is bad input (exit 3), named with its option */
         case 'r':
-            if (!jam_parse_long(optarg, &real) || real < -1) {
-                fprintf(stderr, "jam_extract: error: --realization '%s' is not an "
-                        "integer >= -1\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_scene_parse_arg("--realization", "realization", optarg, &num);
+            real = (long)num;
             have_real = 1;
             break;
-        case 'w':
-            if (!jam_parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
-                fprintf(stderr, "jam_extract: error: --weak-cut '%s' is not a "
-                        "number >= 0\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
-            break;
+        case 'w': st = jam_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
         case 'z':
-            if (!jam_parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
-                fprintf(stderr, "jam_extract: error: --zmin '%s' is not an "
-                        "integer in [0, 64]\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--zmin", optarg, 0, 64, &zmin);
             par.z_min = (int)zmin;
             break;
-        case OPT_ISO_TOL:
-            if (!jam_parse_double(optarg, &par.iso_tol) || par.iso_tol < 0) {
-                fprintf(stderr, "jam_extract: error: --iso-tol '%s' is not a "
-                        "number >= 0\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
-            break;
+        case OPT_ISO_TOL: st = jam_option_double("--iso-tol", optarg, 0, HUGE_VAL, &par.iso_tol); break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+        if (st) {
+            fprintf(stderr, "jam_extract: error: %s\n", jam_last_error());
+            return jam_exit_code(st);
         }
     }
     const char *why = NULL;
@@ -208,7 +198,7 @@ int main(int argc, char **argv)
         fputs(usage_text, stderr);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    jam_status st = run(argv[optind], out, tsv, &par, have_real, real);
+    st = run(argv[optind], out, tsv, &par, have_real, real);
     if (st) {
         fprintf(stderr, "jam_extract: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

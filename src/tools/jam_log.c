@@ -2,12 +2,14 @@
  * pipeline/run_step.sh).
  *   jam_log summary --events LOG           per tool: runs, failures, wall, CPU
  *   jam_log status --events LOG --expect N packings done / N, running, ETA
- * Exit: 0 ok, 2 usage, 4 cannot read the log. */
+ * Exit: 0 ok, 2 usage, 3 bad --expect, 4 cannot read the log. */
 #include <getopt.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "parse_num.h"
 #include "status.h"
 
 /* Value of "key": in a flat JSON object line (strings unescaped minimally). */
@@ -51,8 +53,13 @@ int main(int argc, char **argv)
     optind = 2;
     while ((c = getopt_long(argc, argv, "e:n:", lo, NULL)) != -1) {
         if (c == 'e') events = optarg;
-        else if (c == 'n') expect = atol(optarg);
-        else return 2;
+        else if (c == 'n') {
+            jam_status st = jam_option_long("--expect", optarg, 0, LONG_MAX, &expect);
+            if (st) {   /* bad input, exit 3, like every tool's bad number */
+                fprintf(stderr, "jam_log: error: %s\n", jam_last_error());
+                return jam_exit_code(st);
+            }
+        } else return 2;
     }
     if (!events || (strcmp(cmd, "summary") && strcmp(cmd, "status"))) {
         fprintf(stderr, "usage: jam_log summary|status --events LOG [--expect N]\n");

@@ -37,7 +37,8 @@ static const char *usage_text =
     "fn_norm = F_n / <F_n> over network contacts; m = |F_t| / (mu F_n) (nan at\n"
     "mu = 0); mobilised = 1 for network contacts with m >= 1 - EPS; network = 1\n"
     "for contacts that are neither weak nor touch a rattler.\n"
-    "exit: 0 ok, 2 usage, 3 bad input (not a jam-packing file, bad values),\n"
+    "exit: 0 ok, 2 usage, 3 bad input (a bad option value, not a jam-packing\n"
+    "      file, bad values),\n"
     "      4 I/O error, 8 out of memory.  On error no output file is left.\n";
 
 static void provenance(jam_tsv_writer *w, const char *in, const jam_packing *pk,
@@ -183,36 +184,30 @@ int main(int argc, char **argv)
     gsl_set_error_handler_off();
     jam_cs_params par = jam_cs_defaults();
     const char *disks = NULL, *contacts = NULL;
-    long zmin;
+    long zmin = 0;
+    jam_status st = JAM_OK;
     int c;
     while ((c = getopt_long(argc, argv, "d:c:e:w:z:h", opts, NULL)) != -1) {
         switch (c) {
         case 'd': disks = optarg; break;
         case 'c': contacts = optarg; break;
+        /* a bad number is bad input (exit 3), named with its option */
         case 'e':
-            if (!jam_parse_double(optarg, &par.nm_eps) || !(par.nm_eps > 0 && par.nm_eps < 1)) {
-                fprintf(stderr, "jam_packing_tsv: error: --eps '%s' is not a number "
-                        "in (0, 1)\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_double("--eps", optarg, 0, 1, &par.nm_eps);
+            if (!st && !(par.nm_eps > 0 && par.nm_eps < 1))   /* both ends open */
+                st = JAM_FAIL(JAM_ERR_INPUT, "--eps '%s': not a number in (0, 1)", optarg);
             break;
-        case 'w':
-            if (!jam_parse_double(optarg, &par.weak_cut) || par.weak_cut < 0) {
-                fprintf(stderr, "jam_packing_tsv: error: --weak-cut '%s' is not a "
-                        "number >= 0\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
-            break;
+        case 'w': st = jam_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
         case 'z':
-            if (!jam_parse_long(optarg, &zmin) || zmin < 0 || zmin > 64) {
-                fprintf(stderr, "jam_packing_tsv: error: --zmin '%s' is not an "
-                        "integer in [0, 64]\n", optarg);
-                return jam_exit_code(JAM_ERR_USAGE);
-            }
+            st = jam_option_long("--zmin", optarg, 0, 64, &zmin);
             par.z_min = (int)zmin;
             break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+        if (st) {
+            fprintf(stderr, "jam_packing_tsv: error: %s\n", jam_last_error());
+            return jam_exit_code(st);
         }
     }
     const char *why = NULL;
@@ -230,7 +225,7 @@ int main(int argc, char **argv)
         fputs(usage_text, stderr);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    jam_status st = run(argv[optind], disks, contacts, &par);
+    st = run(argv[optind], disks, contacts, &par);
     if (st) {
         fprintf(stderr, "jam_packing_tsv: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

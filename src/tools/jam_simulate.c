@@ -35,15 +35,45 @@ static void usage(FILE *f)
 "('x y radius' lines, '# ... L = <box>') or a packing .h5, then evaluates its\n"
 "contact forces (--evaluate; tangential forces start at zero) or runs K steps\n"
 "with the scene's damping and no controller.\n"
+"Numbers are checked as the scene table checks them (jam_scene help):\n"
+"--mu >= 0, --p in [1e-12, 1], --realization an integer in [0, 9999],\n"
+"--steps an integer >= 1; a bad one is bad input (exit 3).\n"
 "Exit: 0 ok, 2 usage, 3 bad input, 4 I/O, 5 numerical, 6 not converged\n"
 "(file written, flagged), 7 interrupted (checkpoint written), 8 no memory.\n");
 }
 
 typedef struct {
-    const char *scene, *mu, *p, *out, *ckpt, *log, *from, *vel;
+    const char *scene, *mu, *p, *out, *ckpt, *log, *from, *vel, *realization_text, *steps_text;
     int realization, evaluate, quiet;
     long steps;
 } options;
+
+/* Every number on the command line, checked as the scene table checks it
+ * (mu >= 0, p in the range of p_list, a realization a non-negative integer,
+ * steps an integer in the range of max_steps): a bad one is bad input
+ * (exit 3) naming the option.  Sets the parsed mu, p, realization and steps. */
+static jam_status check_numbers(options *o, double *mu, double *p)
+{
+    double v;
+    jam_status st = JAM_OK;
+    *mu = 0;
+    *p = 0;
+    if (o->mu && (st = jam_scene_parse_arg("--mu", "mu", o->mu, mu)))
+        return st;
+    if (o->p && (st = jam_scene_parse_arg("--p", "p", o->p, p)))
+        return st;
+    if (o->realization_text) {
+        if ((st = jam_scene_parse_arg("--realization", "realization", o->realization_text, &v)))
+            return st;
+        o->realization = (int)v;
+    }
+    if (o->steps_text) {
+        if ((st = jam_scene_parse_arg("--steps", "max_steps", o->steps_text, &v)))
+            return st;
+        o->steps = (long)v;
+    }
+    return st;
+}
 
 /* The fields that name the packing, first in every start and finish event. */
 static void begin_point_event(jam_event *ev, const char *what, const options *o,
@@ -133,14 +163,14 @@ int main(int argc, char **argv)
         case 's': o.scene = optarg; break;
         case 'm': o.mu = optarg; break;
         case 'p': o.p = optarg; break;
-        case 'r': o.realization = atoi(optarg); break;
+        case 'r': o.realization_text = optarg; break;
         case 'o': o.out = optarg; break;
         case 'c': o.ckpt = optarg; break;
         case 'l': o.log = optarg; break;
         case 'f': o.from = optarg; break;
         case 'v': o.vel = optarg; break;
         case 'e': o.evaluate = 1; break;
-        case 'k': o.steps = atol(optarg); break;
+        case 'k': o.steps_text = optarg; break;
         case 'q': o.quiet = 1; break;
         case 'h': usage(stdout); return 0;
         case 'H': jam_scene_print_help(stdout); return 0;
@@ -148,20 +178,24 @@ int main(int argc, char **argv)
         }
     }
     if (optind < argc || !o.scene || !o.out || (!o.from && (!o.mu || !o.p)) ||
-        (o.from && !o.evaluate && o.steps <= 0) || o.realization < 0) {
+        (o.from && !o.evaluate && !o.steps_text)) {
         usage(stderr);
         return 2;
     }
     double t0 = jam_wall_seconds(), c0 = jam_cpu_seconds();
-    jam_scene sc;
-    jam_status st = jam_scene_load(o.scene, &sc, o.from ? (o.mu ? o.mu : "0") : o.mu,
-                                   o.from ? (o.p ? o.p : "0") : o.p);
+    double mu, p;
+    jam_status st = check_numbers(&o, &mu, &p);
     if (st)
         return fail(st, o.log, &o, t0, c0);
-    if (!o.from && !(sc.p_target > 0)) {
-        JAM_FAIL(JAM_ERR_INPUT, "--p %s: the target pressure must be > 0", o.p);
-        return fail(JAM_ERR_INPUT, o.log, &o, t0, c0);
-    }
+    jam_scene sc;
+    /* A --from run has no target pressure unless given one: its scene is
+     * loaded without a point (no override lines apply) and p stays 0. */
+    int point = o.mu && o.p;
+    st = jam_scene_load(o.scene, &sc, point ? o.mu : NULL, point ? o.p : NULL);
+    if (st)
+        return fail(st, o.log, &o, t0, c0);
+    sc.mu = mu;
+    sc.p_target = p;
     /* The stamp identifies the physics of this packing; a checkpoint made
      * with anything else is refused. */
     char *stamp = NULL;

@@ -7,7 +7,7 @@ set -u
 BUILD=${BUILD:-build}
 SIM=$(cd "$BUILD/bin" && pwd)/jam_simulate
 TINY=$(pwd)/pipeline/scenes/tiny.scene
-root=$(mktemp -d)
+root=$(mktemp -d "${TMPDIR:-/tmp}/simulate_errors.XXXXXX")
 trap 'rm -rf "$root"' EXIT
 fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
@@ -40,8 +40,24 @@ expect "all damping zero" 3 "all damping is zero" --scene "$root/in/nodamp.scene
 scene badov 'n = 64\noverride 0.1 1e-3 n = 0\n'
 expect "bad override (not our point)" 3 "badov.scene:2:" --scene "$root/in/badov.scene" --mu 1 --p 1e-4 -o "$OUT" --quiet
 expect "missing scene file" 4 "cannot open scene file" --scene "$root/in/none.scene" "${run[@]}"
-expect "--p 0" 3 "target pressure must be > 0" --scene "$TINY" --mu 0.1 --p 0 -o "$OUT" --quiet
-expect "--p not a number" 3 "is not numeric" --scene "$TINY" --mu 0.1 --p 1e-3x -o "$OUT" --quiet
+# every number on the command line: the strict parser and the scene table's
+# ranges (mu >= 0, p in [1e-12, 1], a realization an integer in [0, 9999],
+# steps an integer >= 1); exit 3 naming the option and the value
+expect "--mu negative" 3 "--mu '-0.5': not a number in [0," --scene "$TINY" --mu -0.5 --p 1e-3 -o "$OUT" --quiet
+expect "--mu not a number" 3 "--mu 'abc': not a number" --scene "$TINY" --mu abc --p 1e-3 -o "$OUT" --quiet
+expect "--mu trailing junk" 3 "--mu '0.1x'" --scene "$TINY" --mu 0.1x --p 1e-3 -o "$OUT" --quiet
+expect "--mu nan" 3 "--mu 'nan'" --scene "$TINY" --mu nan --p 1e-3 -o "$OUT" --quiet
+expect "--mu inf" 3 "--mu 'inf'" --scene "$TINY" --mu inf --p 1e-3 -o "$OUT" --quiet
+expect "--mu empty" 3 "--mu ''" --scene "$TINY" --mu '' --p 1e-3 -o "$OUT" --quiet
+expect "--p 0" 3 "--p '0': not a number in [1e-12, 1]" --scene "$TINY" --mu 0.1 --p 0 -o "$OUT" --quiet
+expect "--p negative" 3 "--p '-1e-3'" --scene "$TINY" --mu 0.1 --p -1e-3 -o "$OUT" --quiet
+expect "--p above the range" 3 "--p '2'" --scene "$TINY" --mu 0.1 --p 2 -o "$OUT" --quiet
+expect "--p not a number" 3 "--p '1e-3x': not a number" --scene "$TINY" --mu 0.1 --p 1e-3x -o "$OUT" --quiet
+expect "--realization not a number" 3 "--realization 'abc': not an integer in [0, 9999]" --scene "$TINY" --mu 0.1 --p 1e-3 --realization abc -o "$OUT" --quiet
+expect "--realization negative" 3 "--realization '-1'" --scene "$TINY" --mu 0.1 --p 1e-3 --realization -1 -o "$OUT" --quiet
+expect "--realization fractional" 3 "--realization '1.5'" --scene "$TINY" --mu 0.1 --p 1e-3 --realization 1.5 -o "$OUT" --quiet
+expect "--realization too large" 3 "--realization '10000'" --scene "$TINY" --mu 0.1 --p 1e-3 --realization 10000 -o "$OUT" --quiet
+expect "--realization overflow" 3 "--realization '99999999999999999999'" --scene "$TINY" --mu 0.1 --p 1e-3 --realization 99999999999999999999 -o "$OUT" --quiet
 scene two 'n = 2\n'
 expect "n too small for the box" 3 "too small for its box" --scene "$root/in/two.scene" "${run[@]}"
 
@@ -56,6 +72,10 @@ expect "--from missing file" 4 "cannot open" --scene "$TINY" --from "$root/in/no
 expect "--from missing .h5" 4 "cannot read file" --scene "$TINY" --from "$root/in/none.h5" --evaluate -o "$OUT"
 printf '# L = 10\n1.0 1.0 0.5\n3.0 3.0 0.5\n' > "$root/in/ok.txt"
 printf '0 0\n' > "$root/in/short.vel"
+expect "--from with --steps 0" 3 "--steps '0': not an integer in [1," --scene "$TINY" --from "$root/in/ok.txt" --steps 0 -o "$OUT"
+expect "--from with --steps 10x" 3 "--steps '10x'" --scene "$TINY" --from "$root/in/ok.txt" --steps 10x -o "$OUT"
+expect "--from with --steps -5" 3 "--steps '-5'" --scene "$TINY" --from "$root/in/ok.txt" --steps -5 -o "$OUT"
+expect "--from with --mu -1" 3 "--mu '-1'" --scene "$TINY" --from "$root/in/ok.txt" --evaluate --mu -1 -o "$OUT"
 expect "--vel with too few lines" 3 "1 velocities for 2 grains" --scene "$TINY" --from "$root/in/ok.txt" --vel "$root/in/short.vel" --steps 5 -o "$OUT"
 # a real packing, cut in half
 "$SIM" --scene "$TINY" --mu 0.01 --p 1e-3 --realization 0 -o "$root/in/full.h5" --quiet
@@ -74,10 +94,8 @@ expect "no --scene" 2 "usage:" --mu 0.1 --p 1e-3 -o "$OUT"
 expect "no --mu" 2 "usage:" --scene "$TINY" --p 1e-3 -o "$OUT"
 expect "no --p" 2 "usage:" --scene "$TINY" --mu 0.1 -o "$OUT"
 expect "--from without --steps or --evaluate" 2 "usage:" --scene "$TINY" --from "$root/in/ok.txt" -o "$OUT"
-expect "--from with --steps 0" 2 "usage:" --scene "$TINY" --from "$root/in/ok.txt" --steps 0 -o "$OUT"
 expect "stray argument" 2 "usage:" --scene "$TINY" --mu 0.1 --p 1e-3 -o "$OUT" extra
 expect "unknown option" 2 "usage:" --scene "$TINY" --mu 0.1 --p 1e-3 -o "$OUT" --frobnicate
-expect "negative realization" 2 "usage:" --scene "$TINY" --mu 0.1 --p 1e-3 --realization -1 -o "$OUT"
 
 # the failure goes to the event log with its status
 "$SIM" --scene "$root/in/unknown.scene" "${run[@]}" --event-log "$root/ev.jsonl" 2> /dev/null

@@ -777,10 +777,11 @@ static void test_extract_cli_errors(void **state)
 
     snprintf(args, sizeof args, "%s", pkp);
     expect_cli_error(args, 2, "-o");
+    /* a bad number is bad input, named with its option and value */
     snprintf(args, sizeof args, "%s -o %s/s.h5 --zmin x", pkp, dir);
-    expect_cli_error(args, 2, "zmin");
+    expect_cli_error(args, 3, "--zmin 'x'");
     snprintf(args, sizeof args, "%s -o %s/s.h5 --weak-cut -1", pkp, dir);
-    expect_cli_error(args, 2, "weak-cut");
+    expect_cli_error(args, 3, "--weak-cut '-1'");
     snprintf(args, sizeof args, "%s -o %s", pkp, pkp);
     expect_cli_error(args, 2, "different");
 

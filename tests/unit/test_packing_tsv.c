@@ -178,11 +178,11 @@ static void test_errors(void **state)
     unlink(dpath);
     unlink(cpath);
     char args[2048];
-    /* usage: missing --contacts, bad eps */
+    /* usage: missing --contacts; a bad eps is bad input */
     snprintf(args, sizeof args, "%s --disks %s", pkpath, dpath);
     assert_int_equal(run_tool(args), 2);
     snprintf(args, sizeof args, "%s --disks %s --contacts %s --eps 1.5", pkpath, dpath, cpath);
-    assert_int_equal(run_tool(args), 2);
+    assert_int_equal(run_tool(args), 3);
     /* missing input: I/O error 4; not an HDF5 file: bad input 3 */
     snprintf(args, sizeof args, "%s/none.h5 --disks %s --contacts %s", dir, dpath, cpath);
     assert_int_equal(run_tool(args), 4);

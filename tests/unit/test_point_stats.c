@@ -541,8 +541,10 @@ static void test_aggregate_cli(void **state)
     assert_int_equal(run_tool(args), 2);
     free(err_text());
     snprintf(args, sizeof args, "-o %s --bootstrap 0 %s", po, pathv[0]);
-    assert_int_equal(run_tool(args), 2);
-    free(err_text());
+    assert_int_equal(run_tool(args), 3);   /* a bad number is bad input */
+    e = err_text();
+    assert_non_null(strstr(e, "--bootstrap '0'"));
+    free(e);
     snprintf(args, sizeof args, "-o %s %s", pathv[0], pathv[0]);
     assert_int_equal(run_tool(args), 2);
     free(err_text());

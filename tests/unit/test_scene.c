@@ -361,12 +361,55 @@ static void test_meta_and_help(void **state)
     jam_meta_free(&m);
 }
 
+/* Command-line values checked as the table checks them: the ends of each
+ * range are in, a step beyond is out, integers where the table has them,
+ * and the message names the option and the text. */
+static void test_parse_arg(void **state)
+{
+    (void)state;
+    double v;
+    assert_ok(jam_scene_parse_arg("--mu", "mu", "0", &v));
+    assert_true(v == 0);
+    assert_ok(jam_scene_parse_arg("--mu", "mu", "1e12", &v));
+    assert_int_equal(jam_scene_parse_arg("--mu", "mu", "-1e-300", &v), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "--mu '-1e-300'"));
+    assert_ok(jam_scene_parse_arg("--p", "p", "1", &v));
+    assert_ok(jam_scene_parse_arg("--p", "p", "1e-12", &v));
+    assert_int_equal(jam_scene_parse_arg("--p", "p", "1.0000001", &v), JAM_ERR_INPUT);
+    assert_int_equal(jam_scene_parse_arg("--p", "p", "0", &v), JAM_ERR_INPUT);
+    assert_ok(jam_scene_parse_arg("-r", "realization", "07", &v));
+    assert_true(v == 7);
+    assert_ok(jam_scene_parse_arg("-r", "realization", "9999", &v));
+    assert_int_equal(jam_scene_parse_arg("-r", "realization", "10000", &v), JAM_ERR_INPUT);
+    assert_int_equal(jam_scene_parse_arg("-r", "realization", "0.5", &v), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "-r '0.5': not an integer"));
+    assert_int_equal(jam_scene_parse_arg("-r", "realization", "", &v), JAM_ERR_INPUT);
+    /* any numeric key: its own range and type */
+    assert_ok(jam_scene_parse_arg("--steps", "max_steps", "1e3", &v));
+    assert_true(v == 1000);
+    assert_int_equal(jam_scene_parse_arg("--steps", "max_steps", "0", &v), JAM_ERR_INPUT);
+    assert_int_equal(jam_scene_parse_arg("--dt", "dt_fraction", "0.2", &v), JAM_ERR_INPUT);
+    assert_ok(jam_scene_parse_arg("--dt", "dt_fraction", "0.15", &v));
+    /* not a numeric quantity: the caller's mistake */
+    assert_int_equal(jam_scene_parse_arg("--law", "normal_law", "1", &v), JAM_ERR_USAGE);
+    assert_int_equal(jam_scene_parse_arg("--x", "no_such_key", "1", &v), JAM_ERR_USAGE);
+    /* the point of jam_scene_load is checked the same way */
+    scene_file("ok.scene", "n = 64\n");
+    jam_scene sc;
+    assert_int_equal(jam_scene_load(path, &sc, "-0.5", "1e-3"), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "point mu '-0.5'"));
+    assert_int_equal(jam_scene_load(path, &sc, "0.1", "2"), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "point p '2'"));
+    assert_ok(jam_scene_load(path, &sc, "0", "1e-3"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_defaults, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_parse_values, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_errors, fx_setup_dir, fx_teardown_dir),
+        cmocka_unit_test_setup_teardown(test_parse_arg, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_validate, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_override, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_point_seed, fx_setup_dir, fx_teardown_dir),
