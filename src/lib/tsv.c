@@ -10,12 +10,15 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <libgen.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+#include "relpath.h"
 
 /* ---------------------------------------------------------------- reader */
 
@@ -293,6 +296,13 @@ void jam_tsv_warn(jam_tsv_writer *w, const char *tool, const char *fmt, ...)
     va_end(ap);
     fprintf(stderr, "%s: warning: %s\n", tool, buf);
     jam_tsv_comment(w, "warning: %s", buf);
+}
+
+void jam_tsv_input(jam_tsv_writer *w, const char *key, const char *input, const char *suffix)
+{
+    char rel[PATH_MAX];
+    jam_tsv_comment(w, "%s: %s%s", key, jam_path_relative(input, w->path, rel, sizeof rel),
+                    suffix);
 }
 
 void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)

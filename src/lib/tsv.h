@@ -44,6 +44,10 @@ typedef struct {
 jam_status jam_tsv_open(jam_tsv_writer *w, const char *path);
 void jam_tsv_comment(jam_tsv_writer *w, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+/* "# KEY: PATH" naming an input (KEY "inputs", "dropped", ...) relative to
+ * the table's own folder (relpath.h), so that where the data folder lies
+ * does not change the bytes; SUFFIX (may be "") follows the path. */
+void jam_tsv_input(jam_tsv_writer *w, const char *key, const char *input, const char *suffix);
 /* A warning that travels with the data: "TOOL: warning: ..." on stderr and
  * "# warning: ..." among the table's comments. */
 void jam_tsv_warn(jam_tsv_writer *w, const char *tool, const char *fmt, ...)

@@ -50,9 +50,9 @@ static void provenance(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
     jam_tsv_comment(w, "tool: jam_aggregate");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
     for (int i = 0; i < n; i++)
-        jam_tsv_comment(w, "inputs: %s", in[i]);
+        jam_tsv_input(w, "inputs", in[i], "");
     for (int i = 0; i < pt->n_dropped; i++)
-        jam_tsv_comment(w, "dropped: %s (not converged)", pt->dropped[i]);
+        jam_tsv_input(w, "dropped", pt->dropped[i], " (not converged)");
     jam_tsv_comment(w, "analysis: weak_cut %.10g, z_min %d, nm_eps %.10g",
                     pt->weak_cut, pt->z_min, pt->nm_eps);
 }

@@ -4,6 +4,7 @@
  * The analysis itself lives in src/lib/contact_stats.c. */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include "parse_num.h"
 #include "contact_stats.h"
 #include "packing.h"
+#include "relpath.h"
 #include "scene.h"
 #include "status.h"
 #include "tsv.h"
@@ -76,7 +78,7 @@ static jam_status write_tsv(jam_tsv_writer *w, const char *path, const char *in,
         return s;
     jam_tsv_comment(w, "tool: jam_extract");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
-    jam_tsv_comment(w, "inputs: %s", in);
+    jam_tsv_input(w, "inputs", in, "");
     jam_tsv_comment(w, "weak_cut: %.10g (relative to mean F_n over all contacts, "
                     "before any removal)", st->par.weak_cut);
     jam_tsv_comment(w, "z_min: %d (iterative rattler removal)", st->par.z_min);
@@ -122,7 +124,10 @@ static jam_status run(const char *in, const char *out, const char *tsv,
         if (s)
             goto done;
     }
-    s = jam_cs_write(out, &st, in);
+    /* the packing as seen from the statistics' folder: not where the data
+     * folder lies (FORMATS.md 2) */
+    char in_rel[PATH_MAX];
+    s = jam_cs_write(out, &st, jam_path_relative(in, out, in_rel, sizeof in_rel));
     if (s) {
         if (tsv)
             unlink(tsv);

@@ -46,7 +46,7 @@ static void provenance(jam_tsv_writer *w, const char *in, const jam_packing *pk,
 {
     jam_tsv_comment(w, "tool: jam_packing_tsv");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
-    jam_tsv_comment(w, "inputs: %s", in);
+    jam_tsv_input(w, "inputs", in, "");
     jam_tsv_comment(w, "mu: %.10g", pk->mu);
     jam_tsv_comment(w, "p_target: %.10g", pk->p_target);
     jam_tsv_comment(w, "box: %.10g", pk->box);

@@ -6,6 +6,7 @@
  * 4 I/O error, 5 numerical failure, 6 not converged (file written and
  * flagged), 7 interrupted (checkpoint written), 8 out of memory. */
 #include <getopt.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include "config_text.h"
 #include "event_log.h"
 #include "packing.h"
+#include "relpath.h"
 #include "scene.h"
 #include "sim.h"
 #include "version.h"
@@ -138,7 +140,11 @@ static jam_status write_result(const jam_sim *s, const jam_scene *sc, const opti
     if (!st) st = jam_meta_setf(&pk.meta, "ke_per_grain", "%.6g", s->last_ke);
     if (!st) st = jam_meta_setf(&pk.meta, "force_residual", "%.6g", s->last_fres);
     if (!st) st = jam_meta_setf(&pk.meta, "torque_residual", "%.6g", s->last_tres);
-    if (!st) st = jam_meta_set(&pk.meta, "source", o->from ? o->from : "random-dilute-start");
+    /* a --from input as seen from the output's folder, not where it lies */
+    char from_rel[PATH_MAX];
+    const char *source = o->from ? jam_path_relative(o->from, o->out, from_rel, sizeof from_rel)
+                                 : "random-dilute-start";
+    if (!st) st = jam_meta_set(&pk.meta, "source", source);
     if (!st)
         st = jam_packing_write(o->out, &pk);
     jam_packing_free(&pk);

@@ -20,7 +20,8 @@ static const char *usage_text =
     "order). Rows are sorted by the first two columns, numerically and\n"
     "stably (ties keep input order; NaN sorts last). Comment lines common to\n"
     "all inputs are kept (tool: / code_version: renamed input_tool: /\n"
-    "input_code_version:); one '# inputs: PATH' line per input, as given.\n"
+    "input_code_version:); one '# inputs: PATH' line per input, PATH relative\n"
+    "to OUT's folder.\n"
     "  -o, --output OUT   output table (written atomically)\n"
     "  -h, --help         this text\n"
     "exit: 0 ok, 2 usage, 3 bad input (mismatched columns, bad table),\n"
@@ -122,13 +123,16 @@ static jam_status run(const char *out, int nin, char **in)
     if (st) goto done;
     jam_tsv_comment(&w, "tool: jam_tsvcat");
     jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-    for (int i = 0; i < nin; i++) jam_tsv_comment(&w, "inputs: %s", in[i]);
+    for (int i = 0; i < nin; i++) jam_tsv_input(&w, "inputs", in[i], "");
     /* Provenance shared by every input (scene, analysis parameters, column
      * docs) is still true of the concatenation, so keep it; per-input lines
-     * (their own inputs) are not, so drop them. */
+     * (their own inputs, and the ones they dropped: named relative to each
+     * input's folder, so the same text in every input can still mean other
+     * files) are not, so drop them. */
     for (int k = 0; k < t[0].ncomments; k++) {
         const char *c = t[0].comment[k];
-        if (starts_with(c, "inputs:") || starts_with(c, "col ")) continue;
+        if (starts_with(c, "inputs:") || starts_with(c, "dropped:") || starts_with(c, "col "))
+            continue;
         int common = 1;
         for (int i = 1; i < nin && common; i++) common = has_comment(&t[i], c);
         if (!common) continue;
