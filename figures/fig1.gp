@@ -11,11 +11,11 @@
 #   POINTS.tsv  scene table points.tsv (FORMATS.md §4): columns mu p_target
 #               z z_se n_m n_m_se; every distinct p_target is one symbol
 #   ZERO.tsv    zero-pressure table zero.tsv (FORMATS.md §5): columns mu z0
-#               z0_bse n_m0 n_m0_bse z_amp z_beta n_m_amp n_m_beta
+#               z0_se n_m0 n_m0_se z_amp z_beta n_m_amp n_m_beta
 #   PMAX        optional: show only pressures p_target <= PMAX in the main
 #               panel (the paper's Fig. 1 shows p <= 2e-4: pass 3e-4); the
 #               inset and the p -> 0 points always use every pressure
-# Error bars: points X_se, p -> 0 X0_bse (bootstrap over realisations); a
+# Error bars: points X_se, p -> 0 X0_se (95% half-width / 1.96, src/lib/p0fit.h); a
 # NaN error drops only the bar, not the symbol.
 # Needs figures/common.gp and figures/distinct.gp next to this script.
 if (ARGC < 3) { print "usage: gnuplot -c fig1.gp OUTBASE POINTS.tsv ZERO.tsv"; exit status 2 }
@@ -35,7 +35,7 @@ selp(k) = near(column("p_target"), PU[k])
 # Zero-pressure fits, one row per mu, kept in arrays for the inset's lines
 # (vcol: a NaN fit gives a NaN entry, not a shifted array).
 call FIGDIR."header.gp" POINTS "mu p_target z z_se n_m n_m_se"
-call FIGDIR."header.gp" ZERO "mu z0 z0_bse n_m0 n_m0_bse z_amp z_beta n_m_amp n_m_beta"
+call FIGDIR."header.gp" ZERO "mu z0 z0_se n_m0 n_m0_se z_amp z_beta n_m_amp n_m_beta"
 stats ZERO using (column("mu")) nooutput
 NM = STATS_records
 array MU[NM]; array Z0[NM]; array ZA[NM]; array ZB[NM]; array N0[NM]; array NA[NM]; array NB[NM]
@@ -75,7 +75,7 @@ do for [pass = 1:2] {
              with xyerrorbars pt ppt(PU[k], k) ps 1.0 lc rgb pcol(PU[k], k) notitle, \
          for [k = 1:NP] POINTS using (selp(k) ? column("z") : NaN):(column("n_m")) \
              with points pt ppt(PU[k], k) ps 1.0 lc rgb pcol(PU[k], k) title "p = ".plab(PU[k]), \
-         ZERO using (column("z0")):(column("n_m0")):(column("z0_bse")):(column("n_m0_bse")) \
+         ZERO using (column("z0")):(column("n_m0")):(column("z0_se")):(column("n_m0_se")) \
              with xyerrorbars pt 5 ps 1.0 lc rgb "black" notitle, \
          ZERO using (column("z0")):(column("n_m0")) with points pt 5 ps 1.0 lc rgb "black" title "p → 0"
     # inset: z (upper) and n_m (lower) against p^{1/3}

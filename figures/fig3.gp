@@ -13,8 +13,8 @@
 #   POINTS.tsv  scene table points.tsv (FORMATS.md §4): columns mu p_target
 #               X X_se for X in z phi_pR phi_mR; every distinct p_target is
 #               one symbol, every distinct mu one colour
-#   ZERO.tsv    zero.tsv (FORMATS.md §5): mu X0 X0_bse X_amp X_beta
-# Error bars: points X_se, p = 0 X0_bse; a NaN error drops only the bar.
+#   ZERO.tsv    zero.tsv (FORMATS.md §5): mu X0 X0_se X_amp X_beta
+# Error bars: points X_se, p = 0 X0_se; a NaN error drops only the bar.
 # Needs figures/common.gp and figures/distinct.gp next to this script.
 if (ARGC < 3) { print "usage: gnuplot -c fig3.gp OUTBASE POINTS.tsv ZERO.tsv"; exit status 2 }
 OUTBASE = ARG1; POINTS = ARG2; ZERO = ARG3
@@ -30,7 +30,7 @@ selp(k) = near(column("p_target"), PU[k])
 QN = "z phi_pR phi_mR"
 QLAB = "z φ_{+R} φ_{−R}"
 call FIGDIR."header.gp" POINTS "mu p_target z z_se phi_pR phi_pR_se phi_mR phi_mR_se"
-call FIGDIR."header.gp" ZERO "mu z0 z0_bse z_amp z_beta phi_pR0 phi_pR0_bse phi_pR_amp phi_pR_beta phi_mR0 phi_mR0_bse phi_mR_amp phi_mR_beta"
+call FIGDIR."header.gp" ZERO "mu z0 z0_se z_amp z_beta phi_pR0 phi_pR0_se phi_pR_amp phi_pR_beta phi_mR0 phi_mR0_se phi_mR_amp phi_mR_beta"
 stats ZERO using (column("mu")) nooutput
 NM = STATS_records
 array MU[NM]; array X0[3 * NM]; array XA[3 * NM]; array XB[3 * NM]
@@ -85,7 +85,7 @@ do for [pass = 1:2] {
                  with yerrorbars pt ppt(PU[k], k) ps 0.7 lc rgb pcol(PU[k], k) notitle, \
              for [k = 1:NP] POINTS using (selp(k) ? column("mu") : NaN):(column(_c)) \
                  with points pt ppt(PU[k], k) ps 0.7 lc rgb pcol(PU[k], k), \
-             ZERO using (column("mu")):(column(_c."0")):(column(_c."0_bse")) with yerrorbars pt 5 ps 0.6 lc rgb "black" notitle, \
+             ZERO using (column("mu")):(column(_c."0")):(column(_c."0_se")) with yerrorbars pt 5 ps 0.6 lc rgb "black" notitle, \
              ZERO using (column("mu")):(column(_c."0")) with points pt 5 ps 0.6 lc rgb "black"
         # (d-f) against p^beta
         reset
@@ -110,7 +110,7 @@ do for [pass = 1:2] {
                  with yerrorbars pt ppt(PU[k], k) ps 0.55 lc palette, \
              for [k = 1:NP] POINTS using (selp(k) ? column("p_target")**BX[q] : NaN):(column(_c)):(cbval(column("mu"))) \
                  with points pt ppt(PU[k], k) ps 0.55 lc palette, \
-             ZERO using (0):(column(_c."0")):(column(_c."0_bse")) with yerrorbars pt 5 ps 0.5 lc rgb "black", \
+             ZERO using (0):(column(_c."0")):(column(_c."0_se")) with yerrorbars pt 5 ps 0.5 lc rgb "black", \
              ZERO using (0):(column(_c."0")) with points pt 5 ps 0.5 lc rgb "black"
     }
     # the pressure key, one row across the top (labels with points: the

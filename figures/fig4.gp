@@ -17,12 +17,12 @@
 #
 # usage:  gnuplot -c figures/fig4.gp OUTBASE ZERO.tsv MUSCALE.tsv
 #   OUTBASE      writes OUTBASE.pdf and OUTBASE.png
-#   ZERO.tsv     zero.tsv (FORMATS.md §5): mu z0 z0_bse phi_pR0 phi_pR0_bse
+#   ZERO.tsv     zero.tsv (FORMATS.md §5): mu z0 z0_se phi_pR0 phi_pR0_se
 #   MUSCALE.tsv  muscale.tsv (FORMATS.md §6), one row: z00 a a_se phi00 b
 #                b_se c c_se zinf phiinf e e_se small_mu_max large_mu_min
 #                and jam_muscale's additions c_mu_max plateau_mu_min a_amp
 #                b_amp c_amp e_amp
-# Error bars: z0_bse, phi_pR0_bse (a NaN error drops only the bar).
+# Error bars: z0_se, phi_pR0_se (a NaN error drops only the bar).
 # Needs figures/common.gp next to this script.
 if (ARGC < 3) { print "usage: gnuplot -c fig4.gp OUTBASE ZERO.tsv MUSCALE.tsv"; exit status 2 }
 OUTBASE = ARG1; ZERO = ARG2; MUSCALE = ARG3
@@ -41,14 +41,14 @@ Z00 = MSV[1]; ZINF = MSV[2]; PHI00 = MSV[3]; PHIINF = MSV[4]
 EA = MSV[5]; EA_SE = MSV[6]; EB = MSV[7]; EB_SE = MSV[8]; EC = MSV[9]; EC_SE = MSV[10]
 EE = MSV[11]; EE_SE = MSV[12]; SMALLMAX = MSV[13]; LARGEMIN = MSV[14]; CMAX = MSV[15]
 PLATMIN = MSV[16]; AA = MSV[17]; AB = MSV[18]; AC = MSV[19]; AE = MSV[20]
-call FIGDIR."header.gp" ZERO "mu z0 z0_bse phi_pR0 phi_pR0_bse"
+call FIGDIR."header.gp" ZERO "mu z0 z0_se phi_pR0 phi_pR0_se"
 PAPER_A = 0.70; PAPER_B = 0.77; PAPER_C = 0.91; PAPER_E = 1.7
 
 # per panel q: x, y of a zero.tsv row, and whether it is in the fit range
 px(q) = q == 1 || q == 2 ? column("mu") : q == 3 ? PHI00 - column("phi_pR0") : column("phi_pR0") - PHIINF
 py(q) = q == 1 || q == 3 ? Z00 - column("z0") : q == 2 ? PHI00 - column("phi_pR0") : column("z0") - ZINF
-pex(q) = q == 3 ? column("phi_pR0_bse") : q == 4 ? column("phi_pR0_bse") : 0
-pey(q) = q == 2 ? column("phi_pR0_bse") : column("z0_bse")
+pex(q) = q == 3 ? column("phi_pR0_se") : q == 4 ? column("phi_pR0_se") : 0
+pey(q) = q == 2 ? column("phi_pR0_se") : column("z0_se")
 infit(q) = q <= 2 ? column("mu") <= SMALLMAX * (1 + 1e-9) : \
            q == 3 ? column("mu") <= CMAX * (1 + 1e-9) : \
            column("mu") >= LARGEMIN * (1 - 1e-9) && column("mu") < PLATMIN * (1 - 1e-9)

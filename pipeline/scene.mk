@@ -27,7 +27,8 @@ $(OUT)/grid.mk: $(SCENE_FILE) $(BIN)/jam_scene
 	$(BIN)/jam_scene grid $< > $@.tmp && mv $@.tmp $@
 
 # The simulator's identity: its own sources, not the analysis code's.
-ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.*)
+ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
+                  src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch]))) src/tools/jam_simulate.c
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 $(SIM_STAMP): $(SIM_SRC) pipeline/build.mk | $(BIN)/jam_simulate
@@ -66,15 +67,29 @@ $(OUT)/points.tsv: $(POINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(POINT_DIRS:%=%/point.tsv)
 $(OUT)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) $(BIN)/jam_tsvcat
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
-# (grid.mk carries extrapolate_p_max: a scene edit reruns this cheap step)
-$(OUT)/zero.tsv: $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/grid.mk $(BIN)/jam_extrapolate
-	$(STEP) jam_extrapolate $@ -- $(BIN)/jam_extrapolate --points $(OUT)/points.tsv \
-	  --realizations $(OUT)/realizations.tsv --law $(SCENE_LAW) --p-max $(SCENE_EXTRAP_P_MAX) \
-	  -o $@ --allow-nan
-$(OUT)/muscale.tsv: $(OUT)/zero.tsv $(BIN)/jam_muscale
-	$(STEP) jam_muscale $@ -- $(BIN)/jam_muscale --zero $< -o $@ --allow-nan
+# p -> 0 fits (src/lib/p0fit.h).  zero.tsv: the range rule, fixed in
+# advance for every scene (the longest run of lowest pressures, >= 3, that the
+# law fits); the verdict is taken on it.  zero_all.tsv (every pressure) and
+# zero_p5e-4.tsv (every pressure <= 5e-4) show how much the range matters:
+# jam_verify prints them next to the rule, it does not count them.
+# (grid.mk carries extrapolate_p_max, a user's bound on the candidates of the
+# rule: a scene edit reruns these cheap steps.)
+ZERO_ARGS_      := --range rule --p-max $(SCENE_EXTRAP_P_MAX)
+ZERO_ARGS__all  := --range all
+ZERO_ARGS__p5e-4 := --range all --p-max 5e-4
+ZERO_VARIANTS   := _all _p5e-4
+define zero_rules
+$(OUT)/zero$(1).tsv: $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/grid.mk $(BIN)/jam_extrapolate
+	$$(STEP) jam_extrapolate $$@ -- $(BIN)/jam_extrapolate --points $(OUT)/points.tsv \
+	  --realizations $(OUT)/realizations.tsv --law $(SCENE_LAW) $(ZERO_ARGS_$(1)) -o $$@
+$(OUT)/muscale$(1).tsv: $(OUT)/zero$(1).tsv $(BIN)/jam_muscale
+	$$(STEP) jam_muscale $$@ -- $(BIN)/jam_muscale --zero $$< -o $$@
+endef
+$(eval $(call zero_rules,))
+$(foreach v,$(ZERO_VARIANTS),$(eval $(call zero_rules,$(v))))
+ALT_TABLES := $(foreach v,$(ZERO_VARIANTS),$(OUT)/zero$(v).tsv $(OUT)/muscale$(v).tsv)
 
-TABLES := $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/zero.tsv $(OUT)/muscale.tsv
+TABLES := $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/zero.tsv $(OUT)/muscale.tsv $(ALT_TABLES)
 
 # Figures: each script reads only tables.  Fig. 2 is drawn at the paper's
 # p = 2e-5 when the scene has it, else at the scene's lowest pressure.
@@ -107,9 +122,13 @@ figures: $(FIGURES)
 fig1 fig2 fig3 fig4: fig%: $(FIGDIR)/fig%.pdf
 tables: $(TABLES)
 
+# The verdict table (paper_targets/README.md), also as $(OUT)/verify.tsv;
+# VERIFY_STRICT=1 fails on UNRESOLVED and NOT CHECKED too.
 verify: $(TABLES) $(BIN)/jam_verify
 	$(BIN)/jam_verify --targets paper_targets/targets.tsv --points $(OUT)/points.tsv \
-	  --zero $(OUT)/zero.tsv --muscale $(OUT)/muscale.tsv
+	  --zero $(OUT)/zero.tsv --muscale $(OUT)/muscale.tsv \
+	  $(foreach v,$(ZERO_VARIANTS),--alt $(patsubst _%,%,$(v))=$(OUT)/zero$(v).tsv,$(OUT)/muscale$(v).tsv) \
+	  --tsv $(OUT)/verify.tsv $(if $(filter 1,$(VERIFY_STRICT)),--strict)
 
 # make point MU=.. P=..: rerun that point's packings and what depends on them.
 point:

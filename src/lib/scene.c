@@ -88,7 +88,7 @@ static const param_row TABLE[] = {
     {"p_list", T_LIST, OFF(p_list), "", "E<d>", 1e-12, 1, 0, NULL,
      "target pressures p/(E<d>) of the grid"},
     {"extrapolate_p_max", T_DBL, OFF(extrapolate_p_max), "1", "E<d>", 1e-12, 1, 0, NULL,
-     "analysis: the p -> 0 extrapolation uses only pressures <= this (default: all)"},
+     "analysis: only pressures <= this are candidates of the p -> 0 range rule (default: all; no shipped scene sets it)"},
 };
 #define NROWS ((int)(sizeof TABLE / sizeof *TABLE))
 

@@ -7,10 +7,16 @@
  *   (d) large mu:  z - zinf   = D (phi - phiinf)^e
  * where z, phi are the p -> 0 values z0, phi_pR0 of jam_extrapolate.
  *
+ * Each law has an outcome (src/lib/mulaw.h): ok, no data, refused (the data
+ * contradict its form) or undetermined, written as the column <law>_fit
+ * with its reason as the comment "<law>_fit: ..."; jam_verify turns them
+ * into verdicts.  The tool itself fails only on bad input.
+ *
  * Choices (all recorded in the output):
- *  - point errors: by default the larger of the fit error X0_se and the
- *    bootstrap error X0_bse (both estimate the same spread; taking the
- *    larger keeps a too-small one from driving the weights);
+ *  - point errors: X0_se of zero.tsv (95% half-width / 1.96, p0fit.h); a
+ *    mu whose p -> 0 value has no error (no data) is left out, said in a
+ *    comment;
+ *  - errors of every law scaled by sqrt(chi2/dof) when that exceeds 1;
  *  - small-mu range mu <= 0.1: the paper's Fig. 4a-b power laws hold for
  *    mu << 1 and it says the data deviate "when mu approaches one";
  *  - the z-phi relation (c) is fitted up to mu <= 1: the paper's point is
@@ -35,6 +41,8 @@
 #include <string.h>
 
 #include "fits.h"
+#include "mulaw.h"
+#include "parse_num.h"
 #include "status.h"
 #include "tsv.h"
 #include "version.h"
@@ -43,16 +51,10 @@
 #define DEF_C_MU_MAX 1.0
 #define DEF_LARGE_MU_MIN 1.0
 #define DEF_PLATEAU_MU_MIN 100.0
-#define EXP_LO 0.05      /* exponent search range of the small-mu fits */
-#define EXP_HI 5.0
-#define MONO_NSIGMA 3.0  /* a step against the trend beyond this is a turn */
-
-enum { ERR_SE, ERR_BSE, ERR_MAX };
 
 static const char *usage_text =
     "usage: jam_muscale --zero ZERO.tsv -o MUSCALE.tsv [--small-mu-max M]\n"
     "                   [--large-mu-min M] [--c-mu-max M] [--plateau-mu-min M]\n"
-    "                   [--errors se|bse|max] [--allow-nan]\n"
     "Fit the friction scaling laws of Fig. 4 to the p -> 0 values z0 and\n"
     "phi_pR0 of ZERO.tsv (one row per mu, from jam_extrapolate):\n"
     "  z = z00 - A mu^a, phi = phi00 - B mu^b      for mu <= small-mu-max\n"
@@ -60,19 +62,20 @@ static const char *usage_text =
     "  z - zinf = D (phi - phiinf)^e               for large-mu-min <= mu < plateau-mu-min\n"
     "  zinf, phiinf = weighted means over mu >= plateau-mu-min (error scaled\n"
     "  by sqrt(chi2/dof) if that exceeds 1)\n"
-    "Standard errors from the covariance (not rescaled by chi2/dof, which is\n"
-    "reported); the errors of z00, phi00, zinf, phiinf are propagated into c\n"
-    "and e.  Points with a deviation on the wrong side of the limit cannot\n"
-    "lie on a power law and are left out of (c) and (d) (counts recorded).\n"
+    "Point errors z0_se, phi_pR0_se; standard errors from the covariance,\n"
+    "scaled by sqrt(chi2/dof) when that exceeds 1; the errors of z00, phi00,\n"
+    "zinf, phiinf are propagated into c and e.  Points with a deviation on the\n"
+    "wrong side of the limit cannot lie on a power law and are left out of (c)\n"
+    "and (d) (counts recorded).  Each law's outcome is the column a_fit, b_fit,\n"
+    "c_fit, inf_fit, e_fit: 1 ok, 0 no data, -1 refused (the data contradict\n"
+    "its form), -2 undetermined; the reason is the comment '<law>_fit: ...'.\n"
     "  --zero FILE            zero-pressure table (FORMATS.md §5)\n"
     "  -o, --output FILE      mu-scaling table (FORMATS.md §6)\n"
     "  --small-mu-max M       default 0.1\n"
     "  --c-mu-max M           default 1\n"
     "  --large-mu-min M       default 1\n"
     "  --plateau-mu-min M     default 100\n"
-    "  --errors se|bse|max    point errors: X0_se, X0_bse or the larger (default)\n"
-    "  --allow-nan            a law that cannot be fitted gives NaN columns and\n"
-    "                         a warning instead of failing the tool\n"
+
     "  -h, --help             this text\n"
     "exit: 0 ok, 2 usage, 3 bad input, 4 I/O error, 5 numerical failure,\n"
     "      8 out of memory\n";
@@ -80,7 +83,6 @@ static const char *usage_text =
 typedef struct {
     const char *zero, *out;
     double small_mu_max, c_mu_max, large_mu_min, plateau_mu_min;
-    int errors, allow_nan;
 } options;
 
 /* Output columns: FORMATS.md §6 first, in its order, then additions. */
@@ -120,7 +122,12 @@ typedef struct {
     X(n_small, "1, points in fits a and b")                                     \
     X(n_c, "1, points in fit c (after dropping wrong-side deviations)")         \
     X(n_large, "1, points in fit e (after dropping wrong-side deviations)")     \
-    X(n_plateau, "1, points averaged for zinf and phiinf")
+    X(n_plateau, "1, points averaged for zinf and phiinf")                    \
+    X(a_fit, "1, outcome of fit a: 1 ok, 0 no data, -1 refused, -2 undetermined") \
+    X(b_fit, "1, outcome of fit b (as a_fit)")                                  \
+    X(c_fit, "1, outcome of fit c (as a_fit)")                                  \
+    X(inf_fit, "1, outcome of the plateau means zinf, phiinf (as a_fit)")       \
+    X(e_fit, "1, outcome of fit e (as a_fit)")
 
 #define AS_ENUM(n, d) C_##n,
 enum { COLS(AS_ENUM) NCOL };
@@ -129,14 +136,8 @@ static const char *const col_name[NCOL] = {COLS(AS_NAME)};
 #define AS_DOC(n, d) d,
 static const char *const col_doc[NCOL] = {COLS(AS_DOC)};
 
-/* Warnings go to stderr and, so that they travel with the data, into the
- * output's comments (jam_tsv_warn). */
-typedef struct {
-    jam_tsv_writer *w;
-} warn_sink;
-#define warn(ws, ...) jam_tsv_warn((ws)->w, "jam_muscale", __VA_ARGS__)
-
-/* The zero-pressure series sorted by mu. */
+/* The zero-pressure series sorted by mu: the rows whose z0 and phi_pR0
+ * both have a value and an error (the others are left out, in comments). */
 typedef struct {
     int n;
     double *mu, *z, *sz, *phi, *sphi;
@@ -155,30 +156,28 @@ static int cmp_idx(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static jam_status read_series(const options *o, series *s)
+static jam_status read_series(const options *o, jam_tsv_writer *w, series *s)
 {
     jam_table t;
     memset(s, 0, sizeof *s);
     jam_status st = jam_table_read(o->zero, &t);
     if (st) return st;
-    int cmu, cz, czs, czb, cp, cps, cpb;
+    int cmu, cz, czs, czf, cp, cps, cpf;
     int *idx = NULL;
+    double *mu_raw = NULL;
     if ((st = jam_table_require_col(&t, o->zero, "mu", &cmu)) ||
         (st = jam_table_require_col(&t, o->zero, "z0", &cz)) ||
         (st = jam_table_require_col(&t, o->zero, "z0_se", &czs)) ||
-        (st = jam_table_require_col(&t, o->zero, "z0_bse", &czb)) ||
+        (st = jam_table_require_col(&t, o->zero, "z_fit", &czf)) ||
         (st = jam_table_require_col(&t, o->zero, "phi_pR0", &cp)) ||
         (st = jam_table_require_col(&t, o->zero, "phi_pR0_se", &cps)) ||
-        (st = jam_table_require_col(&t, o->zero, "phi_pR0_bse", &cpb)))
+        (st = jam_table_require_col(&t, o->zero, "phi_pR_fit", &cpf)))
         goto done;
     int n = t.nrows;
-    if (n == 0) {
-        st = JAM_FAIL(JAM_ERR_INPUT, "%s: no rows", o->zero);
-        goto done;
-    }
-    s->mu = malloc(5 * (size_t)n * sizeof *s->mu);
-    idx = malloc((size_t)n * sizeof *idx);
-    if (!s->mu || !idx) {
+    s->mu = malloc(5 * (size_t)(n ? n : 1) * sizeof *s->mu);
+    idx = malloc((size_t)(n ? n : 1) * sizeof *idx);
+    mu_raw = malloc((size_t)(n ? n : 1) * sizeof *mu_raw);
+    if (!s->mu || !idx || !mu_raw) {
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -186,115 +185,85 @@ static jam_status read_series(const options *o, series *s)
     s->sz = s->mu + 2 * n;
     s->phi = s->mu + 3 * n;
     s->sphi = s->mu + 4 * n;
-    s->n = n;
-    double *mu_raw = s->sphi;   /* scratch for sorting, overwritten below */
     for (int r = 0; r < n; r++) mu_raw[r] = jam_table_get(&t, r, cmu);
     for (int r = 0; r < n; r++) idx[r] = r;
     g_mu = mu_raw;
     qsort(idx, (size_t)n, sizeof *idx, cmp_idx);
-    for (int k = 0; k < n; k++) s->mu[k] = mu_raw[idx[k]];
     for (int k = 0; k < n; k++) {
         int r = idx[k];
-        double mu = s->mu[k];
+        double mu = mu_raw[r];
         if (!isfinite(mu) || mu < 0) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s: data row %d: mu = %g", o->zero,
-                          r + 1, mu);
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s: data row %d: mu = %g", o->zero, r + 1, mu);
             goto done;
         }
-        if (k > 0 && mu == s->mu[k - 1]) {
+        if (k > 0 && mu == mu_raw[idx[k - 1]]) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s: two rows for mu = %g", o->zero, mu);
             goto done;
         }
-        double se1 = jam_table_get(&t, r, czs), se2 = jam_table_get(&t, r, czb);
-        double pe1 = jam_table_get(&t, r, cps), pe2 = jam_table_get(&t, r, cpb);
-        s->z[k] = jam_table_get(&t, r, cz);
-        s->phi[k] = jam_table_get(&t, r, cp);
-        /* fmax would hide a NaN; an undefined error must stay undefined
-         * so that the fit refuses it. */
-        switch (o->errors) {
-        case ERR_SE: s->sz[k] = se1; s->sphi[k] = pe1; break;
-        case ERR_BSE: s->sz[k] = se2; s->sphi[k] = pe2; break;
-        default:
-            s->sz[k] = (isnan(se1) || isnan(se2)) ? NAN : fmax(se1, se2);
-            s->sphi[k] = (isnan(pe1) || isnan(pe2)) ? NAN : fmax(pe1, pe2);
+        double z = jam_table_get(&t, r, cz), sz = jam_table_get(&t, r, czs);
+        double phi = jam_table_get(&t, r, cp), sphi = jam_table_get(&t, r, cps);
+        int usable = jam_table_get(&t, r, czf) != 0 && jam_table_get(&t, r, cpf) != 0 &&
+                     isfinite(z) && isfinite(phi) && sz > 0 && sphi > 0 &&
+                     isfinite(sz) && isfinite(sphi);
+        if (!usable) {
+            jam_tsv_comment(w, "left out: mu = %g has no p -> 0 value with an error "
+                            "(z0 = %g +- %g, phi_pR0 = %g +- %g)", mu, z, sz, phi, sphi);
+            continue;
         }
+        s->mu[s->n] = mu;
+        s->z[s->n] = z;
+        s->sz[s->n] = sz;
+        s->phi[s->n] = phi;
+        s->sphi[s->n] = sphi;
+        s->n++;
     }
 done:
     free(idx);
+    free(mu_raw);
     jam_table_free(&t);
     if (st) series_free(s);
     return st;
 }
 
-/* Copy the points with lo <= mu <= hi (hi_open: mu < hi) into the arrays,
- * refusing NaN values or errors with the mu that has them. */
-static jam_status select_range(const options *o, const series *s, double lo,
-                               double hi, int hi_open, const char *law,
-                               double *mu, double *z, double *sz, double *phi,
-                               double *sphi, int *m)
+/* Copy the points with lo <= mu <= hi (hi_open: mu < hi). */
+static int select_range(const series *s, double lo, double hi, int hi_open, double *mu,
+                        double *z, double *sz, double *phi, double *sphi)
 {
-    *m = 0;
+    int m = 0;
     for (int k = 0; k < s->n; k++) {
         double x = s->mu[k];
         if (x < lo || (hi_open ? !(x < hi) : !(x <= hi))) continue;
-        int bad = !isfinite(s->z[k]) || !isfinite(s->phi[k]) || !(s->sz[k] > 0) ||
-                  !(s->sphi[k] > 0) || !isfinite(s->sz[k]) || !isfinite(s->sphi[k]);
-        if (bad && o->allow_nan) {
-            /* --allow-nan: a mu whose p -> 0 value is undetermined is left
-             * out of this law (said on stderr), not a reason to fail it. */
-            fprintf(stderr, "jam_muscale: warning: %s: mu = %g left out (z0 = %g +- %g, "
-                    "phi_pR0 = %g +- %g)\n", law, x, s->z[k], s->sz[k], s->phi[k], s->sphi[k]);
-            continue;
-        }
-        if (bad)
-            return JAM_FAIL(JAM_ERR_INPUT,
-                            "%s: mu = %g is needed for %s but has z0 = %g +- %g, "
-                            "phi_pR0 = %g +- %g (values must be finite, errors > 0)",
-                            o->zero, x, law, s->z[k], s->sz[k], s->phi[k],
-                            s->sphi[k]);
-        mu[*m] = x;
-        z[*m] = s->z[k];
-        sz[*m] = s->sz[k];
-        phi[*m] = s->phi[k];
-        sphi[*m] = s->sphi[k];
-        (*m)++;
+        mu[m] = x;
+        z[m] = s->z[k];
+        sz[m] = s->sz[k];
+        phi[m] = s->phi[k];
+        sphi[m] = s->sphi[k];
+        m++;
     }
-    return JAM_OK;
+    return m;
 }
 
-/* A law that cannot be fitted fails the tool, or with --allow-nan leaves
- * its columns NaN and says why. */
-static jam_status soft_fail(const options *o, warn_sink *ws, jam_status st,
-                            const char *law)
+/* The outcome of a law: its column and its reason. */
+static void record(jam_tsv_writer *w, double *row, int col, const char *name,
+                   const jam_law *law)
 {
-    if (st == JAM_ERR_NOMEM || !o->allow_nan)
-        return JAM_FAIL(st, "%s: %s%s", law, jam_last_error(),
-                        st == JAM_ERR_NOMEM ? "" : " (--allow-nan writes NaN instead)");
-    warn(ws, "%s not fitted, NaN written: %s", law, jam_last_error());
-    return JAM_OK;
+    row[col] = law->status;
+    jam_tsv_comment(w, "%s: %s: %s", name, jam_law_status_name(law->status), law->why);
 }
 
-/* Small-mu law X = X00 - A mu^a: a monotonic decreasing series, then the
- * free-exponent fit, then the sign of the amplitude. */
-static jam_status small_mu_law(int m, const double *mu, const double *y,
-                               const double *sy, const char *what, jam_fit *f)
+static void need(jam_law *law, const char *what, const char *needs)
 {
-    jam_status st = jam_check_monotonic(m, mu, y, sy, -1, MONO_NSIGMA);
-    if (st) return JAM_FAIL(st, "%s vs mu: %s", what, jam_last_error());
-    st = jam_fit_power_free(m, mu, y, sy, EXP_LO, EXP_HI, f);
-    if (st) return JAM_FAIL(st, "%s vs mu: %s", what, jam_last_error());
-    if (!(f->par[JAM_POW_AMP] < 0))
-        return JAM_FAIL(JAM_ERR_NUMERIC, "%s vs mu: fitted amplitude %g: %s does "
-                        "not decrease with mu", what, -f->par[JAM_POW_AMP], what);
-    return JAM_OK;
+    memset(law, 0, sizeof *law);
+    law->status = JAM_LAW_NO_DATA;
+    snprintf(law->why, sizeof law->why, "%s: needs %s", what, needs);
 }
 
 static jam_status run(const options *o)
 {
-    series s;
+    series s = {0};
     jam_tsv_writer w = {0};
-    jam_status st = read_series(o, &s);
-    if (st) return st;
+    double *buf = NULL;
+    int *used = NULL;
     double row[NCOL];
     for (int k = 0; k < NCOL; k++) row[k] = NAN;
     row[C_small_mu_max] = o->small_mu_max;
@@ -302,161 +271,137 @@ static jam_status run(const options *o)
     row[C_c_mu_max] = o->c_mu_max;
     row[C_plateau_mu_min] = o->plateau_mu_min;
 
-    const int n = s.n;
-    double *buf = malloc(5 * (size_t)n * sizeof *buf);
-    int *used = malloc((size_t)n * sizeof *used);
+    jam_status st = jam_tsv_open(&w, o->out);
+    if (st) return st;
+    jam_tsv_comment(&w, "tool: jam_muscale");
+    jam_tsv_comment(&w, "code_version: %s", jam_code_version());
+    jam_tsv_comment(&w, "inputs: %s", o->zero);
+    jam_tsv_comment(&w, "point errors: z0_se, phi_pR0_se (95%% half-width / 1.96)");
+    jam_tsv_comment(&w, "fit a: z0 = z00 - A mu^a, fit b: phi_pR0 = phi00 - B mu^b, "
+                    "mu <= %g, z00 A a free (exponent searched in [%g, %g])",
+                    o->small_mu_max, JAM_LAW_EXP_LO, JAM_LAW_EXP_HI);
+    jam_tsv_comment(&w, "fit c: z00 - z0 = C (phi00 - phi_pR0)^c, mu <= %g, "
+                    "effective variance (errors in both), errors of z00 and phi00 "
+                    "propagated", o->c_mu_max);
+    jam_tsv_comment(&w, "zinf, phiinf: weighted means of z0, phi_pR0 over mu >= %g",
+                    o->plateau_mu_min);
+    jam_tsv_comment(&w, "fit e: z0 - zinf = D (phi_pR0 - phiinf)^e, %g <= mu < %g, "
+                    "effective variance, errors of zinf and phiinf propagated",
+                    o->large_mu_min, o->plateau_mu_min);
+    jam_tsv_comment(&w, "standard errors from the covariance, scaled by sqrt(chi2/dof) "
+                    "when that exceeds 1");
+    if ((st = read_series(o, &w, &s))) goto done;
+
+    const int n = s.n ? s.n : 1;
+    buf = malloc(5 * (size_t)n * sizeof *buf);
+    used = malloc((size_t)n * sizeof *used);
     if (!buf || !used) {
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
     double *mu = buf, *z = buf + n, *sz = buf + 2 * n, *phi = buf + 3 * n,
            *sphi = buf + 4 * n;
-
-    st = jam_tsv_open(&w, o->out);
-    if (st) goto done;
-    jam_tsv_comment(&w, "tool: jam_muscale");
-    jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-    jam_tsv_comment(&w, "inputs: %s", o->zero);
-    jam_tsv_comment(&w, "point errors: %s",
-                    o->errors == ERR_SE ? "X0_se (fit)" :
-                    o->errors == ERR_BSE ? "X0_bse (bootstrap)" :
-                    "max(X0_se, X0_bse)");
-    jam_tsv_comment(&w, "fit a: z0 = z00 - A mu^a, fit b: phi_pR0 = phi00 - B mu^b, "
-                    "mu <= %g, z00 A a free (exponent searched in [%g, %g])",
-                    o->small_mu_max, EXP_LO, EXP_HI);
-    jam_tsv_comment(&w, "fit c: z00 - z0 = C (phi00 - phi_pR0)^c, mu <= %g, "
-                    "effective variance (errors in both), errors of z00 and phi00 "
-                    "propagated", o->c_mu_max);
-    jam_tsv_comment(&w, "zinf, phiinf: weighted means of z0, phi_pR0 over mu >= %g, "
-                    "error x sqrt(chi2/dof) if > 1", o->plateau_mu_min);
-    jam_tsv_comment(&w, "fit e: z0 - zinf = D (phi_pR0 - phiinf)^e, %g <= mu < %g, "
-                    "effective variance, errors of zinf and phiinf propagated",
-                    o->large_mu_min, o->plateau_mu_min);
-    jam_tsv_comment(&w, "standard errors from the covariance, not rescaled by chi2/dof");
-    warn_sink ws = {&w};
-    jam_fit fz, fp, f;
+    jam_law la, lb, lc, linf_z, linf_p, le;
     int m;
 
     /* (a), (b): small mu. */
-    st = select_range(o, &s, 0, o->small_mu_max, 0, "fits a, b", mu, z, sz, phi,
-                      sphi, &m);
-    if (st) goto done;
+    m = select_range(&s, 0, o->small_mu_max, 0, mu, z, sz, phi, sphi);
     row[C_n_small] = m;
-    int have_a = 0, have_b = 0;
-    st = small_mu_law(m, mu, z, sz, "z0", &fz);
-    if (st) {
-        if ((st = soft_fail(o, &ws, st, "fit a"))) goto done;
-    } else {
-        have_a = 1;
-        row[C_z00] = fz.par[JAM_POW_Y0];
-        row[C_z00_se] = fz.se[JAM_POW_Y0];
-        row[C_a] = fz.par[JAM_POW_BETA];
-        row[C_a_se] = fz.se[JAM_POW_BETA];
-        row[C_a_chi2dof] = fz.chi2dof;
-        row[C_a_amp] = -fz.par[JAM_POW_AMP];
-        row[C_a_amp_se] = fz.se[JAM_POW_AMP];
+    if ((st = jam_law_small_mu(m, mu, z, sz, "z0", &la)) ||
+        (st = jam_law_small_mu(m, mu, phi, sphi, "phi_pR0", &lb)))
+        goto done;
+    record(&w, row, C_a_fit, "a_fit", &la);
+    record(&w, row, C_b_fit, "b_fit", &lb);
+    if (la.status == JAM_LAW_OK) {
+        row[C_z00] = la.fit.par[JAM_POW_Y0];
+        row[C_z00_se] = la.fit.se[JAM_POW_Y0];
+        row[C_a] = la.fit.par[JAM_POW_BETA];
+        row[C_a_se] = la.fit.se[JAM_POW_BETA];
+        row[C_a_chi2dof] = la.fit.chi2dof;
+        row[C_a_amp] = -la.fit.par[JAM_POW_AMP];
+        row[C_a_amp_se] = la.fit.se[JAM_POW_AMP];
     }
-    st = small_mu_law(m, mu, phi, sphi, "phi_pR0", &fp);
-    if (st) {
-        if ((st = soft_fail(o, &ws, st, "fit b"))) goto done;
-    } else {
-        have_b = 1;
-        row[C_phi00] = fp.par[JAM_POW_Y0];
-        row[C_phi00_se] = fp.se[JAM_POW_Y0];
-        row[C_b] = fp.par[JAM_POW_BETA];
-        row[C_b_se] = fp.se[JAM_POW_BETA];
-        row[C_b_chi2dof] = fp.chi2dof;
-        row[C_b_amp] = -fp.par[JAM_POW_AMP];
-        row[C_b_amp_se] = fp.se[JAM_POW_AMP];
+    if (lb.status == JAM_LAW_OK) {
+        row[C_phi00] = lb.fit.par[JAM_POW_Y0];
+        row[C_phi00_se] = lb.fit.se[JAM_POW_Y0];
+        row[C_b] = lb.fit.par[JAM_POW_BETA];
+        row[C_b_se] = lb.fit.se[JAM_POW_BETA];
+        row[C_b_chi2dof] = lb.fit.chi2dof;
+        row[C_b_amp] = -lb.fit.par[JAM_POW_AMP];
+        row[C_b_amp_se] = lb.fit.se[JAM_POW_AMP];
     }
 
     /* (c): z-phi relation against the small-mu limits. */
-    if (have_a && have_b) {
-        st = select_range(o, &s, 0, o->c_mu_max, 0, "fit c", mu, z, sz, phi, sphi, &m);
-        if (st) goto done;
-        st = jam_fit_offset_power(m, phi, sphi, z, sz, row[C_phi00], row[C_phi00_se],
-                                  row[C_z00], row[C_z00_se], +1, used, &f);
-        if (st) {
-            char law[160];
-            snprintf(law, sizeof law, "fit c (z00 - z vs phi00 - phi_pR, %d points "
-                     "with mu <= %g)", m, o->c_mu_max);
-            if ((st = soft_fail(o, &ws, st, law))) goto done;
-        } else {
-            row[C_c] = f.par[JAM_OP_K];
-            row[C_c_se] = f.se[JAM_OP_K];
-            row[C_c_chi2dof] = f.chi2dof;
-            row[C_c_amp] = f.par[JAM_OP_C];
-            row[C_c_amp_se] = f.se[JAM_OP_C];
-            row[C_n_c] = f.n;
+    if (la.status == JAM_LAW_OK && lb.status == JAM_LAW_OK) {
+        m = select_range(&s, 0, o->c_mu_max, 0, mu, z, sz, phi, sphi);
+        char what[96];
+        snprintf(what, sizeof what, "z00 - z0 vs phi00 - phi_pR0 (mu <= %g)", o->c_mu_max);
+        if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phi00], row[C_phi00_se],
+                                 row[C_z00], row[C_z00_se], +1, 0, what, used, &lc)))
+            goto done;
+        if (lc.status == JAM_LAW_OK) {
+            row[C_c] = lc.fit.par[JAM_OP_K];
+            row[C_c_se] = lc.fit.se[JAM_OP_K];
+            row[C_c_chi2dof] = lc.fit.chi2dof;
+            row[C_c_amp] = lc.fit.par[JAM_OP_C];
+            row[C_c_amp_se] = lc.fit.se[JAM_OP_C];
+            row[C_n_c] = lc.fit.n;
             for (int k = 0; k < m; k++)
                 if (!used[k])
                     jam_tsv_comment(&w, "fit c: mu = %g left out (z0 = %.6g, phi_pR0 "
                                     "= %.6g not below both limits)", mu[k], z[k], phi[k]);
         }
-    } else if ((st = soft_fail(o, &ws, JAM_FAIL(JAM_ERR_NUMERIC, "needs fits a and b"),
-                               "fit c")))
-        goto done;
+    } else if (la.status == JAM_LAW_REFUSED || lb.status == JAM_LAW_REFUSED) {
+        memset(&lc, 0, sizeof lc);
+        lc.status = JAM_LAW_REFUSED;
+        snprintf(lc.why, sizeof lc.why, "its limits come from fits a and b, refused");
+    } else {
+        need(&lc, "fit c", "the limits z00, phi00 of fits a and b");
+    }
+    record(&w, row, C_c_fit, "c_fit", &lc);
 
     /* Plateau: zinf, phiinf. */
-    st = select_range(o, &s, o->plateau_mu_min, INFINITY, 0, "zinf, phiinf", mu, z,
-                      sz, phi, sphi, &m);
-    if (st) goto done;
+    m = select_range(&s, o->plateau_mu_min, INFINITY, 0, mu, z, sz, phi, sphi);
     row[C_n_plateau] = m;
-    int have_inf = 0;
-    if (m == 0) {
-        st = JAM_FAIL(JAM_ERR_INPUT, "no point with mu >= %g (largest mu is %g; "
-                      "see --plateau-mu-min)", o->plateau_mu_min, s.mu[s.n - 1]);
-        if ((st = soft_fail(o, &ws, st, "plateau zinf, phiinf"))) goto done;
-    } else {
-        jam_fit wz, wp;
-        if ((st = jam_fit_wmean(m, z, sz, &wz)) || (st = jam_fit_wmean(m, phi, sphi, &wp))) {
-            if ((st = soft_fail(o, &ws, st, "zinf, phiinf"))) goto done;
-        } else {
-            double bz = wz.chi2dof > 1 ? sqrt(wz.chi2dof) : 1;
-            double bp = wp.chi2dof > 1 ? sqrt(wp.chi2dof) : 1;
-            row[C_zinf] = wz.par[0];
-            row[C_zinf_se] = wz.se[0] * bz;
-            row[C_phiinf] = wp.par[0];
-            row[C_phiinf_se] = wp.se[0] * bp;
-            jam_tsv_comment(&w, "plateau: %d points, chi2/dof %.4g (z0), %.4g (phi_pR0)",
-                            m, wz.chi2dof, wp.chi2dof);
-            if (wz.chi2dof > 3 || wp.chi2dof > 3)
-                warn(&ws, "plateau mu >= %g is not flat within errors (chi2/dof "
-                     "%.3g for z0, %.3g for phi_pR0): zinf, phiinf errors scaled up",
-                     o->plateau_mu_min, wz.chi2dof, wp.chi2dof);
-            have_inf = 1;
-        }
+    if ((st = jam_law_plateau(m, z, sz, "zinf: z0 at mu >= plateau_mu_min", &linf_z)) ||
+        (st = jam_law_plateau(m, phi, sphi, "phiinf: phi_pR0 at mu >= plateau_mu_min",
+                              &linf_p)))
+        goto done;
+    jam_law *linf = linf_z.status != JAM_LAW_OK ? &linf_z : &linf_p;
+    record(&w, row, C_inf_fit, "inf_fit", linf);
+    if (linf_z.status == JAM_LAW_OK && linf_p.status == JAM_LAW_OK) {
+        row[C_zinf] = linf_z.fit.par[0];
+        row[C_zinf_se] = linf_z.fit.se[0];
+        row[C_phiinf] = linf_p.fit.par[0];
+        row[C_phiinf_se] = linf_p.fit.se[0];
     }
 
-    /* (d): large-mu relation against the plateau limits. */
-    if (have_inf) {
-        st = select_range(o, &s, o->large_mu_min, o->plateau_mu_min, 1, "fit e", mu,
-                          z, sz, phi, sphi, &m);
-        if (st) goto done;
-        if ((st = jam_check_monotonic(m, mu, z, sz, -1, MONO_NSIGMA)) ||
-            (st = jam_check_monotonic(m, mu, phi, sphi, -1, MONO_NSIGMA)) ||
-            (st = jam_fit_offset_power(m, phi, sphi, z, sz, row[C_phiinf],
-                                       row[C_phiinf_se], row[C_zinf], row[C_zinf_se],
-                                       -1, used, &f))) {
-            char law[160];
-            snprintf(law, sizeof law, "fit e (z - zinf vs phi_pR - phiinf, %d points "
-                     "with %g <= mu < %g)", m, o->large_mu_min, o->plateau_mu_min);
-            if ((st = soft_fail(o, &ws, st, law))) goto done;
-        } else {
-            row[C_e] = f.par[JAM_OP_K];
-            row[C_e_se] = f.se[JAM_OP_K];
-            row[C_e_chi2dof] = f.chi2dof;
-            row[C_e_amp] = f.par[JAM_OP_C];
-            row[C_e_amp_se] = f.se[JAM_OP_C];
-            row[C_n_large] = f.n;
+    /* (d): large-mu relation against the plateau limits; z0 and phi_pR0 must
+     * fall with mu there (3 sigma). */
+    if (linf->status == JAM_LAW_OK) {
+        m = select_range(&s, o->large_mu_min, o->plateau_mu_min, 1, mu, z, sz, phi, sphi);
+        char what[96];
+        snprintf(what, sizeof what, "z0 - zinf vs phi_pR0 - phiinf (%g <= mu < %g)",
+                 o->large_mu_min, o->plateau_mu_min);
+        if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phiinf], row[C_phiinf_se],
+                                 row[C_zinf], row[C_zinf_se], -1, -1, what, used, &le)))
+            goto done;
+        if (le.status == JAM_LAW_OK) {
+            row[C_e] = le.fit.par[JAM_OP_K];
+            row[C_e_se] = le.fit.se[JAM_OP_K];
+            row[C_e_chi2dof] = le.fit.chi2dof;
+            row[C_e_amp] = le.fit.par[JAM_OP_C];
+            row[C_e_amp_se] = le.fit.se[JAM_OP_C];
+            row[C_n_large] = le.fit.n;
             for (int k = 0; k < m; k++)
                 if (!used[k])
                     jam_tsv_comment(&w, "fit e: mu = %g left out (z0 = %.6g, phi_pR0 "
                                     "= %.6g not above both limits)", mu[k], z[k], phi[k]);
         }
-    } else if ((st = soft_fail(o, &ws, JAM_FAIL(JAM_ERR_NUMERIC, "needs zinf, phiinf"),
-                               "fit e")))
-        goto done;
+    } else {
+        need(&le, "fit e", "the plateau limits zinf, phiinf");
+    }
+    record(&w, row, C_e_fit, "e_fit", &le);
 
     jam_tsv_columns(&w, NCOL, col_name, col_doc);
     jam_tsv_row(&w, row);
@@ -470,21 +415,9 @@ done:
     return st;
 }
 
-static int parse_pos(const char *arg, const char *opt, double *v)
-{
-    char *end;
-    *v = strtod(arg, &end);
-    if (*end || !*arg || !(*v > 0) || !isfinite(*v)) {
-        fprintf(stderr, "jam_muscale: error: %s needs a number > 0, not '%s'\n",
-                opt, arg);
-        return -1;
-    }
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
-    enum { O_ZERO = 256, O_SMALL, O_LARGE, O_CMAX, O_PLAT, O_ERR, O_NAN };
+    enum { O_ZERO = 256, O_SMALL, O_LARGE, O_CMAX, O_PLAT };
     static const struct option opts[] = {
         {"zero", required_argument, NULL, O_ZERO},
         {"output", required_argument, NULL, 'o'},
@@ -492,50 +425,44 @@ int main(int argc, char **argv)
         {"large-mu-min", required_argument, NULL, O_LARGE},
         {"c-mu-max", required_argument, NULL, O_CMAX},
         {"plateau-mu-min", required_argument, NULL, O_PLAT},
-        {"errors", required_argument, NULL, O_ERR},
-        {"allow-nan", no_argument, NULL, O_NAN},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
     options o = {NULL, NULL, DEF_SMALL_MU_MAX, DEF_C_MU_MAX, DEF_LARGE_MU_MIN,
-                 DEF_PLATEAU_MU_MIN, ERR_MAX, 0};
-    int c, bad = 0;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+                 DEF_PLATEAU_MU_MIN};
+    jam_status st = JAM_OK;
+    int c;
+    while (!st && (c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
         switch (c) {
         case O_ZERO: o.zero = optarg; break;
         case 'o': o.out = optarg; break;
-        case O_SMALL: bad |= parse_pos(optarg, "--small-mu-max", &o.small_mu_max); break;
-        case O_LARGE: bad |= parse_pos(optarg, "--large-mu-min", &o.large_mu_min); break;
-        case O_CMAX: bad |= parse_pos(optarg, "--c-mu-max", &o.c_mu_max); break;
-        case O_PLAT: bad |= parse_pos(optarg, "--plateau-mu-min", &o.plateau_mu_min); break;
-        case O_ERR:
-            if (strcmp(optarg, "se") == 0) o.errors = ERR_SE;
-            else if (strcmp(optarg, "bse") == 0) o.errors = ERR_BSE;
-            else if (strcmp(optarg, "max") == 0) o.errors = ERR_MAX;
-            else {
-                fprintf(stderr, "jam_muscale: error: --errors must be se, bse or "
-                        "max, not '%s'\n", optarg);
-                bad = 1;
-            }
+        case O_SMALL:
+            st = jam_option_double("--small-mu-max", optarg, 1e-300, HUGE_VAL, &o.small_mu_max);
             break;
-        case O_NAN: o.allow_nan = 1; break;
+        case O_LARGE:
+            st = jam_option_double("--large-mu-min", optarg, 1e-300, HUGE_VAL, &o.large_mu_min);
+            break;
+        case O_CMAX:
+            st = jam_option_double("--c-mu-max", optarg, 1e-300, HUGE_VAL, &o.c_mu_max);
+            break;
+        case O_PLAT:
+            st = jam_option_double("--plateau-mu-min", optarg, 1e-300, HUGE_VAL,
+                                   &o.plateau_mu_min);
+            break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
     }
-    if (bad) return jam_exit_code(JAM_ERR_USAGE);
-    if (!o.zero || !o.out || optind < argc) {
+    if (!st && (!o.zero || !o.out || optind < argc)) {
         fprintf(stderr, "jam_muscale: error: %s\n",
                 optind < argc ? "unexpected argument" : "--zero and -o are required");
         fputs(usage_text, stderr);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    if (!(o.large_mu_min < o.plateau_mu_min)) {
-        fprintf(stderr, "jam_muscale: error: --large-mu-min (%g) must be below "
-                "--plateau-mu-min (%g)\n", o.large_mu_min, o.plateau_mu_min);
-        return jam_exit_code(JAM_ERR_USAGE);
-    }
-    jam_status st = run(&o);
+    if (!st && !(o.large_mu_min < o.plateau_mu_min))
+        st = JAM_FAIL(JAM_ERR_USAGE, "--large-mu-min (%g) must be below --plateau-mu-min "
+                      "(%g)", o.large_mu_min, o.plateau_mu_min);
+    if (!st) st = run(&o);
     if (st) {
         fprintf(stderr, "jam_muscale: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

@@ -1,11 +1,15 @@
 /* jam_verify — compare a scene's result tables with the paper's numbers
  * (paper_targets/targets.tsv; layout and verdict rule in
- * paper_targets/README.md).  One verdict line per target, then a summary
- * line "verify: N passed, M failed, K not checked".
+ * paper_targets/README.md, the rule itself in src/lib/verdict.h).  A table
+ * of verdicts (name, paper v +- t, ours x +- e, delta/sigma, verdict,
+ * reason), optionally also as TSV, then the summary line
+ * "verify: N passed, M failed, K unresolved, J not checked".
  *
- * A target the scene cannot resolve (no such table, no row in the required
- * mu or p range, a NaN value or error, or an error bar wider than the
- * tolerance) is NOT CHECKED, never passed. */
+ * --alt LABEL=ZERO.tsv,MUSCALE.tsv (repeatable) evaluates the targets of
+ * the zero and muscale tables once more on other tables (the p -> 0 fits
+ * over another pressure range) and prints those values and verdicts next to
+ * the main ones: they show how much the range matters, they are not
+ * counted. */
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
@@ -14,42 +18,54 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "parse_num.h"
 #include "status.h"
 #include "tsv.h"
+#include "verdict.h"
 
 static const char *usage_text =
     "usage: jam_verify --targets TARGETS.tsv [--points POINTS.tsv] [--zero ZERO.tsv]\n"
-    "                  [--muscale MUSCALE.tsv] [--strict]\n"
+    "                  [--muscale MUSCALE.tsv] [--alt LABEL=ZERO.tsv,MUSCALE.tsv]...\n"
+    "                  [--tsv OUT.tsv] [--strict]\n"
     "Compare the scene tables (pipeline/FORMATS.md 4-6) with the paper's numbers.\n"
     "  -t, --targets FILE    paper_targets/targets.tsv (required)\n"
     "  -p, --points FILE     points.tsv   (targets with table = points)\n"
     "  -z, --zero FILE       zero.tsv     (table = zero)\n"
     "  -m, --muscale FILE    muscale.tsv  (table = muscale)\n"
-    "  -s, --strict          also exit 1 if any target was not checked\n"
+    "  -a, --alt L=Z,M       also show zero/muscale targets on the tables Z, M\n"
+    "                        (labelled L; shown, not counted; up to 4)\n"
+    "  -o, --tsv FILE        write the verdict table as TSV too\n"
+    "  -s, --strict          also exit 1 on UNRESOLVED or NOT CHECKED\n"
     "  -h, --help            this text\n"
-    "A target whose table is not given is NOT CHECKED.  Verdict, per target\n"
-    "with expected v +- tol and obtained x +- err:\n"
-    "  NOT CHECKED  no table/rows/row in range, x or err is nan, or err > tol\n"
-    "  PASS         |x - v| <= sqrt(tol^2 + (2 err)^2)\n"
-    "  FAIL         otherwise (the line ends with the target's hint)\n"
-    "Last line: 'verify: N passed, M failed, K not checked'.\n"
-    "exit: 0 nothing failed, 1 a target failed (or, with --strict, was not\n"
-    "      checked), 2 usage, 3 bad input (garbled targets file, missing\n"
-    "      column, table that does not parse), 4 a file cannot be read,\n"
-    "      8 out of memory.\n";
+    "Verdict, with ours x +- e, the paper's v +- t, sigma = sqrt(t^2 + e^2):\n"
+    "  FAIL         |x - v| > 2 sigma, whatever e is, or the fit was refused\n"
+    "               because the data contradict its law\n"
+    "  PASS         |x - v| <= 2 sigma and e <= t\n"
+    "  UNRESOLVED   |x - v| <= 2 sigma but e > t, or no error bar, or the\n"
+    "               fit's exponent is not determined\n"
+    "  NOT CHECKED  the scene has no data for it (no table, no row in range,\n"
+    "               too few points for the fit), with the reason\n"
+    "Last line: 'verify: N passed, M failed, K unresolved, J not checked'.\n"
+    "exit: 0 nothing failed, 1 a target failed (or, with --strict, was\n"
+    "      unresolved or not checked), 2 usage, 3 bad input (garbled targets\n"
+    "      file, missing column, table that does not parse), 4 a file cannot\n"
+    "      be read or written, 8 out of memory.\n";
 
 enum { TAB_POINTS, TAB_ZERO, TAB_MUSCALE, NTAB };
 static const char *const tab_name[NTAB] = {"points", "zero", "muscale"};
 static const char *const tab_opt[NTAB] = {"--points", "--zero", "--muscale"};
 
 /* The text columns of targets.tsv, in the order of this enum. */
-enum { F_NAME, F_VALUE, F_TOL, F_TOL_BY, F_TABLE, F_COLUMN, F_ERROR, F_SELECT,
-       F_WHERE, F_HINT, NF };
+enum { F_NAME, F_VALUE, F_TOL, F_TOL_BY, F_TABLE, F_COLUMN, F_ERROR, F_STATUS,
+       F_SELECT, F_WHERE, F_HINT, NF };
 static const char *const field_name[NF] = {"name", "value", "tol", "tol_by", "table",
-                                           "column", "error", "select", "where", "hint"};
+                                           "column", "error", "status", "select",
+                                           "where", "hint"};
 
 typedef enum { SEL_ROW, SEL_ALL, SEL_WMEAN, SEL_EXTREME } sel_kind;
+enum { MU_GT, MU_GE, MU_LT, MU_LE };
+#define MAXCOND 4
 
 typedef struct {
     char *f[NF];           /* the fields as written                     */
@@ -61,17 +77,15 @@ typedef struct {
      * (must be >= mu_lim), 0 no mu choice; p_dir, p_lim likewise for p. */
     int mu_dir, p_dir;
     double mu_lim, p_lim;
-    /* SEL_ALL, SEL_WMEAN: only rows with mu > mu_gt (if has_mu_gt) */
-    int has_mu_gt;
-    double mu_gt;
+    /* SEL_ALL, SEL_WMEAN: only rows whose mu meets every condition */
+    int ncond, cond_op[MAXCOND];
+    double cond_v[MAXCOND];
 } target;
 
 typedef struct {
     target *t;
     int n;
 } target_list;
-
-typedef enum { V_PASS, V_FAIL, V_NOTCHECKED } verdict;
 
 /* --------------------------------------------------------- targets file */
 
@@ -92,25 +106,43 @@ static int split_tabs(char *line, char **field, int max)
     return n;
 }
 
+/* ",mu>X,mu<=Y" after all / wmean: the rows kept. */
+static int parse_mu_conditions(const char *s, target *t)
+{
+    char buf[256];
+    if (strlen(s) >= sizeof buf) return 0;
+    strcpy(buf, s);
+    char *save = NULL;
+    for (char *item = strtok_r(buf, ",", &save); item; item = strtok_r(NULL, ",", &save)) {
+        static const struct { const char *op; int code; } ops[] = {
+            {"mu>=", MU_GE}, {"mu<=", MU_LE}, {"mu>", MU_GT}, {"mu<", MU_LT}};
+        int ok = 0;
+        for (size_t k = 0; k < sizeof ops / sizeof ops[0] && !ok; k++) {
+            size_t len = strlen(ops[k].op);
+            if (strncmp(item, ops[k].op, len) != 0) continue;
+            if (t->ncond == MAXCOND || !jam_parse_double(item + len, &t->cond_v[t->ncond]))
+                return 0;
+            t->cond_op[t->ncond++] = ops[k].code;
+            ok = 1;
+        }
+        if (!ok) return 0;
+    }
+    return 1;
+}
+
 /* "min_mu<=0.01,min_p<=5e-5" and friends; returns 0 on a bad token. */
 static int parse_select(const char *s, target *t)
 {
     t->mu_dir = t->p_dir = 0;
-    t->has_mu_gt = 0;
+    t->ncond = 0;
     if (strcmp(s, "row") == 0) { t->sel = SEL_ROW; return 1; }
-    /* all / wmean, optionally ",mu>X" (e.g. leave out frictionless rows) */
     static const char *const kw[2] = {"all", "wmean"};
     for (int k = 0; k < 2; k++) {
         size_t len = strlen(kw[k]);
         if (strncmp(s, kw[k], len) != 0 || (s[len] != '\0' && s[len] != ','))
             continue;
         t->sel = k == 0 ? SEL_ALL : SEL_WMEAN;
-        if (s[len] == '\0')
-            return 1;
-        if (strncmp(s + len, ",mu>", 4) != 0 || !jam_parse_double(s + len + 4, &t->mu_gt))
-            return 0;
-        t->has_mu_gt = 1;
-        return 1;
+        return s[len] == '\0' || parse_mu_conditions(s + len + 1, t);
     }
     t->sel = SEL_EXTREME;
     char buf[256];
@@ -191,7 +223,7 @@ static jam_status targets_read(const char *path, target_list *tl)
                 if (col[k] < 0) {
                     st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: header row lacks column '%s' "
                                   "(expected: name value tol tol_by table column error "
-                                  "select where hint)", path, lineno, field_name[k]);
+                                  "status select where hint)", path, lineno, field_name[k]);
                     break;
                 }
             }
@@ -257,15 +289,16 @@ static jam_status targets_read(const char *path, target_list *tl)
             break;
         }
         if (!parse_select(t->f[F_SELECT], t)) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all[,mu>X], "
-                          "wmean[,mu>X] or a list of min_mu<=X, max_mu>=X, min_p<=Y, "
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all[,mu>X...], "
+                          "wmean[,mu<=X...] or a list of min_mu<=X, max_mu>=X, min_p<=Y, "
                           "max_p>=Y", path,
                           lineno, t->f[F_SELECT]);
             break;
         }
-        if (t->f[F_COLUMN][0] == '\0' || t->f[F_ERROR][0] == '\0') {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty column or error field (write "
-                          "'-' for no error)", path, lineno);
+        if (t->f[F_COLUMN][0] == '\0' || t->f[F_ERROR][0] == '\0' ||
+            t->f[F_STATUS][0] == '\0') {
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty column, error or status field "
+                          "(write '-' for none)", path, lineno);
             break;
         }
     }
@@ -284,11 +317,15 @@ static jam_status targets_read(const char *path, target_list *tl)
 
 /* ------------------------------------------------------ value and error */
 
-/* The compared quantity of a target: column A, or A - B. */
+/* The compared quantity of a target: column A, or A - B; its error terms
+ * (added in quadrature), each the larger of one or two columns, times the
+ * Student-t factor of a count column when written COL*t:NCOL. */
 typedef struct {
     int a, b;              /* b = -1: just A                              */
-    int nterm;             /* error terms, added in quadrature            */
-    int term[8][2];        /* each the larger of one or two columns       */
+    int nterm;
+    int term[8][2];
+    int tcount[8];         /* -1: no t factor                             */
+    int status;            /* outcome column, -1 if none                  */
 } expr;
 
 static jam_status col_of(const jam_table *tb, const char *tpath, const target *t,
@@ -321,6 +358,10 @@ static jam_status expr_build(const jam_table *tb, const char *tpath, const targe
             (st = col_of(tb, tpath, t, minus + 1, &e->b)))
             return st;
     }
+    e->status = -1;
+    if (strcmp(t->f[F_STATUS], "-") != 0 &&
+        (st = col_of(tb, tpath, t, t->f[F_STATUS], &e->status)))
+        return st;
     e->nterm = 0;
     if (strcmp(t->f[F_ERROR], "-") == 0)
         return JAM_OK;
@@ -332,6 +373,13 @@ static jam_status expr_build(const jam_table *tb, const char *tpath, const targe
         if (e->nterm == 8)
             return JAM_FAIL(JAM_ERR_INPUT, "target '%s': more than 8 error terms",
                             t->f[F_NAME]);
+        e->tcount[e->nterm] = -1;
+        char *star = strstr(term, "*t:");
+        if (star) {
+            *star = '\0';
+            if ((st = col_of(tb, tpath, t, star + 3, &e->tcount[e->nterm])))
+                return st;
+        }
         char *bar = strchr(term, '|');
         if (bar)
             *bar = '\0';
@@ -354,65 +402,91 @@ static double expr_value(const jam_table *tb, const expr *e, int r)
 /* NaN if a term has no finite column; fmax takes the finite one of two. */
 static double expr_error(const jam_table *tb, const expr *e, int r)
 {
+    if (e->nterm == 0) return NAN;   /* '-': no error bar at all */
     double s2 = 0;
     for (int k = 0; k < e->nterm; k++) {
         double v = jam_table_get(tb, r, e->term[k][0]);
         if (e->term[k][1] >= 0)
             v = fmax(v, jam_table_get(tb, r, e->term[k][1]));
+        if (e->tcount[k] >= 0)
+            v *= jam_verdict_t_factor(jam_table_get(tb, r, e->tcount[k]));
         s2 += v * v;
     }
     return sqrt(s2);
 }
 
-/* ---------------------------------------------------------------- judge */
-
-typedef struct {
-    verdict v;
-    double x, err, diff, bound;
-    char reason[256];     /* why not checked, or the comparison           */
-    char rows[160];       /* which rows it used                           */
-} result;
-
-static void judge(const target *t, double x, double err, result *res)
+/* The reason a fit recorded for its outcome: the table comment
+ * "<status col>: ..." (muscale) or "<status col> mu=<mu>: ..." (zero). */
+static void outcome_reason(const jam_table *tb, const expr *e, int r, char *buf,
+                           size_t n)
 {
-    res->x = x;
-    res->err = err;
-    res->diff = fabs(x - t->value);
-    res->bound = sqrt(t->tol * t->tol + 4.0 * err * err);
-    if (!isfinite(x)) {
-        res->v = V_NOTCHECKED;
-        snprintf(res->reason, sizeof res->reason, "value is nan: not computed for this scene");
-    } else if (!isfinite(err)) {
-        res->v = V_NOTCHECKED;
-        snprintf(res->reason, sizeof res->reason, "no error bar (nan)");
-    } else if (err > t->tol) {
-        res->v = V_NOTCHECKED;
-        snprintf(res->reason, sizeof res->reason,
-                 "error bar %.3g > tolerance %.3g: the scene cannot resolve it", err, t->tol);
-    } else if (res->diff <= res->bound) {
-        res->v = V_PASS;
-        snprintf(res->reason, sizeof res->reason, "|diff| %.3g <= %.3g", res->diff,
-                 res->bound);
-    } else {
-        res->v = V_FAIL;
-        snprintf(res->reason, sizeof res->reason, "|diff| %.3g > %.3g", res->diff,
-                 res->bound);
+    buf[0] = '\0';
+    if (e->status < 0) return;
+    const char *col = tb->name[e->status];
+    char key[160];
+    int cmu = jam_table_col(tb, "mu");
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 0 && cmu >= 0)
+            snprintf(key, sizeof key, "%s mu=%.10g: ", col, jam_table_get(tb, r, cmu));
+        else
+            snprintf(key, sizeof key, "%s: ", col);
+        for (int k = 0; k < tb->ncomments; k++)
+            if (strncmp(tb->comment[k], key, strlen(key)) == 0) {
+                snprintf(buf, n, "%s", tb->comment[k] + strlen(key));
+                return;
+            }
     }
 }
 
-static void not_checked(result *res, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-static void not_checked(result *res, const char *fmt, ...)
+static jam_status row_outcome(const jam_table *tb, const char *tpath, const target *t,
+                              const expr *e, int r, int *outcome)
 {
-    va_list ap;
-    va_start(ap, fmt);
-    res->v = V_NOTCHECKED;
-    res->x = res->err = NAN;
-    vsnprintf(res->reason, sizeof res->reason, fmt, ap);
-    va_end(ap);
+    *outcome = JAM_OUTCOME_OK;
+    if (e->status < 0) return JAM_OK;
+    double o = jam_table_get(tb, r, e->status);
+    if (!(o == JAM_OUTCOME_OK || o == JAM_OUTCOME_LAW_REJECTED || o == JAM_OUTCOME_NO_DATA ||
+          o == JAM_OUTCOME_UNTESTED || o == JAM_OUTCOME_REFUSED ||
+          o == JAM_OUTCOME_UNDETERMINED))
+        return JAM_FAIL(JAM_ERR_INPUT, "target '%s': %s row %d: %s = %g is not an "
+                        "outcome code (-2..3)", t->f[F_NAME], tpath, r + 1,
+                        t->f[F_STATUS], o);
+    *outcome = (int)o;
+    return JAM_OK;
 }
 
+/* One row judged with its fit's outcome first. */
+static jam_status judge_row(const target *t, const jam_table *tb, const char *tpath,
+                            const expr *e, int r, jam_judgement *j)
+{
+    int outcome;
+    jam_status st = row_outcome(tb, tpath, t, e, r, &outcome);
+    if (st) return st;
+    char why[320];
+    outcome_reason(tb, e, r, why, sizeof why);
+    jam_verdict_judge_outcome(t->value, t->tol, expr_value(tb, e, r), expr_error(tb, e, r),
+                              outcome, why, j);
+    return JAM_OK;
+}
+
+/* ---------------------------------------------------------------- judge */
+
+typedef struct {
+    jam_judgement j;
+    char rows[200];       /* which rows it used                           */
+} result;
+
 static int same(double a, double b) { return fabs(a - b) <= 1e-9 * fabs(b); }
+
+static int row_kept(const target *t, double mu)
+{
+    for (int k = 0; k < t->ncond; k++) {
+        double v = t->cond_v[k];
+        int ok = t->cond_op[k] == MU_GT ? mu > v : t->cond_op[k] == MU_GE ? mu >= v
+               : t->cond_op[k] == MU_LT ? mu < v : mu <= v;
+        if (!ok) return 0;
+    }
+    return 1;
+}
 
 /* Rows of the extreme mu (then of the extreme p among them): the chosen row
  * or -1 with res filled in as not checked. */
@@ -426,7 +500,6 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
         return st;
     if (t->p_dir && (st = col_of(tb, tpath, t, "p_target", &cp)))
         return st;
-    /* candidates: all rows, narrowed by mu then by p */
     int n = tb->nrows;
     char *cand = malloc((size_t)n + 1);
     if (!cand)
@@ -449,20 +522,21 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
                 best = v;
         }
         if (isnan(best)) {
-            not_checked(res, "no row with a finite %s", what[k]);
+            jam_verdict_not_checked(&res->j, "no row with a finite %s", what[k]);
             free(cand);
             return JAM_OK;
         }
         int ok = dirs[k] < 0 ? best <= lims[k] * (1 + 1e-9) : best >= lims[k] * (1 - 1e-9);
         if (!ok) {
             if (k == 0)
-                not_checked(res, "the scene has no mu %s %g (%s mu = %g)",
-                            dirs[k] < 0 ? "<=" : ">=", lims[k],
-                            dirs[k] < 0 ? "smallest" : "largest", best);
+                jam_verdict_not_checked(&res->j, "the scene has no mu %s %g (%s mu = %g)",
+                                        dirs[k] < 0 ? "<=" : ">=", lims[k],
+                                        dirs[k] < 0 ? "smallest" : "largest", best);
             else
-                not_checked(res, "the scene has no p %s %g at mu = %g (%s p = %g)",
-                            dirs[k] < 0 ? "<=" : ">=", lims[k], chosen[0],
-                            dirs[k] < 0 ? "smallest" : "largest", best);
+                jam_verdict_not_checked(&res->j, "the scene has no p %s %g at mu = %g "
+                                        "(%s p = %g)", dirs[k] < 0 ? "<=" : ">=", lims[k],
+                                        chosen[0], dirs[k] < 0 ? "smallest" : "largest",
+                                        best);
             free(cand);
             return JAM_OK;
         }
@@ -492,13 +566,101 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
     return JAM_OK;
 }
 
+/* Every kept row must agree: FAIL if any row fails, else UNRESOLVED if any
+ * is unresolved, else PASS if any passes; the row reported is the worst of
+ * the deciding kind (largest delta/sigma). */
+static jam_status judge_all(const target *t, const jam_table *tb, const char *tpath,
+                            const expr *e, int cmu, result *res)
+{
+    int count[4] = {0, 0, 0, 0}, nrow = 0, worst = -1;
+    double worst_q = -1;
+    jam_judgement j1, best = {0};
+    jam_status st;
+    for (int r = 0; r < tb->nrows; r++) {
+        if (cmu >= 0 && !row_kept(t, jam_table_get(tb, r, cmu)))
+            continue;
+        nrow++;
+        if ((st = judge_row(t, tb, tpath, e, r, &j1)))
+            return st;
+        count[j1.v]++;
+        /* rank: FAIL > UNRESOLVED > PASS > NOT CHECKED, then delta/sigma */
+        static const int rank[4] = {[JAM_V_PASS] = 1, [JAM_V_FAIL] = 3,
+                                    [JAM_V_UNRESOLVED] = 2, [JAM_V_NOT_CHECKED] = 0};
+        double q = rank[j1.v] * 1e6 + (isfinite(j1.dz) ? j1.dz : 0);
+        if (q > worst_q) {
+            worst_q = q;
+            worst = r;
+            best = j1;
+        }
+    }
+    if (nrow == 0) {
+        jam_verdict_not_checked(&res->j, "no row with mu in the range '%s'",
+                                t->f[F_SELECT]);
+        return JAM_OK;
+    }
+    res->j = best;
+    char at[64] = "";
+    if (cmu >= 0)
+        snprintf(at, sizeof at, " at mu = %g", jam_table_get(tb, worst, cmu));
+    snprintf(res->rows, sizeof res->rows, "worst of %d rows%s; %d pass, %d fail, "
+             "%d unresolved, %d not checked", nrow, at, count[JAM_V_PASS],
+             count[JAM_V_FAIL], count[JAM_V_UNRESOLVED], count[JAM_V_NOT_CHECKED]);
+    return JAM_OK;
+}
+
+/* Inverse-variance weighted mean of the kept rows that have a value and an
+ * error; the error is scaled by sqrt(chi2/dof) when the rows scatter more
+ * than their errors (Birge ratio > 1). */
+static jam_status judge_wmean(const target *t, const jam_table *tb, const char *tpath,
+                              const expr *e, int cmu, result *res)
+{
+    double sw = 0, swx = 0;
+    int used = 0;
+    jam_status st;
+    for (int pass = 0; pass < 2; pass++) {
+        double mean = pass ? swx / sw : 0, chi2 = 0;
+        for (int r = 0; r < tb->nrows; r++) {
+            if (cmu >= 0 && !row_kept(t, jam_table_get(tb, r, cmu)))
+                continue;
+            int outcome;
+            if ((st = row_outcome(tb, tpath, t, e, r, &outcome)))
+                return st;
+            if (outcome != JAM_OUTCOME_OK && outcome != JAM_OUTCOME_LAW_REJECTED)
+                continue;
+            double x = expr_value(tb, e, r), s = expr_error(tb, e, r);
+            if (!isfinite(x) || !isfinite(s) || s <= 0)
+                continue;
+            if (pass == 0) {
+                sw += 1.0 / (s * s);
+                swx += x / (s * s);
+                used++;
+            } else {
+                chi2 += (x - mean) * (x - mean) / (s * s);
+            }
+        }
+        if (pass == 0 && used == 0) {
+            jam_verdict_not_checked(&res->j, "no row with a value and an error > 0");
+            return JAM_OK;
+        }
+        if (pass == 1) {
+            double birge = used > 1 && chi2 / (used - 1) > 1 ? sqrt(chi2 / (used - 1)) : 1;
+            jam_verdict_judge(t->value, t->tol, mean, birge / sqrt(sw), &res->j);
+            snprintf(res->rows, sizeof res->rows, "weighted mean of %d of %d rows, "
+                     "chi2/dof %.3g%s", used, tb->nrows,
+                     used > 1 ? chi2 / (used - 1) : NAN,
+                     birge > 1 ? " (error scaled by its root)" : "");
+        }
+    }
+    return JAM_OK;
+}
+
 static jam_status evaluate(const target *t, const jam_table *tb, const char *tpath,
                            result *res)
 {
     memset(res, 0, sizeof *res);
-    res->x = res->err = NAN;
     if (!tb) {
-        not_checked(res, "no %s table given (%s)", tab_name[t->table], tab_opt[t->table]);
+        jam_verdict_not_checked(&res->j, "no %s table given (%s)", tab_name[t->table],
+                                tab_opt[t->table]);
         return JAM_OK;
     }
     expr e;
@@ -506,120 +668,169 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
     if (st)
         return st;
     if (tb->nrows == 0) {
-        not_checked(res, "%s has no rows", tpath);
+        jam_verdict_not_checked(&res->j, "%s has no rows", tpath);
         return JAM_OK;
     }
-    int cgt = -1;
-    if (t->has_mu_gt && (st = col_of(tb, tpath, t, "mu", &cgt)))
+    int cmu = -1;
+    if (t->ncond && (st = col_of(tb, tpath, t, "mu", &cmu)))
         return st;
-    /* rows left out by ",mu>X" */
-#define SKIP_ROW(r) (cgt >= 0 && !(jam_table_get(tb, (r), cgt) > t->mu_gt))
     switch (t->sel) {
     case SEL_ROW:
         if (tb->nrows != 1)
             return JAM_FAIL(JAM_ERR_INPUT, "target '%s': select 'row' needs a one-row "
                             "table, %s has %d rows", t->f[F_NAME], tpath, tb->nrows);
-        judge(t, expr_value(tb, &e, 0), expr_error(tb, &e, 0), res);
-        return JAM_OK;
+        return judge_row(t, tb, tpath, &e, 0, &res->j);
     case SEL_EXTREME: {
         int r;
         if ((st = pick_extreme(tb, tpath, t, res, &r)))
             return st;
-        if (r >= 0)
-            judge(t, expr_value(tb, &e, r), expr_error(tb, &e, r), res);
-        return JAM_OK;
+        return r >= 0 ? judge_row(t, tb, tpath, &e, r, &res->j) : JAM_OK;
     }
-    case SEL_WMEAN: {
-        double sw = 0, swx = 0;
-        int used = 0;
-        for (int r = 0; r < tb->nrows; r++) {
-            if (SKIP_ROW(r))
-                continue;
-            double x = expr_value(tb, &e, r), s = expr_error(tb, &e, r);
-            if (!isfinite(x) || !isfinite(s) || s <= 0)
-                continue;
-            sw += 1.0 / (s * s);
-            swx += x / (s * s);
-            used++;
-        }
-        if (used == 0) {
-            not_checked(res, "no row with a finite value and error > 0");
-            return JAM_OK;
-        }
-        judge(t, swx / sw, 1.0 / sqrt(sw), res);
-        snprintf(res->rows, sizeof res->rows, "weighted mean of %d of %d rows", used,
-                 tb->nrows);
-        return JAM_OK;
+    case SEL_WMEAN:
+        return judge_wmean(t, tb, tpath, &e, cmu, res);
+    case SEL_ALL:
+        if (cmu < 0) cmu = jam_table_col(tb, "mu");
+        return judge_all(t, tb, tpath, &e, cmu, res);
     }
-    case SEL_ALL: {
-        int npass = 0, nfail = 0, nnc = 0, nrow = 0, worst = -1;
-        double worst_q = -1;
-        result r1, first_nc;
-        int cmu = jam_table_col(tb, "mu");
-        for (int r = 0; r < tb->nrows; r++) {
-            if (SKIP_ROW(r))
-                continue;
-            nrow++;
-            judge(t, expr_value(tb, &e, r), expr_error(tb, &e, r), &r1);
-            if (r1.v == V_NOTCHECKED) {
-                if (nnc++ == 0)
-                    first_nc = r1;
-                continue;
-            }
-            r1.v == V_PASS ? npass++ : nfail++;
-            /* the worst row: any failure beats any pass, then |diff|/bound */
-            double q = r1.diff / r1.bound + (r1.v == V_FAIL ? 1e6 : 0);
-            if (q > worst_q) {
-                worst_q = q;
-                worst = r;
-                *res = r1;
-            }
-        }
-        if (nrow == 0) {
-            not_checked(res, "no row with mu > %g", t->mu_gt);
-            return JAM_OK;
-        }
-        if (worst < 0) {
-            *res = first_nc;
-            snprintf(res->rows, sizeof res->rows, "none of %d rows resolvable", nrow);
-            return JAM_OK;
-        }
-        char at[64] = "";
-        if (cmu >= 0)
-            snprintf(at, sizeof at, " at mu = %g", jam_table_get(tb, worst, cmu));
-        snprintf(res->rows, sizeof res->rows, "worst of %d rows%s; %d pass, %d fail, "
-                 "%d unresolved", nrow, at, npass, nfail, nnc);
-        return JAM_OK;
-    }
-    }
-#undef SKIP_ROW
     return JAM_OK;
+}
+
+/* ----------------------------------------------------------------- output */
+
+#define MAXALT 4
+typedef struct {
+    const char *label, *path[NTAB];
+    jam_table tab[NTAB];
+    int loaded[NTAB];
+} table_set;
+
+static void fmt_ours(char *buf, size_t n, const jam_judgement *j)
+{
+    if (!isfinite(j->x)) snprintf(buf, n, "-");
+    else if (isfinite(j->e)) snprintf(buf, n, "%.5g ± %.3g", j->x, j->e);
+    else snprintf(buf, n, "%.5g ± ?", j->x);
+}
+
+/* ares[a] points at this target's result on alternative a. */
+static void print_line(const target *t, const result *res, int nalt,
+                       const table_set *alt, const result *const *ares)
+{
+    char ours[64], paper[64], dz[16];
+    fmt_ours(ours, sizeof ours, &res->j);
+    snprintf(paper, sizeof paper, "%s ± %s", t->f[F_VALUE], t->f[F_TOL]);
+    if (isfinite(res->j.dz)) snprintf(dz, sizeof dz, "%.2f", res->j.dz);
+    else snprintf(dz, sizeof dz, "-");
+    printf("%-18s %-16s %-6s %-20s %6s  %-11s  %s", t->f[F_NAME], paper, t->f[F_TOL_BY],
+           ours, dz, jam_verdict_name(res->j.v), res->j.reason);
+    if (res->rows[0]) printf(" [%s]", res->rows);
+    if (res->j.v == JAM_V_FAIL) printf(" hint: %s", t->f[F_HINT]);
+    putchar('\n');
+    if (t->table == TAB_POINTS || nalt == 0) return;
+    printf("%-18s", "");
+    for (int a = 0; a < nalt; a++) {
+        const jam_judgement *aj = &ares[a][0].j;
+        char o[64];
+        fmt_ours(o, sizeof o, aj);
+        printf("%s %s: %s %s", a ? ";" : "  range", alt[a].label, o, jam_verdict_name(aj->v));
+    }
+    printf("  (shown, not counted)\n");
+}
+
+/* The verdict table as TSV: text columns, tab-free reasons. */
+static void tsv_text(FILE *f, const char *s)
+{
+    for (; *s; s++) fputc(*s == '\t' || *s == '\n' ? ' ' : *s, f);
+}
+
+static jam_status write_tsv(const char *path, const target_list *tl, result *const *res,
+                            int nalt, const table_set *alt, result *const *ares)
+{
+    char tmp[4096];
+    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
+    if (st) return st;
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open for writing: %s", tmp, strerror(errno));
+    fprintf(f, "# tool: jam_verify\n# rule: paper_targets/README.md (verdict rule)\n");
+    fprintf(f, "name\tvalue\ttol\ttol_by\tx\te\tdelta_over_sigma\tverdict\treason\trows");
+    for (int a = 0; a < nalt; a++)
+        fprintf(f, "\t%s_x\t%s_e\t%s_verdict", alt[a].label, alt[a].label, alt[a].label);
+    fputc('\n', f);
+    for (int i = 0; i < tl->n; i++) {
+        const target *t = &tl->t[i];
+        const jam_judgement *j = &res[0][i].j;
+        fprintf(f, "%s\t%s\t%s\t%s\t%.10g\t%.10g\t%.4g\t%s\t", t->f[F_NAME], t->f[F_VALUE],
+                t->f[F_TOL], t->f[F_TOL_BY], j->x, j->e, j->dz, jam_verdict_name(j->v));
+        tsv_text(f, j->reason);
+        fputc('\t', f);
+        tsv_text(f, res[0][i].rows);
+        for (int a = 0; a < nalt; a++) {
+            const jam_judgement *aj = &ares[a][i].j;
+            if (t->table == TAB_POINTS)
+                fprintf(f, "\tnan\tnan\t-");
+            else
+                fprintf(f, "\t%.10g\t%.10g\t%s", aj->x, aj->e, jam_verdict_name(aj->v));
+        }
+        fputc('\n', f);
+    }
+    if (ferror(f) | fclose(f)) {
+        remove(tmp);
+        return JAM_FAIL(JAM_ERR_IO, "%s: write error", tmp);
+    }
+    st = jam_commit_file(tmp, path);
+    if (st) remove(tmp);
+    return st;
 }
 
 /* ----------------------------------------------------------------- main */
 
-static const char *verdict_name(verdict v)
+static jam_status parse_alt(const char *arg, table_set *s)
 {
-    return v == V_PASS ? "PASS" : v == V_FAIL ? "FAIL" : "NOT CHECKED";
+    memset(s, 0, sizeof *s);
+    const char *eq = strchr(arg, '='), *comma = eq ? strchr(eq, ',') : NULL;
+    if (!eq || !comma || eq == arg || comma == eq + 1 || !comma[1])
+        return JAM_FAIL(JAM_ERR_USAGE, "--alt '%s': expected LABEL=ZERO.tsv,MUSCALE.tsv",
+                        arg);
+    static char store[MAXALT][3][1024];
+    static int used = 0;
+    if (used == MAXALT || strlen(arg) >= sizeof store[0][0])
+        return JAM_FAIL(JAM_ERR_USAGE, "--alt: at most %d, each shorter than 1024", MAXALT);
+    snprintf(store[used][0], sizeof store[0][0], "%.*s", (int)(eq - arg), arg);
+    snprintf(store[used][1], sizeof store[0][1], "%.*s", (int)(comma - eq - 1), eq + 1);
+    snprintf(store[used][2], sizeof store[0][2], "%s", comma + 1);
+    s->label = store[used][0];
+    s->path[TAB_ZERO] = store[used][1];
+    s->path[TAB_MUSCALE] = store[used][2];
+    used++;
+    return JAM_OK;
 }
 
-static void print_line(const target *t, const result *res)
+static jam_status load_set(table_set *s)
 {
-    char obt[64];
-    if (isfinite(res->x))
-        snprintf(obt, sizeof obt, "%.6g ± %.2g", res->x, res->err);
-    else if (!isnan(res->x))
-        snprintf(obt, sizeof obt, "%g", res->x);
-    else
-        snprintf(obt, sizeof obt, "-");
-    char exp[64];
-    snprintf(exp, sizeof exp, "%s ± %s (%s)", t->f[F_VALUE], t->f[F_TOL], t->f[F_TOL_BY]);
-    printf("%-20s expected %-24s obtained %-22s %s (%s) [%s %s%s%s; %s]", t->f[F_NAME],
-           exp, obt, verdict_name(res->v), res->reason, t->f[F_TABLE], t->f[F_COLUMN],
-           res->rows[0] ? ", " : "", res->rows, t->f[F_WHERE]);
-    if (res->v == V_FAIL)
-        printf(" hint: %s", t->f[F_HINT]);
-    putchar('\n');
+    for (int k = 0; k < NTAB; k++) {
+        if (!s->path[k]) continue;
+        jam_status st = jam_table_read(s->path[k], &s->tab[k]);
+        if (st) return st;
+        s->loaded[k] = 1;
+    }
+    return JAM_OK;
+}
+
+static void free_set(table_set *s)
+{
+    for (int k = 0; k < NTAB; k++)
+        if (s->loaded[k]) jam_table_free(&s->tab[k]);
+}
+
+static jam_status evaluate_set(const target_list *tl, const table_set *s, result *res)
+{
+    for (int i = 0; i < tl->n; i++) {
+        const target *t = &tl->t[i];
+        jam_status st = evaluate(t, s->loaded[t->table] ? &s->tab[t->table] : NULL,
+                                 s->path[t->table], &res[i]);
+        if (st) return st;
+    }
+    return JAM_OK;
 }
 
 int main(int argc, char **argv)
@@ -629,22 +840,35 @@ int main(int argc, char **argv)
         {"points", required_argument, NULL, 'p'},
         {"zero", required_argument, NULL, 'z'},
         {"muscale", required_argument, NULL, 'm'},
+        {"alt", required_argument, NULL, 'a'},
+        {"tsv", required_argument, NULL, 'o'},
         {"strict", no_argument, NULL, 's'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *targets_path = NULL, *path[NTAB] = {NULL, NULL, NULL};
-    int strict = 0, c;
-    while ((c = getopt_long(argc, argv, "t:p:z:m:sh", opts, NULL)) != -1) {
+    const char *targets_path = NULL, *tsv_path = NULL;
+    table_set main_set = {0}, alt[MAXALT];
+    int nalt = 0, strict = 0, c;
+    jam_status st = JAM_OK;
+    while (!st && (c = getopt_long(argc, argv, "t:p:z:m:a:o:sh", opts, NULL)) != -1) {
         switch (c) {
         case 't': targets_path = optarg; break;
-        case 'p': path[TAB_POINTS] = optarg; break;
-        case 'z': path[TAB_ZERO] = optarg; break;
-        case 'm': path[TAB_MUSCALE] = optarg; break;
+        case 'p': main_set.path[TAB_POINTS] = optarg; break;
+        case 'z': main_set.path[TAB_ZERO] = optarg; break;
+        case 'm': main_set.path[TAB_MUSCALE] = optarg; break;
+        case 'a':
+            if (nalt == MAXALT) st = JAM_FAIL(JAM_ERR_USAGE, "--alt: at most %d", MAXALT);
+            else if (!(st = parse_alt(optarg, &alt[nalt]))) nalt++;
+            break;
+        case 'o': tsv_path = optarg; break;
         case 's': strict = 1; break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
+    }
+    if (st) {
+        fprintf(stderr, "jam_verify: error: %s\n", jam_last_error());
+        return jam_exit_code(st);
     }
     if (!targets_path || optind < argc) {
         fprintf(stderr, "jam_verify: error: %s\n",
@@ -653,50 +877,44 @@ int main(int argc, char **argv)
         return jam_exit_code(JAM_ERR_USAGE);
     }
 
-    target_list tl;
-    jam_table tab[NTAB];
-    int loaded[NTAB] = {0, 0, 0};
-    jam_status st = targets_read(targets_path, &tl);
-    if (st) {
-        fprintf(stderr, "jam_verify: error (%s): %s\n", jam_status_name(st),
-                jam_last_error());
-        return jam_exit_code(st);
-    }
-    for (int k = 0; k < NTAB && !st; k++) {
-        if (!path[k])
-            continue;
-        st = jam_table_read(path[k], &tab[k]);
-        if (!st)
-            loaded[k] = 1;
-    }
-    int npass = 0, nfail = 0, nnc = 0;
+    target_list tl = {0};
+    result *res[1 + MAXALT] = {0};
+    int count[4] = {0, 0, 0, 0};
+    st = targets_read(targets_path, &tl);
+    if (!st) st = load_set(&main_set);
+    for (int a = 0; a < nalt && !st; a++) st = load_set(&alt[a]);
+    for (int a = 0; a <= nalt && !st; a++)
+        if (!(res[a] = calloc((size_t)tl.n, sizeof *res[a])))
+            st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    /* Evaluate all before printing, so that a bad-input error prints no
+     * partial verdict list that could be mistaken for a result. */
+    if (!st) st = evaluate_set(&tl, &main_set, res[0]);
+    for (int a = 0; a < nalt && !st; a++) st = evaluate_set(&tl, &alt[a], res[1 + a]);
+    if (!st && tsv_path) st = write_tsv(tsv_path, &tl, res, nalt, alt, res + 1);
     if (!st) {
         printf("jam_verify: %d targets from %s\n", tl.n, targets_path);
-        /* Evaluate all before printing, so that a bad-input error prints no
-         * partial verdict list that could be mistaken for a result. */
-        result *res = calloc((size_t)tl.n, sizeof *res);
-        if (!res)
-            st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-        for (int i = 0; i < tl.n && !st; i++) {
-            const target *t = &tl.t[i];
-            st = evaluate(t, loaded[t->table] ? &tab[t->table] : NULL, path[t->table],
-                          &res[i]);
+        printf("%-18s %-16s %-6s %-20s %6s  %-11s  %s\n", "name", "paper v ± t", "tol",
+               "ours x ± e", "Δ/σ", "verdict", "reason [rows]");
+        for (int i = 0; i < tl.n; i++) {
+            const result *ai[MAXALT];
+            for (int a = 0; a < nalt; a++) ai[a] = &res[1 + a][i];
+            print_line(&tl.t[i], &res[0][i], nalt, alt, ai);
+            count[res[0][i].j.v]++;
         }
-        for (int i = 0; i < tl.n && !st; i++) {
-            print_line(&tl.t[i], &res[i]);
-            res[i].v == V_PASS ? npass++ : res[i].v == V_FAIL ? nfail++ : nnc++;
-        }
-        free(res);
     }
-    for (int k = 0; k < NTAB; k++)
-        if (loaded[k])
-            jam_table_free(&tab[k]);
+    for (int a = 0; a <= nalt; a++) free(res[a]);
+    free_set(&main_set);
+    for (int a = 0; a < nalt; a++) free_set(&alt[a]);
     targets_free(&tl);
     if (st) {
         fprintf(stderr, "jam_verify: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());
         return jam_exit_code(st);
     }
-    printf("verify: %d passed, %d failed, %d not checked\n", npass, nfail, nnc);
-    return (nfail > 0 || (strict && nnc > 0)) ? 1 : 0;
+    printf("verify: %d passed, %d failed, %d unresolved, %d not checked\n",
+           count[JAM_V_PASS], count[JAM_V_FAIL], count[JAM_V_UNRESOLVED],
+           count[JAM_V_NOT_CHECKED]);
+    int bad = count[JAM_V_FAIL] > 0 ||
+              (strict && (count[JAM_V_UNRESOLVED] > 0 || count[JAM_V_NOT_CHECKED] > 0));
+    return bad ? 1 : 0;
 }

@@ -56,9 +56,9 @@ fig fig2 "$out/fig2_one" "0.01:$d/sc_4.tsv" "0.01:$d/cm_4.tsv"
 d3=$tmp/nan; synth "$d3"
 awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
     !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
-    { n++; $c["z0_bse"] = "nan"; if (n == 2) $c["n_m0"] = "nan"
+    { n++; $c["z0_se"] = "nan"; if (n == 2) $c["n_m0"] = "nan"
       if (n == 3) { $c["z_amp"] = "nan"; $c["phi_pR_beta"] = "nan" }; print }' "$d/zero.tsv" > "$d3/zero.tsv"
-# a scene whose laws could not be fitted (jam_muscale --allow-nan): all NaN
+# a scene whose laws could not be fitted (every *_fit not ok): all NaN
 awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next } !h { h = 1; print; next }
     { for (i = 1; i <= NF; i++) $i = "nan"; print }' "$d/muscale.tsv" > "$d3/muscale_nan.tsv"
 fig fig1 "$out/fig1_nan" "$d3/points.tsv" "$d3/zero.tsv"

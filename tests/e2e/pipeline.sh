@@ -61,7 +61,7 @@ check "a sweep killed with SIGKILL finishes when rerun" '[ $? -eq 0 ]'
 check "...and gives identical bytes" 'diff "$root/a.sums" <(sums "$root/w") > /dev/null'
 
 vout=$(mk DATA="$root/a" verify 2>&1)
-check "make verify prints its summary line" 'printf "%s\n" "$vout" | grep -qE "^verify: [0-9]+ passed, [0-9]+ failed, [0-9]+ not checked"'
+check "make verify prints its summary line" 'printf "%s\n" "$vout" | grep -qE "^verify: [0-9]+ passed, [0-9]+ failed, [0-9]+ unresolved, [0-9]+ not checked$"'
 stat=$(mk DATA="$root/a" status 2>&1)
 check "make status reads the event log" 'printf "%s" "$stat" | grep -q "packings: 24 done of 24"'
 

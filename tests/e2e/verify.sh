@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# verify.sh — jam_verify on synthetic tables (tests/e2e/lib/synth.sh) made to
-# pass, to fail and to be not checkable; the verdict lines, the summary line
-# and the exit codes (paper_targets/README.md).
+# verify.sh — jam_verify on synthetic tables (tests/e2e/lib/synth.sh): every
+# path of the verdict rule (paper_targets/README.md) — pass, fail with a small
+# and with a large error, unresolved, refused by the law, no data — the
+# marginal line per mu, Student-t and Birge errors, other fit ranges shown,
+# the summary line and the exit codes.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -31,7 +33,7 @@ has() {
     else bad "$1: no line /$2/"; cat "$tmp/$1.out" "$tmp/$1.err"; fi
 }
 # verdict NAME TARGET VERDICT: the line of TARGET carries VERDICT
-verdict() { has "$1" "^$2 +expected .* $3 \("; }
+verdict() { has "$1" "^$2 +[^ ]+ ± [^ ]+ +(paper|ours) +.* $3 "; }
 # setcol IN OUT COL VALUE [AWK-CONDITION]: set a column (on matching rows)
 setcol() {
     awk -F'\t' -v col="$3" -v val="$4" 'BEGIN { OFS = "\t" } /^#/ { print; next }
@@ -41,87 +43,129 @@ setcol() {
 
 d=$tmp/pass; synth "$d"
 ALL=(--points "$d/points.tsv" --zero "$d/zero.tsv" --muscale "$d/muscale.tsv")
-
-# 1. everything passes
-run pass 0 --targets "$T" "${ALL[@]}"
 n=$(grep -vc '^#' "$T"); n=$((n - 1))      # targets = rows minus the header
-has pass "^verify: $n passed, 0 failed, 0 not checked$"
-for t in z_small_mu z_large_mu z00 phi00 zinf phiinf a b c e rattlers_small_mu \
-         rattlers_large_mu n_m_small_mu marginal_p0 z_p_exponent phi_pR_p_exponent \
-         phi_mR_p_exponent; do verdict pass "$t" PASS; done
-has pass "^z00 +expected 3\.975 ± 0\.020 \(paper\) +obtained 3\.975 ± 0\.008 "
-has pass "^z_small_mu .*\[zero z0, mu = 0\.001;"
-has pass "^rattlers_large_mu .*points rattler_fraction, mu = 1000, p = 5e-06;"
 
-# a frictionless row (z = 4, n_m = 0: isostatic at mu = 0) is left out of
-# the marginal-line check by its select 'all,mu>0'
-z0row=$tmp/z0row.tsv
-awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ { print; next }
-    !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print; next }
-    !done { keep = $0; $c["mu"] = 0; $c["z0"] = 4.0; $c["n_m0"] = 0; print; $0 = keep; done = 1 } { print }' \
-    "$d/zero.tsv" > "$z0row"
-run mu0 0 --targets "$T" --points "$d/points.tsv" --zero "$z0row" --muscale "$d/muscale.tsv"
-has mu0 '^marginal_p0 .*PASS .*worst of 13 rows at mu = 0\.001; 13 pass, 0 fail'
+# 1. everything passes; the table goes to --tsv too
+run pass 0 --targets "$T" "${ALL[@]}" --tsv "$tmp/verify.tsv"
+has pass "^verify: $n passed, 0 failed, 0 unresolved, 0 not checked$"
+for t in z00 phi00 zinf phiinf a b c e rattlers_small_mu rattlers_large_mu n_m_small_mu \
+         marginal_line z_p_exponent phi_pR_p_exponent phi_mR_p_exponent; do verdict pass "$t" PASS; done
+has pass "^z00 +3\.975 ± 0\.020 +paper +3\.975 ± 0\.008 +0\.00 +PASS "
+has pass "^rattlers_large_mu .*\[mu = 1000, p = 5e-06\]"
+if [ "$(grep -vc '^#' "$tmp/verify.tsv")" -eq $((n + 1)) ] &&
+   grep -q "^z00	3.975	0.020	paper	3.975	0.008	0	PASS	" "$tmp/verify.tsv"
+then ok "verify.tsv: header and $n rows"; else bad "verify.tsv"; cat "$tmp/verify.tsv"; fi
+# one fact, one target: the text's z(mu<<1), z(mu>>1) are z00, zinf
+for t in z_small_mu z_large_mu marginal_p0; do
+    if grep -q "^$t	" "$T"; then bad "targets.tsv still has $t"; else ok "no $t"; fi
+done
 
-# 2. failures: a wrong exponent, one mu off the marginal line, a rattler excess
+# 2. the rule on one target (z00 3.975 +- 0.020): pass, fail with a small
+#    error, fail with a large error, unresolved, no error bar
+printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint" \
+    "z00	3.975	0.020	paper	muscale	z00	z00_se	-	row	test	look at z00" > "$tmp/one.tsv"
+case_z00() {   # NAME X E WANT_RC VERDICT
+    printf 'z00\tz00_se\n%s\t%s\n' "$2" "$3" > "$tmp/m_$1.tsv"
+    run "$1" "$4" --targets "$tmp/one.tsv" --muscale "$tmp/m_$1.tsv"
+    verdict "$1" z00 "$5"
+}
+case_z00 edge_in   4.0160 0.010 0 PASS         # 2 sigma = 0.04472
+case_z00 edge_out  4.0200 0.010 1 FAIL
+case_z00 small_e   3.900  0.005 1 FAIL
+case_z00 big_miss  4.50   0.021 1 FAIL         # hidden as NOT CHECKED before
+has big_miss '^z00 .*FAIL .*hint: look at z00$'
+case_z00 unres     3.99   0.030 0 UNRESOLVED   # consistent, e > t
+has unres 'but e = 0\.03 > t = 0\.02'
+case_z00 e_eq_t    3.975  0.020 0 PASS         # e = t is sharp enough
+case_z00 no_err    3.975  nan   0 UNRESOLVED
+has no_err 'no error bar'
+case_z00 no_value  nan    0.01  0 "NOT CHECKED"
+run unres_strict 1 --strict --targets "$tmp/one.tsv" --muscale "$tmp/m_unres.tsv"
+
+# 3. outcomes of the fits: refused by the law is a FAIL with its reason,
+#    undetermined is UNRESOLVED, no data is NOT CHECKED
+printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint" \
+    "b	0.77	0.10	paper	muscale	b	b_se	b_fit	row	test	b hint" > "$tmp/b.tsv"
+case_b() {     # NAME OUTCOME WANT_RC VERDICT
+    { echo "# b_fit: whatever: phi_pR0 vs mu: series is not monotonic at mu = 0.00316"
+      printf 'b\tb_se\tb_fit\nnan\tnan\t%s\n' "$2"; } > "$tmp/mb_$1.tsv"
+    run "$1" "$3" --targets "$tmp/b.tsv" --muscale "$tmp/mb_$1.tsv"
+    verdict "$1" b "$4"
+}
+case_b refused -1 1 FAIL
+has refused '^b .*FAIL +fit refused, the data contradict its law: whatever: phi_pR0 vs mu: series is not monotonic at mu = 0\.00316'
+case_b undetermined -2 0 UNRESOLVED
+case_b nodata 0 0 "NOT CHECKED"
+case_b untested 3 0 "NOT CHECKED"
+{ printf 'b\tb_se\tb_fit\n0.7\t0.05\t7\n'; } > "$tmp/mb_bad.tsv"
+run bad_outcome 3 --targets "$tmp/b.tsv" --muscale "$tmp/mb_bad.tsv"
+#    a p -> 0 law rejected on every range: judged, and said
+setcol "$d/zero.tsv" "$tmp/z_rej1.tsv" dml_fit 2 '$1 == 0.001'
+{ echo "# dml_fit mu=0.001: the p^0.3333 law is rejected on every run"; cat "$tmp/z_rej1.tsv"; } > "$tmp/z_rej.tsv"
+run lawrej 0 --targets "$T" --points "$d/points.tsv" --zero "$tmp/z_rej.tsv" --muscale "$d/muscale.tsv"
+has lawrej '^marginal_line .*PASS .*note: the p\^0\.3333 law is rejected on every run'
+
+# 4. the marginal line at every mu <= 0.1: one row off fails it, rows above
+#    0.1 (n_m -> 0: trivially z ~ 3) and mu = 0 do not count
 f=$tmp/fail; mkdir -p "$f"
-setcol "$d/muscale.tsv" "$f/muscale.tsv" a 1.05
-setcol "$d/zero.tsv" "$f/zero.tsv" n_m0 0.5 '$1 == 0.01'
-setcol "$d/points.tsv" "$f/points.tsv" rattler_fraction 0.3
-run fail 1 --targets "$T" --points "$f/points.tsv" --zero "$f/zero.tsv" --muscale "$f/muscale.tsv"
-verdict fail a FAIL
-has fail '^a +expected 0\.70 ± 0\.10 \(paper\) +obtained 1\.05 ± 0\.04 +FAIL \(\|diff\| 0\.35 > 0\.128\).* hint: exponent of the small-mu law'
-verdict fail marginal_p0 FAIL
-has fail '^marginal_p0 .*worst of 13 rows at mu = 0\.01; 12 pass, 1 fail, 0 unresolved'
-verdict fail rattlers_small_mu FAIL
-verdict fail rattlers_large_mu FAIL
-verdict fail z00 PASS
-has fail "^verify: $((n - 4)) passed, 4 failed, 0 not checked$"
+setcol "$d/zero.tsv" "$f/z1.tsv" dml0 0.5 '$1 == 0.01'
+run ml_fail 1 --targets "$T" --points "$d/points.tsv" --zero "$f/z1.tsv" --muscale "$d/muscale.tsv"
+has ml_fail '^marginal_line .*FAIL .*worst of 5 rows at mu = 0\.01; 4 pass, 1 fail, 0 unresolved'
+setcol "$d/zero.tsv" "$f/z2.tsv" dml0 0.5 '$1 > 0.11'
+run ml_large 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z2.tsv" --muscale "$d/muscale.tsv"
+has ml_large '^marginal_line .*PASS .*worst of 5 rows'
+setcol "$d/zero.tsv" "$f/z3.tsv" dml0_se 0.2 '$1 == 0.01'
+run ml_unres 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z3.tsv" --muscale "$d/muscale.tsv"
+has ml_unres '^marginal_line .*UNRESOLVED .*worst of 5 rows at mu = 0\.01; 4 pass, 0 fail, 1 unresolved'
 
-# 3. not checkable: no small mu, no low p, nan values, error bars too wide,
-#    a table not given
+# 5. no data: no small mu, no low p, no table; and several failures counted
 u=$tmp/nc; mkdir -p "$u"
 awk -F'\t' '/^#/ || !h { if (!/^#/) h = 1; print; next } $1 >= 0.1 && $2 >= 1e-4' "$d/points.tsv" > "$u/points.tsv"
-awk -F'\t' '/^#/ || !h { if (!/^#/) h = 1; print; next } $1 >= 0.1' "$d/zero.tsv" > "$u/zero.tsv"
-setcol "$d/muscale.tsv" "$u/m1.tsv" a_se 0.2        # error 0.2 > tol 0.10
-setcol "$u/m1.tsv" "$u/muscale.tsv" b nan            # fit not possible
-run nc 0 --targets "$T" --points "$u/points.tsv" --zero "$u/zero.tsv" --muscale "$u/muscale.tsv"
-verdict nc z_small_mu "NOT CHECKED"
-has nc '^z_small_mu .*NOT CHECKED \(the scene has no mu <= 0\.01 \(smallest mu = 0\.1\)\)'
-has nc '^n_m_small_mu .*NOT CHECKED \(the scene has no mu <= 0\.01'
-has nc '^rattlers_large_mu .*NOT CHECKED \(the scene has no p <= 5e-05 at mu = 1000 \(smallest p = 0\.0002\)\)'
-has nc '^a +.*NOT CHECKED \(error bar 0\.2 > tolerance 0\.1: the scene cannot resolve it\)'
-has nc '^b +.*obtained - +NOT CHECKED \(value is nan'
-verdict nc z_large_mu PASS
-has nc "^verify: $((n - 6)) passed, 0 failed, 6 not checked$"
-run nc_strict 1 --strict --targets "$T" --points "$u/points.tsv" --zero "$u/zero.tsv" --muscale "$u/muscale.tsv"
+awk -F'\t' '/^#/ || !h { if (!/^#/) h = 1; print; next } $1 >= 0.2' "$d/zero.tsv" > "$u/zero.tsv"
+run nc 0 --targets "$T" --points "$u/points.tsv" --zero "$u/zero.tsv" --muscale "$d/muscale.tsv"
+has nc '^n_m_small_mu .*NOT CHECKED +the scene has no mu <= 0\.01 \(smallest mu = 0\.1\)'
+has nc '^rattlers_large_mu .*NOT CHECKED +the scene has no p <= 5e-05 at mu = 1000 \(smallest p = 0\.0002\)'
+has nc "^marginal_line .*NOT CHECKED +no row with mu in the range 'all,mu>0,mu<=0\.1'"
+has nc "^verify: $((n - 4)) passed, 0 failed, 0 unresolved, 4 not checked$"
+run nc_strict 1 --strict --targets "$T" --points "$u/points.tsv" --zero "$u/zero.tsv" --muscale "$d/muscale.tsv"
 run notables 0 --targets "$T" --zero "$d/zero.tsv"
-has notables '^z00 .*NOT CHECKED \(no muscale table given \(--muscale\)\)'
-has notables '^n_m_small_mu .*NOT CHECKED \(no points table given \(--points\)\)'
-has notables "^verify: 6 passed, 0 failed, $((n - 6)) not checked$"
+has notables '^z00 .*NOT CHECKED +no muscale table given \(--muscale\)'
+has notables "^verify: 4 passed, 0 failed, 0 unresolved, $((n - 4)) not checked$"
+setcol "$d/muscale.tsv" "$f/m1.tsv" a 1.05
+setcol "$d/points.tsv" "$f/points.tsv" rattler_fraction 0.3
+run fails 1 --targets "$T" --points "$f/points.tsv" --zero "$d/zero.tsv" --muscale "$f/m1.tsv"
+has fails '^a +0\.70 ± 0\.10 +paper +1\.05 ± 0\.04 .*FAIL .* hint: exponent of the small-mu law'
+has fails "^verify: $((n - 3)) passed, 3 failed, 0 unresolved, 0 not checked$"
 
-# 4. the pass rule at its edge: |x - v| <= sqrt(tol^2 + (2 err)^2)
-#    v = 3.98, tol = 0.02, err = 0.006: bound 0.0233238...
-printf '%s\n' "name	value	tol	tol_by	table	column	error	select	where	hint" \
-    "edge	3.98	0.02	paper	muscale	z00	z00_se	row	test	edge hint" > "$tmp/edge.tsv"
-printf 'z00\tz00_se\n4.0033\t0.006\n' > "$tmp/m_in.tsv"
-printf 'z00\tz00_se\n4.0034\t0.006\n' > "$tmp/m_out.tsv"
-printf 'z00\tz00_se\n3.98\t0.0201\n' > "$tmp/m_wide.tsv"
-run edge_in 0 --targets "$tmp/edge.tsv" --muscale "$tmp/m_in.tsv"
-verdict edge_in edge PASS
-run edge_out 1 --targets "$tmp/edge.tsv" --muscale "$tmp/m_out.tsv"
-has edge_out '^edge .*FAIL .* hint: edge hint$'
-run edge_wide 0 --targets "$tmp/edge.tsv" --muscale "$tmp/m_wide.tsv"
-verdict edge_wide edge "NOT CHECKED"
-# difference columns, max-of-two and quadrature errors, weighted mean
-printf '%s\n' "name	value	tol	tol_by	table	column	error	select	where	hint" \
-    "diff	1.5	0.1	ours	zero	A-B	sa|sb,sc	wmean	test	-" > "$tmp/expr.tsv"
+# 6. Student-t for means of few realizations: n_m_se 0.006 with n_real 2 is
+#    0.006 t(1) / 1.96 = 0.0389; with 30 it is 0.006 x 1.0434
+printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint" \
+    "nm	1.0	0.15	ours	points	n_m	n_m_se*t:n_real	-	min_mu<=0.01,min_p<=5e-5	test	-" > "$tmp/t.tsv"
+setcol "$d/points.tsv" "$tmp/p2.tsv" n_real 2
+run t2 0 --targets "$tmp/t.tsv" --points "$tmp/p2.tsv"
+has t2 '^nm +1\.0 ± 0\.15 +ours +0\.92177 ± 0\.0389 '
+run t30 0 --targets "$tmp/t.tsv" --points "$d/points.tsv"
+has t30 '^nm +1\.0 ± 0\.15 +ours +0\.92177 ± 0\.00626 '
+
+# 7. weighted mean: error 1/sqrt(sum w), scaled by sqrt(chi2/dof) > 1
+printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint" \
+    "diff	1.5	0.1	ours	zero	A-B	sa|sb,sc	-	wmean	test	-" > "$tmp/expr.tsv"
 printf 'mu\tA\tB\tsa\tsb\tsc\n0.1\t4.0\t2.4\t0.03\t0.04\t0.03\n1\t3.0\t1.5\t0.03\t0.01\t0.04\n' > "$tmp/z_expr.tsv"
-#    rows: x = 1.6, err 0.05 and x = 1.5, err 0.05 -> mean 1.55 +- 0.0353553
+#    rows: x = 1.6 +- 0.05 and 1.5 +- 0.05: mean 1.55 +- 0.0354, chi2/dof 2 -> 0.05
 run expr 0 --targets "$tmp/expr.tsv" --zero "$tmp/z_expr.tsv"
-has expr '^diff +expected 1\.5 ± 0\.1 \(ours\) +obtained 1\.55 ± 0\.035 +PASS .*weighted mean of 2 of 2 rows'
+has expr '^diff +1\.5 ± 0\.1 +ours +1\.55 ± 0\.05 .*PASS .*weighted mean of 2 of 2 rows, chi2/dof 2 \(error scaled by its root\)'
+printf 'mu\tA\tB\tsa\tsb\tsc\n0.1\t4.0\t2.4\t0.03\t0.04\t0.03\n1\t3.0\t1.43\t0.03\t0.01\t0.04\n' > "$tmp/z_expr2.tsv"
+run expr2 0 --targets "$tmp/expr.tsv" --zero "$tmp/z_expr2.tsv"
+has expr2 '^diff .* 1\.585 ± 0\.0354 .*chi2/dof 0\.18\)?'
 
-# 5. errors: usage 2, bad input 3, unreadable file 4, no verdict lines
+# 8. other fit ranges are shown next to the rule, not counted
+setcol "$d/muscale.tsv" "$tmp/m_alt.tsv" a 1.05
+run alt 0 --targets "$T" "${ALL[@]}" --alt all="$d/zero.tsv,$tmp/m_alt.tsv"
+has alt '^ +range all: 1\.05 ± 0\.04 FAIL +\(shown, not counted\)'
+has alt "^verify: $n passed, 0 failed, 0 unresolved, 0 not checked$"
+run alt_bad 2 --targets "$T" "${ALL[@]}" --alt nolabel
+
+# 9. errors: usage 2, bad input 3, unreadable file 4, no verdict lines
 run usage 2 --points "$d/points.tsv"
 run usage_extra 2 --targets "$T" extra
 run missing_file 4 --targets "$T" --zero "$tmp/nope.tsv"
@@ -133,7 +177,7 @@ has bad_header "header row lacks column 'tol_by'"
 sed 's/^a\t0\.70\t0\.10\t/a\t0.70\tzero\t/' "$T" > "$tmp/t_tol.tsv"
 run bad_tol 3 --targets "$tmp/t_tol.tsv"
 has bad_tol "t_tol\.tsv:[0-9]+: tol 'zero' is not a number > 0"
-sed 's/\tmin_mu<=0\.01\t/\tsmallest_mu\t/' "$T" > "$tmp/t_sel.tsv"
+sed 's/\trow\t/\tsmallest_mu\t/' "$T" > "$tmp/t_sel.tsv"
 run bad_select 3 --targets "$tmp/t_sel.tsv"
 awk -F'\t' 'BEGIN { OFS = "\t" } { if ($1 == "a") NF = 5; print }' "$T" > "$tmp/t_nf.tsv"
 run bad_fields 3 --targets "$tmp/t_nf.tsv"

@@ -225,23 +225,30 @@ static void test_extrapolate(void **state)
         assert_float_equal(get(&t, m, "mu"), MUS[m], 0);
         assert_float_equal(get(&t, m, "n_p"), 6, 0);
         for (int q = 0; q < 4; q++) {
-            char se[32], bse[32];
+            char se[32], sfit[32], sboot[32];
             snprintf(se, sizeof se, "%s_se", xs[q]);
-            snprintf(bse, sizeof bse, "%s_bse", xs[q]);
+            snprintf(sfit, sizeof sfit, "%s_se_fit", xs[q]);
+            snprintf(sboot, sizeof sboot, "%s_se_boot", xs[q]);
             double v = get(&t, m, xs[q]);
             if (TRUTH[m][q] == 0) {   /* n_m == 0 exactly: no fit, exact 0 */
                 assert_float_equal(v, 0, 0);
+                assert_float_equal(get(&t, m, se), 0, 0);
                 continue;
             }
-            double e = get(&t, m, se), be = get(&t, m, bse);
-            assert_true(e > 0 && be > 0);
-            /* within 4 sigma of the truth, and the two error estimates of
-             * the same spread agree to within the bootstrap's own noise */
+            double e = get(&t, m, se), fe = get(&t, m, sfit), be = get(&t, m, sboot);
+            assert_true(e > 0 && be > 0 && fe > 0);
+            /* within 4 sigma of the truth; the error is the larger of the two
+             * estimates of the same spread, which agree to within the
+             * bootstrap's own noise at 30 realizations */
             if (fabs(v - TRUTH[m][q]) > 4 * e)
                 fail_msg("mu %g %s = %g +- %g, truth %g", MUS[m], xs[q], v, e,
                          TRUTH[m][q]);
-            assert_true(be > 0.7 * e && be < 1.4 * e);
+            assert_float_equal(e, fmax(fe, be), 0);
+            assert_true(be > 0.7 * fe && be < 1.4 * fe);
         }
+        /* the law holds at every pressure: the rule keeps all six */
+        assert_float_equal(get(&t, m, "z_np"), 6, 0);
+        assert_float_equal(get(&t, m, "z_fit"), 1, 0);
         assert_float_equal(get(&t, m, "z_beta"), 1.0 / 3, 1e-9);
         assert_float_equal(get(&t, m, "phi_pR_beta"), 2.0 / 3, 1e-9);
         double bf = get(&t, m, "z_beta_free"), bfe = get(&t, m, "z_beta_free_se");
@@ -272,18 +279,25 @@ static void test_extrapolate_bad_input(void **state)
     (void)state;
     const char *args = "--points points.tsv --realizations realizations.tsv "
                        "--boot 50 -o zero.tsv";
-    /* one pressure per mu: fewer points than parameters */
+    /* one pressure per mu: no extrapolation; the outcome says so and the
+     * numbers are NaN, not made up */
     make_scene(1, 10, 0);
-    assert_int_equal(tool("jam_extrapolate", "%s", args), 3);
-    char p[512];
-    path_of(p, sizeof p, "zero.tsv");
-    assert_int_not_equal(access(p, F_OK), 0);
-    /* ... unless NaN is allowed, and then the numbers are NaN, not made up */
-    assert_int_equal(tool("jam_extrapolate", "%s --allow-nan", args), 0);
+    assert_int_equal(tool("jam_extrapolate", "%s", args), 0);
     jam_table t = read_table("zero.tsv");
     assert_true(isnan(get(&t, 0, "z0")));
-    assert_true(isnan(get(&t, 0, "z0_bse")));
+    assert_true(isnan(get(&t, 0, "z0_se")));
+    assert_float_equal(get(&t, 0, "z_fit"), 0, 0);
     jam_table_free(&t);
+    /* two pressures: fitted, but the range rule cannot test the law */
+    make_scene(2, 10, 0);
+    assert_int_equal(tool("jam_extrapolate", "%s -o z2.tsv", args), 0);
+    t = read_table("z2.tsv");
+    assert_true(isfinite(get(&t, 0, "z0")));
+    assert_float_equal(get(&t, 0, "z_fit"), 3, 0);
+    jam_table_free(&t);
+    assert_int_equal(tool("jam_extrapolate", "%s --boot 1", args), 3);
+    assert_int_equal(tool("jam_extrapolate", "%s --p-max -1", args), 3);
+    assert_int_equal(tool("jam_extrapolate", "%s --range some", args), 2);
 
     /* point table and realization table disagree on n_real */
     make_scene(6, 10, 1);
@@ -307,8 +321,8 @@ static void make_zero(double mus_extra_nan, int flip)
     const int n = sizeof mus / sizeof mus[0];
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(r, 99);
-    const char *names[] = {"mu", "z0", "z0_se", "z0_bse", "phi_pR0", "phi_pR0_se",
-                           "phi_pR0_bse"};
+    const char *names[] = {"mu", "z0", "z0_se", "z_fit", "phi_pR0", "phi_pR0_se",
+                           "phi_pR_fit"};
     char p[512];
     path_of(p, sizeof p, "zero.tsv");
     jam_tsv_writer w;
@@ -330,9 +344,13 @@ static void make_zero(double mus_extra_nan, int flip)
         }
         z += gsl_ran_gaussian(r, sz);
         phi += gsl_ran_gaussian(r, sp);
-        if (mu == mus_extra_nan) z = NAN;
+        int outcome = 1;
+        if (mu == mus_extra_nan) {   /* a mu without a p -> 0 value */
+            z = NAN;
+            outcome = 0;
+        }
         if (flip && mu == 3e-2) z = 4.2;
-        double row[7] = {mu, z, sz, 0.9 * sz, phi, sp, 1.1 * sp};
+        double row[7] = {mu, z, sz, outcome, phi, sp, 1};
         jam_tsv_row(&w, row);
     }
     assert_int_equal(jam_tsv_commit(&w), JAM_OK);
@@ -371,6 +389,10 @@ static void test_muscale(void **state)
     assert_float_equal(get(&t, 0, "n_small"), 5, 0);
     assert_float_equal(get(&t, 0, "n_plateau"), 3, 0);
     assert_true(get(&t, 0, "a_chi2dof") < 5);
+    for (const char *const *f = (const char *const[]){"a_fit", "b_fit", "c_fit",
+                                                       "inf_fit", "e_fit", NULL};
+         *f; f++)
+        assert_float_equal(get(&t, 0, *f), 1, 0);
     jam_table_free(&t);
 
     /* a tighter small-mu range is honoured and recorded */
@@ -382,33 +404,64 @@ static void test_muscale(void **state)
     jam_table_free(&t);
 }
 
-static void test_muscale_bad_input(void **state)
+/* A law that cannot be fitted is an outcome with its reason, not a failure
+ * of the tool: no data (too few points) is 0, a series that contradicts the
+ * law is -1 (refused); bad options and bad input still fail. */
+static int has_comment(const jam_table *t, const char *prefix)
+{
+    for (int k = 0; k < t->ncomments; k++)
+        if (strncmp(t->comment[k], prefix, strlen(prefix)) == 0) return 1;
+    return 0;
+}
+
+static void test_muscale_outcomes(void **state)
 {
     (void)state;
     make_zero(-1, 0);
     /* two small-mu points: fewer than the 3 parameters of z00 - A mu^a */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
-                          "--small-mu-max 0.003"), 3);
-    char p[512];
-    path_of(p, sizeof p, "m.tsv");
-    assert_int_not_equal(access(p, F_OK), 0);
-    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
-                          "--plateau-mu-min 5000"), 3);
-    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
-                          "--plateau-mu-min 5000 --allow-nan"), 0);
+                          "--small-mu-max 0.003"), 0);
     jam_table t = read_table("m.tsv");
+    assert_float_equal(get(&t, 0, "a_fit"), 0, 0);
+    assert_float_equal(get(&t, 0, "c_fit"), 0, 0);
+    assert_true(isnan(get(&t, 0, "a")) && isnan(get(&t, 0, "z00")));
+    assert_true(has_comment(&t, "a_fit: no data: z0 vs mu: 2 points in the range"));
+    jam_table_free(&t);
+    /* no plateau: zinf, phiinf and e have no data, a is still fitted */
+    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
+                          "--plateau-mu-min 5000"), 0);
+    t = read_table("m.tsv");
     assert_true(isnan(get(&t, 0, "zinf")) && isnan(get(&t, 0, "e")));
+    assert_float_equal(get(&t, 0, "inf_fit"), 0, 0);
+    assert_float_equal(get(&t, 0, "e_fit"), 0, 0);
     assert_true(isfinite(get(&t, 0, "a")));
     jam_table_free(&t);
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
                           "--large-mu-min 200"), 2);
-    /* NaN in a point the small-mu fit needs */
+    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
+                          "--small-mu-max abc"), 3);
+    /* a mu without a p -> 0 value is left out, and said */
     make_zero(1e-2, 0);
-    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m2.tsv"), 3);
-    /* a series that turns round cannot be a power law */
+    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m2.tsv"), 0);
+    t = read_table("m2.tsv");
+    assert_float_equal(get(&t, 0, "n_small"), 4, 0);
+    assert_true(has_comment(&t, "left out: mu = 0.01"));
+    jam_table_free(&t);
+    /* a series that turns round contradicts the law: refused, and c (built
+     * on a's limit) with it */
     make_zero(-1, 1);
-    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m3.tsv"), 5);
-    path_of(p, sizeof p, "m3.tsv");
+    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m3.tsv"), 0);
+    t = read_table("m3.tsv");
+    assert_float_equal(get(&t, 0, "a_fit"), -1, 0);
+    assert_float_equal(get(&t, 0, "b_fit"), 1, 0);
+    assert_float_equal(get(&t, 0, "c_fit"), -1, 0);
+    assert_true(has_comment(&t, "a_fit: refused: z0 vs mu: series is not monotonic"));
+    jam_table_free(&t);
+    /* a table without the outcome columns is bad input */
+    write_text("zero.tsv", "mu\tz0\tz0_se\tphi_pR0\tphi_pR0_se\n0.1\t3.9\t0.01\t0.83\t0.001\n");
+    assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m4.tsv"), 3);
+    char p[512];
+    path_of(p, sizeof p, "m4.tsv");
     assert_int_not_equal(access(p, F_OK), 0);
 }
 
@@ -419,7 +472,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_extrapolate, setup, teardown),
         cmocka_unit_test_setup_teardown(test_extrapolate_bad_input, setup, teardown),
         cmocka_unit_test_setup_teardown(test_muscale, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_muscale_bad_input, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_muscale_outcomes, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -20,9 +20,9 @@ synth() {
         h = "mu\tp_target\tn_real\tn_dropped"
         for (k = 1; k <= nx; k++) h = h "\t" XN[k] "\t" XN[k] "_se\t" XN[k] "_lo\t" XN[k] "_hi"
         hdr(d "/points.tsv", h)
-        h = "mu\tn_p"; split("z n_m phi_pR phi_mR", Y, " ")
-        for (k = 1; k <= 4; k++) { y = Y[k]
-            h = h "\t" y "0\t" y "0_se\t" y "0_bse\t" y "_amp\t" y "_amp_se\t" y "_beta\t" y "_chi2dof\t" y "_beta_free\t" y "_beta_free_se" }
+        h = "mu\tn_p"; split("z n_m phi_pR phi_mR dml", Y, " ")
+        for (k = 1; k <= 5; k++) { y = Y[k]
+            h = h "\t" y "0\t" y "0_se\t" y "0_se_fit\t" y "0_se_boot\t" y "_amp\t" y "_amp_se\t" y "_beta\t" y "_np\t" y "_p_hi\t" y "_dof\t" y "_lof_p\t" y "_fit\t" y "_beta_free\t" y "_beta_free_se" }
         hdr(d "/zero.tsv", h)
         i = 0
         for (j = 0; j < nmu; j++) {
@@ -43,20 +43,20 @@ synth() {
                     line = line OFS v[x] OFS e[x] OFS v[x] - 2*e[x] OFS v[x] + 2*e[x] }
                 print line > (d "/points.tsv")
             }
-            A["z"] = z0; A["n_m"] = nm0; A["phi_pR"] = f0; A["phi_mR"] = g0
-            M["z"] = 3.2; M["n_m"] = -1.5 * nm0; M["phi_pR"] = 0.9; M["phi_mR"] = 0.25
-            B["z"] = 1/3; B["n_m"] = 1/3; B["phi_pR"] = 2/3; B["phi_mR"] = 1/3
-            E["z"] = 0.005; E["n_m"] = 0.005; E["phi_pR"] = 0.0003; E["phi_mR"] = 0.0003
+            A["z"] = z0; A["n_m"] = nm0; A["phi_pR"] = f0; A["phi_mR"] = g0; A["dml"] = z0 - 3 - nm0
+            M["z"] = 3.2; M["n_m"] = -1.5 * nm0; M["phi_pR"] = 0.9; M["phi_mR"] = 0.25; M["dml"] = 3.2 + 1.5 * nm0
+            B["z"] = 1/3; B["n_m"] = 1/3; B["phi_pR"] = 2/3; B["phi_mR"] = 1/3; B["dml"] = 1/3
+            E["z"] = 0.005; E["n_m"] = 0.005; E["phi_pR"] = 0.0003; E["phi_mR"] = 0.0003; E["dml"] = 0.007
             line = mu OFS np
-            for (k = 1; k <= 4; k++) { y = Y[k]
-                line = line OFS A[y] OFS E[y] OFS 1.2 * E[y] OFS M[y] OFS 0.05 * (M[y] < 0 ? -M[y] : M[y]) \
-                       OFS B[y] OFS 1.1 OFS B[y] + nz(j + 7*k, 0.03) OFS 0.04 }
+            for (k = 1; k <= 5; k++) { y = Y[k]
+                line = line OFS A[y] OFS E[y] OFS E[y] OFS 0.8 * E[y] OFS M[y] OFS 0.05 * (M[y] < 0 ? -M[y] : M[y]) \
+                       OFS B[y] OFS np OFS P[1] OFS 30 * np - 2 OFS 0.5 OFS 1 OFS B[y] + nz(j + 7*k, 0.03) OFS 0.04 }
             print line > (d "/zero.tsv")
         }
-        hdr(d "/muscale.tsv", "z00\tz00_se\ta\ta_se\ta_chi2dof\tphi00\tphi00_se\tb\tb_se\tb_chi2dof\tc\tc_se\tc_chi2dof\tzinf\tzinf_se\tphiinf\tphiinf_se\te\te_se\te_chi2dof\tsmall_mu_max\tlarge_mu_min\tc_mu_max\tplateau_mu_min\ta_amp\ta_amp_se\tb_amp\tb_amp_se\tc_amp\tc_amp_se\te_amp\te_amp_se")
+        hdr(d "/muscale.tsv", "z00\tz00_se\ta\ta_se\ta_chi2dof\tphi00\tphi00_se\tb\tb_se\tb_chi2dof\tc\tc_se\tc_chi2dof\tzinf\tzinf_se\tphiinf\tphiinf_se\te\te_se\te_chi2dof\tsmall_mu_max\tlarge_mu_min\tc_mu_max\tplateau_mu_min\ta_amp\ta_amp_se\tb_amp\tb_amp_se\tc_amp\tc_amp_se\te_amp\te_amp_se\ta_fit\tb_fit\tc_fit\tinf_fit\te_fit")
         print 3.975, 0.008, 0.70, 0.04, 1.1, 0.8395, 0.0003, 0.77, 0.05, 0.9, 0.91, 0.05, 1.2, \
               3.00, 0.008, 0.758, 0.004, 1.7, 0.12, 1.0, 0.1, 1, 1, 100, \
-              0.975, 0.05, 0.0815, 0.005, 9.5, 0.5, 267, 20 > (d "/muscale.tsv")
+              0.975, 0.05, 0.0815, 0.005, 9.5, 0.5, 267, 20, 1, 1, 1, 1, 1 > (d "/muscale.tsv")
         # C(m) and scatter for mu = 10^0 ... 10^-3 at p = 2e-5
         srand(12345)
         for (j = 0; j <= 6; j++) {

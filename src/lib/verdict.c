@@ -1,0 +1,108 @@
+/* verdict.c — the comparison rule (see verdict.h). */
+#include "verdict.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "p0fit.h"
+
+#define Z975 1.959963984540054
+
+const char *jam_verdict_name(jam_verdict v)
+{
+    switch (v) {
+    case JAM_V_PASS: return "PASS";
+    case JAM_V_FAIL: return "FAIL";
+    case JAM_V_UNRESOLVED: return "UNRESOLVED";
+    default: return "NOT CHECKED";
+    }
+}
+
+double jam_verdict_t_factor(double n)
+{
+    return n >= 2 ? jam_t975(n - 1) / Z975 : NAN;
+}
+
+void jam_verdict_not_checked(jam_judgement *j, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    j->v = JAM_V_NOT_CHECKED;
+    j->x = j->e = j->delta = j->sigma = j->dz = NAN;
+    vsnprintf(j->reason, sizeof j->reason, fmt, ap);
+    va_end(ap);
+}
+
+void jam_verdict_judge(double v, double t, double x, double e, jam_judgement *j)
+{
+    memset(j, 0, sizeof *j);
+    j->x = x;
+    j->e = e;
+    j->delta = fabs(x - v);
+    if (!isfinite(x)) {
+        jam_verdict_not_checked(j, "no value");
+        return;
+    }
+    if (!isfinite(e) || e < 0) {
+        j->v = JAM_V_UNRESOLVED;
+        j->sigma = j->dz = NAN;
+        snprintf(j->reason, sizeof j->reason, "no error bar: cannot tell");
+        return;
+    }
+    j->sigma = sqrt(t * t + e * e);
+    j->dz = j->delta / j->sigma;
+    if (j->delta > 2 * j->sigma) {
+        j->v = JAM_V_FAIL;
+        snprintf(j->reason, sizeof j->reason, "|x - v| = %.3g > 2 sigma = %.3g",
+                 j->delta, 2 * j->sigma);
+    } else if (e <= t) {
+        j->v = JAM_V_PASS;
+        snprintf(j->reason, sizeof j->reason, "|x - v| = %.3g <= 2 sigma = %.3g, "
+                 "e <= t", j->delta, 2 * j->sigma);
+    } else {
+        j->v = JAM_V_UNRESOLVED;
+        snprintf(j->reason, sizeof j->reason, "consistent (|x - v| = %.3g <= 2 sigma = "
+                 "%.3g) but e = %.3g > t = %.3g", j->delta, 2 * j->sigma,
+                 e, t);
+    }
+}
+
+void jam_verdict_judge_outcome(double v, double t, double x, double e, int outcome,
+                               const char *why, jam_judgement *j)
+{
+    const char *w = why && *why ? why : "no reason recorded";
+    switch (outcome) {
+    case JAM_OUTCOME_OK:
+        jam_verdict_judge(v, t, x, e, j);
+        return;
+    case JAM_OUTCOME_LAW_REJECTED: {
+        jam_verdict_judge(v, t, x, e, j);
+        size_t n = strlen(j->reason);
+        snprintf(j->reason + n, sizeof j->reason - n, "; note: %s", w);
+        return;
+    }
+    case JAM_OUTCOME_REFUSED:
+        memset(j, 0, sizeof *j);
+        j->v = JAM_V_FAIL;
+        j->x = j->e = j->delta = j->sigma = j->dz = NAN;
+        snprintf(j->reason, sizeof j->reason, "fit refused, the data contradict its "
+                 "law: %s", w);
+        return;
+    case JAM_OUTCOME_UNDETERMINED:
+        memset(j, 0, sizeof *j);
+        j->v = JAM_V_UNRESOLVED;
+        j->x = j->e = j->delta = j->sigma = j->dz = NAN;
+        snprintf(j->reason, sizeof j->reason, "not determined by the data: %s", w);
+        return;
+    case JAM_OUTCOME_NO_DATA:
+    case JAM_OUTCOME_UNTESTED:
+        memset(j, 0, sizeof *j);
+        jam_verdict_not_checked(j, "no data: %s", w);
+        return;
+    default:
+        memset(j, 0, sizeof *j);
+        jam_verdict_not_checked(j, "unknown fit outcome %d", outcome);
+    }
+}
