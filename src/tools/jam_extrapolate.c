@@ -392,7 +392,8 @@ static jam_status run(const options *o)
     if (st) goto done;
     jam_tsv_comment(&w, "tool: jam_extrapolate");
     jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-    jam_tsv_comment(&w, "inputs: %s %s", o->points, o->reals);
+    jam_tsv_input(&w, "inputs", o->points, "");
+    jam_tsv_input(&w, "inputs", o->reals, "");
     jam_tsv_comment(&w, "law: %s", o->linear ? "linear" : "hertz");
     jam_tsv_comment(&w, "model: X(p) = X0 + amp * p^beta, p = p_target, least squares "
                     "over the converged realizations, beta fixed by the law (X_beta)");

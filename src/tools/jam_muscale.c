@@ -275,7 +275,7 @@ static jam_status run(const options *o)
     if (st) return st;
     jam_tsv_comment(&w, "tool: jam_muscale");
     jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-    jam_tsv_comment(&w, "inputs: %s", o->zero);
+    jam_tsv_input(&w, "inputs", o->zero, "");
     jam_tsv_comment(&w, "point errors: z0_se, phi_pR0_se (95%% half-width / 1.96)");
     jam_tsv_comment(&w, "fit a: z0 = z00 - A mu^a, fit b: phi_pR0 = phi00 - B mu^b, "
                     "mu <= %g, z00 A a free (exponent searched in [%g, %g])",
