@@ -6,6 +6,12 @@ SHELL := /bin/bash
 .DELETE_ON_ERROR:
 .SUFFIXES:
 MAKEFLAGS += --no-builtin-rules --no-builtin-variables
+# Recipes are not echoed: every step prints its own one-line report
+# (pipeline/run_step.sh), and a run with nothing to do prints nothing.
+# V=1 shows every command as Make runs it.
+ifneq ($(V),1)
+  MAKEFLAGS += --silent
+endif
 .DEFAULT_GOAL := all
 
 SCENE ?= default

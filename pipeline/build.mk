@@ -38,21 +38,36 @@ $(BUILD)/obj/lib $(BUILD)/obj/tools $(BUILD)/bin $(BUILD)/lib:
 
 # version.c alone sees the version, so a version change recompiles one file.
 $(BUILD)/obj/lib/version.o: CFLAGS_EXTRA = -DJAM_CODE_VERSION='"$(CODE_VERSION)"'
+# Each compile and link says so in one short line (V=1: the full commands).
 $(BUILD)/obj/lib/%.o: src/lib/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/lib
+	@echo "compile $<"
 	$(CC) $(CFLAGS_BASE) $(CFLAGS_EXTRA) -MMD -c $< -o $@
 
 $(LIBJAM): $(LIB_OBJ) | $(BUILD)/lib
 	rm -f $@ && ar rcsD $@ $^
 
 $(BUILD)/obj/tools/%.o: src/tools/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/tools
+	@echo "compile $<"
 	$(CC) $(CFLAGS_BASE) -c $< -o $@
 
 $(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBJAM) | $(BUILD)/bin
+	@echo "link $@"
 	$(CC) $< $(LIBJAM) $(LDLIBS_BASE) -o $@
+# A tool's object is reached only through the pattern above, which would
+# make it an intermediate file that Make deletes after the link.
+.SECONDARY: $(TOOL_SRC:src/tools/%.c=$(BUILD)/obj/tools/%.o)
+
+# A stamp file records a value computed while Make reads the makefiles.
+# $(call stamp_is_stale,FILE,VALUE) is FORCE when FILE does not hold VALUE
+# (word for word) and empty when it does: as a prerequisite it makes the
+# stamp's recipe run exactly when the value changes, so the file's time
+# changes only then, and a run with nothing to do runs nothing (`make -q`
+# succeeds).  A bare FORCE would run the recipe on every run.
+stamp_is_stale = $(if $(filter-out $(strip $(2)),$(strip $(file <$(1))))$(filter-out $(strip $(file <$(1))),$(strip $(2))),FORCE)
 
 # The version string is rebuilt whenever it changes.
 $(BUILD)/obj/lib/version.o: $(BUILD)/code_version.txt
-$(BUILD)/code_version.txt: FORCE | $(BUILD)/obj/lib
-	echo '$(CODE_VERSION)' > $@.tmp.$$$$; cmp -s $@.tmp.$$$$ $@ && rm $@.tmp.$$$$ || mv $@.tmp.$$$$ $@
+$(BUILD)/code_version.txt: $(call stamp_is_stale,$(BUILD)/code_version.txt,$(CODE_VERSION)) | $(BUILD)/obj/lib
+	echo '$(CODE_VERSION)' > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 .PHONY: FORCE
 FORCE:

@@ -5,13 +5,20 @@
 # A point's packings depend on its stamp (the physics of that point, rewritten
 # only when it changes) and on the simulator stamp (a hash of the sources the
 # simulator is built from), so editing one point or the analysis code reruns
-# only what depends on it.
+# only what depends on it.  Nothing is kept past a missing input: a table
+# whose packings were deleted (a failed `make point`) is remade.
+#
+# Progress: every step runs through pipeline/run_step.sh, which logs it and
+# prints one line when it ends ("[37/88] simulate mu=0.01 p=2e-5 r01  16.6 s
+# ETA 3 min"); the count is that of this make invocation, whose steps
+# pipeline/plan_run.sh writes into the event log before the first one runs.
 BIN        := $(BUILD)/bin
 SCENE_FILE := pipeline/scenes/$(SCENE).scene
 DATA       ?= $(BUILD)
 OUT        := $(DATA)/$(SCENE)
 EVENTS     := $(OUT)/events.jsonl
 STEP        = pipeline/run_step.sh $(EVENTS)
+PROGRESS   := $(BIN)/jam_progress
 # SLURM=1: each packing is one SLURM job (pipeline/slurm-submit.sh); the
 # cheap analysis steps stay local.
 LAUNCH     := $(if $(filter 1,$(SLURM)),pipeline/slurm-submit.sh,)
@@ -20,52 +27,91 @@ ifeq ($(wildcard $(SCENE_FILE)),)
   $(error SCENE=$(SCENE): no scene file $(SCENE_FILE) (scenes: $(notdir $(basename $(wildcard pipeline/scenes/*.scene)))))
 endif
 
-# The grid, generated from the scene (Make restarts after remaking it).
+# The grid, generated from the scene (Make restarts after remaking it), and
+# with it every point's stamp (pipeline/point_stamps.sh).  A planning dry run
+# (below) takes the grid as it is: remaking it there would build tools.
 -include $(OUT)/grid.mk
+ifndef JAM_PLANNING
 $(OUT)/grid.mk: $(SCENE_FILE) $(BIN)/jam_scene
 	mkdir -p $(@D)
-	$(BIN)/jam_scene grid $< > $@.tmp && mv $@.tmp $@
+	$(BIN)/jam_scene grid $< > $@.tmp
+	pipeline/point_stamps.sh $(BIN)/jam_scene $< $@.tmp $(OUT)/points
+	mv $@.tmp $@
+endif
+
+# This make invocation, as named in the event log, and the program that
+# prints the progress lines (both for pipeline/run_step.sh).
+JAM_RUN      := $(shell echo "$$(date -u +%Y%m%dT%H%M%SZ)-$$PPID")-$(or $(MAKE_RESTARTS),0)
+JAM_PROGRESS := $(abspath $(PROGRESS))
+export JAM_RUN JAM_PROGRESS
+# Its plan: the steps a dry run of the same goals lists, written into the
+# event log as "planned" events, when the goals include scene steps and this
+# is a real run (not -n, -q or -t: the first word of MAKEFLAGS holds the
+# one-letter options, unless it is a long one).  Only once the grid is
+# current: a stale grid is remade first and Make restarts, planning again.
+PLANNED_GOALS := figures fig1 fig2 fig3 fig4 tables verify $(OUT)/%
+make_letters  := $(filter-out -%,$(firstword $(MAKEFLAGS)))
+ifndef JAM_PLANNING
+ifeq ($(findstring n,$(make_letters))$(findstring q,$(make_letters))$(findstring t,$(make_letters)),)
+ifneq ($(filter $(PLANNED_GOALS),$(MAKECMDGOALS)),)
+ifneq ($(shell test '$(OUT)/grid.mk' -nt '$(SCENE_FILE)' && test '$(OUT)/grid.mk' -nt '$(BIN)/jam_scene' && echo current),)
+  $(shell pipeline/plan_run.sh '$(JAM_RUN)' -- env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+    $(MAKE) -n --no-print-directory -C '$(CURDIR)' -f '$(firstword $(MAKEFILE_LIST))' \
+    $(if $(findstring B,$(make_letters)),-B) $(MAKEOVERRIDES) JAM_PLANNING=1 $(MAKECMDGOALS))
+endif
+endif
+endif
+endif
 
 # The simulator's identity: its own sources, not the analysis code's.
 ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
                   src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch]))) src/tools/jam_simulate.c
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
-$(SIM_STAMP): $(SIM_SRC) pipeline/build.mk | $(BIN)/jam_simulate
+SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
+$(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simulate
 	mkdir -p $(@D)
-	cat $(SIM_SRC) pipeline/build.mk | sha256sum > $@.tmp
-	cmp -s $@.tmp $@ && rm $@.tmp || mv $@.tmp $@
+	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
 
 pt = $(OUT)/points/mu_$(1)/p_$(2)
 POINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call pt,$(m),$(p))))
 
 # One point: stamp, packings, per-packing stats, per-point aggregate.
+# The stamp is kept current by the grid.mk rule; this rule only replaces a
+# deleted one.
 define point_rules
-$(1)/stamp.txt: $(SCENE_FILE) $(BIN)/jam_scene
+$(1)/stamp.txt: | $(BIN)/jam_scene
 	mkdir -p $(1)
-	$(BIN)/jam_scene stamp $(SCENE_FILE) $(2) $(3) > $$@.tmp
-	cmp -s $$@.tmp $$@ && rm $$@.tmp || mv $$@.tmp $$@
+	$(BIN)/jam_scene stamp $(SCENE_FILE) $(2) $(3) > $$@.tmp && mv $$@.tmp $$@
 
-$(SCENE_REALIZATIONS:%=$(1)/r%.h5): $(1)/r%.h5: $(1)/stamp.txt $(SIM_STAMP)
+$(SCENE_REALIZATIONS:%=$(1)/r%.h5): $(1)/r%.h5: $(1)/stamp.txt $(SIM_STAMP) | $(PROGRESS)
 	$(STEP) jam_simulate $$@ -- $(LAUNCH) $(BIN)/jam_simulate --scene $(SCENE_FILE) --mu $(2) --p $(3) \
 	  --realization $$* -o $$@ --checkpoint $$@.ckpt --event-log $(EVENTS) --quiet \
 	  || { rc=$$$$?; [ $$$$rc -eq 6 ] || exit $$$$rc; echo "warning: $$@ did not converge (kept, flagged)" >&2; }
 
-$(SCENE_REALIZATIONS:%=$(1)/r%.stats.h5): $(1)/r%.stats.h5: $(1)/r%.h5 $(BIN)/jam_extract
+# jam_extract writes rNN.stats.tsv just before rNN.stats.h5, so the .h5 is
+# what tables depend on for time; the .tsv rule only reports a lost one.
+$(SCENE_REALIZATIONS:%=$(1)/r%.stats.h5): $(1)/r%.stats.h5: $(1)/r%.h5 $(BIN)/jam_extract | $(PROGRESS)
 	$(STEP) jam_extract $$@ -- $(BIN)/jam_extract $$< -o $(1)/r$$*.stats.h5 --tsv $(1)/r$$*.stats.tsv --realization $$*
-$(SCENE_REALIZATIONS:%=$(1)/r%.stats.tsv): $(1)/r%.stats.tsv: $(1)/r%.stats.h5
-	@test -f $$@ || { echo "$$@ missing: remove $$< and rerun" >&2; exit 1; }
+$(SCENE_REALIZATIONS:%=$(1)/r%.stats.tsv): $(1)/r%.stats.tsv: | $(1)/r%.stats.h5
+	test -f $$@ || { echo "$$@ missing: remove $(1)/r$$*.stats.h5 and rerun" >&2; exit 1; }
 
-$(1)/point.tsv $(1)/cm.tsv $(1)/scatter.tsv &: $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5) $(BIN)/jam_aggregate
+# jam_aggregate writes cm.tsv and scatter.tsv with point.tsv, which stands
+# for the three (not a grouped target: a dry run, which plans the run, would
+# not see the group's dependents as out of date).
+$(1)/point.tsv: $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5) $(BIN)/jam_aggregate | $(PROGRESS)
 	$(STEP) jam_aggregate $(1)/point.tsv -- $(BIN)/jam_aggregate -o $(1)/point.tsv --cm $(1)/cm.tsv \
 	  --scatter $(1)/scatter.tsv $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5)
+$(1)/cm.tsv $(1)/scatter.tsv: | $(1)/point.tsv
+	test -f $$@ || { echo "$$@ missing: remove $(1)/point.tsv and rerun" >&2; exit 1; }
 endef
 $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(eval $(call point_rules,$(call pt,$(m),$(p)),$(m),$(p)))))
 
 # Scene tables.
-$(OUT)/points.tsv: $(POINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat
+$(OUT)/points.tsv: $(POINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(POINT_DIRS:%=%/point.tsv)
-$(OUT)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) $(BIN)/jam_tsvcat
+$(OUT)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
+                         $(BIN)/jam_tsvcat | $(PROGRESS)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
 # p -> 0 fits (src/lib/p0fit.h).  zero.tsv: the range rule, fixed in
 # advance for every scene (the longest run of lowest pressures, >= 3, that the
@@ -100,19 +146,20 @@ FIG2_SC_MUS := $(filter 0.001 0.316 1,$(SCENE_MUS))
 FIG2_SC_MUS := $(if $(FIG2_SC_MUS),$(FIG2_SC_MUS),$(wordlist 1,3,$(SCENE_MUS)))
 FIG2_CM_MUS := $(filter 1 0.316 0.1 0.0316 0.01 0.00316 0.001,$(SCENE_MUS))
 FIG2_CM_MUS := $(if $(FIG2_CM_MUS),$(FIG2_CM_MUS),$(SCENE_MUS))
-FIG2_IN  := $(foreach m,$(sort $(FIG2_SC_MUS) $(FIG2_CM_MUS)),$(call pt,$(m),$(FIG2_P))/scatter.tsv $(call pt,$(m),$(FIG2_P))/cm.tsv)
+# (point.tsv for time: cm.tsv and scatter.tsv are made with it)
+FIG2_IN  := $(foreach m,$(sort $(FIG2_SC_MUS) $(FIG2_CM_MUS)),$(addprefix $(call pt,$(m),$(FIG2_P))/,scatter.tsv cm.tsv point.tsv))
 
 $(FIGDIR):
 	mkdir -p $@
-$(FIGDIR)/fig1.pdf $(FIGDIR)/fig1.png &: figures/fig1.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR)
+$(FIGDIR)/fig1.pdf $(FIGDIR)/fig1.png &: figures/fig1.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig1 $(OUT)/points.tsv $(OUT)/zero.tsv 3e-4
-$(FIGDIR)/fig2.pdf $(FIGDIR)/fig2.png &: figures/fig2.gp $(FIG_DEPS) $(FIG2_IN) | $(FIGDIR)
+$(FIGDIR)/fig2.pdf $(FIGDIR)/fig2.png &: figures/fig2.gp $(FIG_DEPS) $(FIG2_IN) | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig2 \
 	  "$(foreach m,$(FIG2_SC_MUS),$(m):$(call pt,$(m),$(FIG2_P))/scatter.tsv)" \
 	  "$(foreach m,$(FIG2_CM_MUS),$(m):$(call pt,$(m),$(FIG2_P))/cm.tsv)" $(FIG2_P)
-$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: figures/fig3.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR)
+$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: figures/fig3.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig3 $(OUT)/points.tsv $(OUT)/zero.tsv
-$(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(OUT)/zero.tsv $(OUT)/muscale.tsv | $(FIGDIR)
+$(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(OUT)/zero.tsv $(OUT)/muscale.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig4 $(OUT)/zero.tsv $(OUT)/muscale.tsv
 
 FIGURES := $(foreach f,1 2 3 4,$(FIGDIR)/fig$(f).pdf $(FIGDIR)/fig$(f).png)
@@ -134,9 +181,9 @@ verify: $(TABLES) $(BIN)/jam_verify
 point:
 	@[ -n "$(MU)" ] && [ -n "$(P)" ] || { echo "usage: make point MU=<mu> P=<p> [SCENE=..]" >&2; exit 2; }
 	@$(BIN)/jam_scene stamp $(SCENE_FILE) $(MU) $(P) > /dev/null
+	echo "point mu=$(MU) p=$(P): removing its packings and statistics"
 	rm -f $(addprefix $(call pt,$(MU),$(P))/,r*.h5 r*.stats.* point.tsv cm.tsv scatter.tsv)
-	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call pt,$(MU),$(P))/point.tsv
-	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) figures
+	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call pt,$(MU),$(P))/point.tsv figures
 
 # make packing MU=.. P=.. R=..: a picture of one packing.
 PK = $(call pt,$(MU),$(P))/r$(R)
@@ -153,5 +200,7 @@ status: $(BIN)/jam_log
 log: $(BIN)/jam_log
 	@$(BIN)/jam_log summary --events $(EVENTS)
 
-# Keep every intermediate (packings above all).
-.SECONDARY:
+# The text forms of a packing for its picture are reached only through the
+# pattern rules above: keep them rather than delete them as intermediates.
+# (A blanket .SECONDARY: would also let a table outlive deleted packings.)
+.PRECIOUS: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv
