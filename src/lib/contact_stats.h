@@ -1,7 +1,8 @@
-/* contact_stats.h — the per-packing analysis of PHYSICS.md §1.5 and its
- * self-describing HDF5 file (format "jam-stats", version 1; FORMATS.md §2).
+/* contact_stats.h — the per-packing analysis of docs/MODEL.md, 'Definitions',
+ * and its self-describing HDF5 file (format "jam-stats", version 1;
+ * FORMATS.md §2).
  *
- * Order of the analysis (it matters, see PHYSICS.md §1.5):
+ * Order of the analysis (it matters, see docs/MODEL.md, 'Definitions'):
  *   1. <F_n>_all = mean normal force over ALL contacts of the packing;
  *   2. weak contacts: F_n < weak_cut * <F_n>_all (or F_n <= 0) are broken;
  *   3. rattlers: repeatedly remove particles with fewer than z_min remaining

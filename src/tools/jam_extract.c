@@ -24,12 +24,12 @@
 
 static const char *usage_text =
     "usage: jam_extract PACKING.h5 -o STATS.h5 [--tsv STATS.tsv] [options]\n"
-    "Analyse one packing (PHYSICS.md 1.5): contacts with F_n < WEAK_CUT <F_n>\n"
-    "(mean over all contacts, before any removal) are broken; particles with\n"
-    "fewer than ZMIN contacts to non-removed particles are removed repeatedly\n"
-    "until nothing changes (rattlers); then N_i, N_c, z = 2N_c/N_i, n_m,\n"
-    "phi_pR, phi_mR and the mobilisation m = |F_t|/(mu F_n) of every network\n"
-    "contact (undefined at mu = 0: N_m = n_m = 0).\n"
+    "Analyse one packing (docs/MODEL.md, 'Definitions'): contacts with\n"
+    "F_n < WEAK_CUT <F_n> (mean over all contacts, before any removal) are\n"
+    "broken; particles with fewer than ZMIN contacts to non-removed particles\n"
+    "are removed repeatedly until nothing changes (rattlers); then N_i, N_c,\n"
+    "z = 2N_c/N_i, n_m, phi_pR, phi_mR and the mobilisation m = |F_t|/(mu F_n)\n"
+    "of every network contact (undefined at mu = 0: N_m = n_m = 0).\n"
     "  -o, --output STATS.h5   jam-stats HDF5 file (required; atomic)\n"
     "  -t, --tsv STATS.tsv     one-row table, columns of FORMATS.md 2 (atomic)\n"
     "  -r, --realization R     realization index, an integer >= 0 (default:\n"

@@ -1,5 +1,5 @@
 /* jam_packing_tsv — one packing as two plain tables for figures/packing.gp:
- * the disks (with the rattlers of the PHYSICS.md 1.5 analysis marked) and
+ * the disks (with the rattlers of docs/MODEL.md, 'Definitions', marked) and
  * the contacts as segments (with F_n, the mobilisation and whether the
  * contact is fully mobilised).  The rattler and network rule is the one of
  * jam_extract (src/lib/contact_stats.c), so the picture shows exactly the

@@ -1,7 +1,8 @@
 /* sim_fixtures.h — helpers shared by the simulator tests: double-precision
  * asserts, hand-built packings, independent (test-side) contact laws, and a
- * scratch directory.  Everything here is computed from PHYSICS.md §1.2–1.4,
- * not from src/, so that the tests check the code against the spec. */
+ * scratch directory.  Everything here is computed from docs/MODEL.md ('Contact
+ * law', 'Integrator', 'Protocol: the pressure controller'), not from src/, so
+ * that the tests check the code against the model. */
 #ifndef SIM_FIXTURES_H
 #define SIM_FIXTURES_H
 
@@ -41,7 +42,7 @@ static inline void fx_assert_close_at(double a, double b, double tol, const char
         if (st_ != JAM_OK) { print_error("%s -> %s: %s\n", #expr, jam_status_name(st_), \
                                          jam_last_error()); fail(); } } while (0)
 
-/* Sphere mass and inertia of PHYSICS.md §1.1 (rho = 1). */
+/* Sphere mass and inertia of docs/MODEL.md, 'Units and system' (rho = 1). */
 static inline double fx_mass(double R) { return 4.0 / 3.0 * M_PI * R * R * R; }
 static inline double fx_inertia(double R) { return 0.4 * fx_mass(R) * R * R; }
 

@@ -232,9 +232,9 @@ static jam_packing overlapped_packing(int n, double phi, double poly, unsigned l
     return pk;
 }
 
-/* Mechanical energy, test side (PHYSICS.md 1.2): kinetic + normal elastic
- * (Hertz (4/15) sqrt(R*) delta^2.5 or k_n delta^2 / 2) + tangential spring
- * F_t^2 / (2 k_t) over the touching pairs. */
+/* Mechanical energy, test side (docs/MODEL.md, 'Contact law'): kinetic +
+ * normal elastic (Hertz (4/15) sqrt(R*) delta^2.5 or k_n delta^2 / 2) +
+ * tangential spring F_t^2 / (2 k_t) over the touching pairs. */
 static double mech_energy(const jam_sim *s, double *tangential)
 {
     double u = 0, ut = 0;

@@ -1,5 +1,5 @@
 /* test_scene.c — the parameter table: defaults (the spec's recommended
- * values where PHYSICS.md fixes them), parsing of scene files (comments,
+ * values where docs/MODEL.md fixes them), parsing of scene files (comments,
  * lists, enums, exact 64-bit seeds), errors that name file:line and the key,
  * range and cross-key checks, override lines that apply to their point
  * only, the per-packing seed (distinct per realization, mu and p; a function
@@ -30,7 +30,7 @@ static void test_defaults(void **state)
     (void)state;
     jam_scene s;
     jam_scene_defaults(&s);
-    /* fixed by the paper or recommended by PHYSICS.md §1 */
+    /* fixed by the paper or chosen in docs/MODEL.md (each key's section) */
     assert_int_equal(s.n, 1000);
     assert_int_equal(s.poly_shape, JAM_POLY_FLAT);
     assert_true(s.poly_width == 0.2);           /* diameters in [0.8, 1.2] */

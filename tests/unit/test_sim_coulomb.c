@@ -1,5 +1,5 @@
-/* test_sim_coulomb.c — the tangential law of PHYSICS.md §1.2 on two grains:
- * one velocity-Verlet step replicated by hand (incremental Mindlin
+/* test_sim_coulomb.c — the tangential law of docs/MODEL.md, 'Contact law',
+ * on two grains: one velocity-Verlet step replicated by hand (incremental Mindlin
  * dF_t = -k_t v_t dt with half-step velocities after the drift, lever arms
  * R - delta/2, torques r F_t on both grains), the sign convention (v_t > 0
  * gives F_t < 0, which slows the slip), the Coulomb cone |F_t| <= mu F_n at

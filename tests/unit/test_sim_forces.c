@@ -1,5 +1,6 @@
-/* test_sim_forces.c — the normal contact laws of PHYSICS.md §1.2 and the
- * contact-virial pressure of §1.4, through the public API (jam_sim_init_from
+/* test_sim_forces.c — the normal contact laws of docs/MODEL.md, 'Contact law',
+ * and the contact-virial pressure of its 'Protocol: the pressure controller',
+ * through the public API (jam_sim_init_from
  * + jam_sim_evaluate) on hand-built packings with analytic answers: Hertz
  * F = (2/3) sqrt(R*) delta^1.5 and its stiffness sqrt(R* delta), the linear
  * spring, the minimum image across the periodic edges, and a relaxed 256-grain
