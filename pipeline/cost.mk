@@ -30,9 +30,8 @@ srtsv = $(foreach s,$(1),$(DATA)/$(s)/realizations.tsv)
 # One study scene's realizations.tsv, made by a sub-make of that scene (it
 # knows what is out of date; the table is rewritten only when it changes).
 # The tools and the simulator stamp are made here first, so that the
-# sub-makes find them made.  The sub-makes run one after another (each with
-# all the job slots): every make rewrites $(BUILD)/code_version.txt through
-# one fixed temporary name (pipeline/build.mk), so two at once can fail.
+# sub-makes find them made.  The sub-makes run one after another, each with
+# all the job slots and its own progress count.
 # When `cost` or `damping` is asked for, each study's scenes form a chain
 # (`make cost damping` chains the two studies as well); other goals get no
 # chain, so `make SCENE=cost_tight tables` makes that scene alone.  Only the
