@@ -65,7 +65,7 @@ endif
 
 # The simulator's identity: its own sources, not the analysis code's.
 ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
-                  src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.*)
+                  src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.* src/lib/jsonl.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch]))) src/tools/jam_simulate.c
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
@@ -164,7 +164,7 @@ $(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(OUT)/zero
 
 FIGURES := $(foreach f,1 2 3 4,$(FIGDIR)/fig$(f).pdf $(FIGDIR)/fig$(f).png)
 
-.PHONY: figures fig1 fig2 fig3 fig4 tables verify point packing status log
+.PHONY: figures fig1 fig2 fig3 fig4 tables verify point packing status log plan
 figures: $(FIGURES)
 fig1 fig2 fig3 fig4: fig%: $(FIGDIR)/fig%.pdf
 tables: $(TABLES)
@@ -197,6 +197,13 @@ $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points
 
 status: $(BIN)/jam_log
 	@$(BIN)/jam_log status --events $(EVENTS) --expect $(words $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS)))
+# make plan: the scene's CPU and wall time predicted from every event log
+# under DATA (all scenes run so far), most expensive points first.
+PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+plan: $(BIN)/jam_plan
+	@mkdir -p $(OUT)
+	@$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(or $(wildcard $(DATA)/*/events.jsonl),$(EVENTS))) \
+	  -j $(PLAN_JOBS) --tsv $(OUT)/plan.tsv
 log: $(BIN)/jam_log
 	@$(BIN)/jam_log summary --events $(EVENTS)
 
