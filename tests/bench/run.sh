@@ -9,7 +9,7 @@
 # 1. ns per particle-step at N = 256, 1000, 4000, mu = 0 and 0.1, from the jammed
 #    states in tests/bench/states (BENCH_DATA to use others; README.md there),
 #    with the physics of the LAMMPS deck in.hm2d.lmp (bench.scene: Hertz-Mindlin,
-#    contact dashpots, no global drag, dt = 0.1).  Ours and LAMMPS alternate,
+#    contact dashpots, no global drag; LAMMPS at our dt).  Ours and LAMMPS alternate,
 #    each pinned to one core (taskset -c BENCH_CPU, default the last CPU) with
 #    OMP_NUM_THREADS=1; medians of REPEATS runs (default 5, QUICK 1), each run
 #    PSTEPS particle-steps (2e7, QUICK 2e6; steps = PSTEPS / N).
@@ -94,11 +94,11 @@ ours() {   # ours N MU STEPS|evaluate -> cpu seconds
     fi
     cpu_of "$log"
 }
-lammps() {   # lammps N MU STEPS -> loop CPU seconds
-    local N=$1 mu=$2 steps=$3 model=granular
+lammps() {   # lammps N MU STEPS DT -> loop CPU seconds
+    local N=$1 mu=$2 steps=$3 dt=$4 model=granular
     [ "$mu" = 0 ] && model=nofric
     (cd "$tmp" && "${PIN[@]}" "$LMP" -in "$HERE/in.hm2d.lmp" -var data "$tmp/conf_N$N.lmp" \
-        -var model "$model" -var mu "$mu" -var steps "$steps" -var thermo "$steps" \
+        -var model "$model" -var mu "$mu" -var steps "$steps" -var thermo "$steps" -var dt "$dt" \
         -log none -echo none > "$tmp/lmp.out" 2>&1) || { echo "run.sh: lmp failed" >&2; tail -5 "$tmp/lmp.out" >&2; echo nan; return 0; }
     # CPU seconds of the loop: its wall time times the CPU use LAMMPS reports
     # (on a busy machine the wall time counts other processes' time too)
@@ -116,12 +116,15 @@ for N in $SIZES; do
     steps=$((PSTEPS / N))
     for mu in $MUS; do
         : > "$tmp/o"; : > "$tmp/l"; : > "$tmp/e"
+        # LAMMPS runs at our time step (the simulator chooses it from the
+        # stiffest contact, 0.18 at mu = 0.1 and 0.33 at mu = 0 for N = 256):
+        # both codes integrate the same dynamics.
         for r in $(seq 1 "$REPEATS"); do
             ours "$N" "$mu" evaluate >> "$tmp/e"
             ours "$N" "$mu" "$steps" >> "$tmp/o"
-            [ -n "$LMP" ] && lammps "$N" "$mu" "$steps" >> "$tmp/l"
+            dt=$(attr_of "$tmp/ours.h5" dt_final)
+            [ -n "$LMP" ] && lammps "$N" "$mu" "$steps" "$dt" >> "$tmp/l"
         done
-        dt=$(attr_of "$tmp/ours.h5" dt_final)
         e=$(median < "$tmp/e"); o=$(median < "$tmp/o")
         ons=$(awk -v o="$o" -v e="$e" -v n="$N" -v s="$steps" 'BEGIN {printf "%.1f", 1e9 * (o - e) / (n * s)}')
         if [ -n "$LMP" ]; then
