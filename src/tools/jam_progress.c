@@ -14,8 +14,10 @@
  * rate at which this run has been using CPU (finished steps plus the
  * elapsed time of the running ones, over the time since its first step
  * started).  A step's expected CPU is the last CPU time the same target took
- * in the log (an earlier run), else the mean of the same tool's steps, else
- * that of all steps.  "Now" is the time of the latest event in the log, so
+ * in the log (an earlier run), else the mean of the same tool's steps; a
+ * tool never seen counts as free (borrowing the simulator's cost for the
+ * analysis steps, the only ones that can be unseen while packings run,
+ * overstated the ETA of a first run several times).  "Now" is the time of the latest event in the log, so
  * the line depends on the log alone.  Without --run, or for a run that
  * planned nothing (a make invocation outside a scene's graph), the line has
  * neither count nor ETA.
@@ -31,39 +33,14 @@
 #include <string.h>
 #include <time.h>
 
-#define EXIT_USAGE 2
-#define EXIT_IO 4
-#define EXIT_NOMEM 8
-#define EXIT_NOT_CONVERGED 6   /* the simulator's "kept, flagged" exit */
+#include "jsonl.h"
+#include "status.h"
+
 #define MAX_TOOLS 64
 
 static const char usage[] = "usage: jam_progress --events LOG --target TARGET [--run RUN]\n";
 
-/* ---- reading one event line --------------------------------------------- */
-
-/* The value of "key" in a flat JSON object line, unescaped; 0 if absent. */
-static int field(const char *line, const char *key, char *out, size_t size)
-{
-    char pat[64];
-    snprintf(pat, sizeof pat, "\"%s\":", key);
-    const char *p = strstr(line, pat);
-    if (!p)
-        return 0;
-    p += strlen(pat);
-    size_t k = 0;
-    if (*p == '"') {
-        for (p++; *p && *p != '"' && k + 1 < size; p++) {
-            if (*p == '\\' && p[1])
-                p++;
-            out[k++] = *p;
-        }
-    } else {
-        while (*p && *p != ',' && *p != '}' && k + 1 < size)
-            out[k++] = *p++;
-    }
-    out[k] = '\0';
-    return 1;
-}
+/* ---- event times ------------------------------------------------------- */
 
 /* "2026-12-15T18:32:09.551Z" as seconds since the epoch; NAN if malformed. */
 static double parse_time(const char *s)
@@ -200,6 +177,110 @@ static void format_eta(double seconds, char *out, size_t size)
         snprintf(out, size, "%.1f h", seconds / 3600);
 }
 
+/* What the log says about this run and about the step just ended. */
+typedef struct {
+    double now;               /* time of the latest event                     */
+    double began;             /* first start of this run                      */
+    long planned, ended;      /* this run's planned and ended steps           */
+    int found;                /* the step's end event was seen, and its ...   */
+    int exit_code;            /* ... exit status, ...                         */
+    double cpu;               /* ... CPU seconds                              */
+    char tool[64];            /* ... and tool                                 */
+} run_view;
+
+/* Reads the log into lg and rv; 0 when out of memory. */
+static int read_log(FILE *f, const char *run, const char *target, ledger *lg, run_view *rv)
+{
+    /* the simulator's exit for a packing written but not converged */
+    const int not_converged = jam_exit_code(JAM_NOT_CONVERGED);
+    char line[16384], ev[32], tool[64], tgt[4096], val[128], line_run[128];
+    while (fgets(line, sizeof line, f)) {
+        if (!jam_jsonl_field(line, "event", ev, sizeof ev) ||
+            !jam_jsonl_field(line, "tool", tool, sizeof tool) ||
+            !jam_jsonl_field(line, "target", tgt, sizeof tgt) ||
+            !jam_jsonl_field(line, "time", val, sizeof val))
+            continue;
+        double t = parse_time(val);
+        if (t > rv->now)
+            rv->now = t;
+        int in_run = run && jam_jsonl_field(line, "run", line_run, sizeof line_run) &&
+                     strcmp(line_run, run) == 0;
+        int is_end = (strcmp(ev, "finish") == 0 || strcmp(ev, "failure") == 0) &&
+                     jam_jsonl_field(line, "exit", val, sizeof val);
+        if (!is_end && !(in_run && (strcmp(ev, "planned") == 0 || strcmp(ev, "start") == 0)))
+            continue;   /* a tool's own event, or another run's plan or start */
+        step *s = entry(lg, tgt);
+        if (!s)
+            return 0;
+        int k = tool_index(lg, tool);
+        s->tool = k;
+        if (strcmp(ev, "planned") == 0) {
+            rv->planned += !s->planned;
+            s->planned = 1;
+            continue;
+        }
+        if (strcmp(ev, "start") == 0) {
+            s->started = t;
+            if (t < rv->began)
+                rv->began = t;
+            continue;
+        }
+        int code = atoi(val);
+        double cpu = 0;
+        jam_jsonl_number(line, "cpu_s", &cpu);
+        if (code == 0 || code == not_converged) {   /* a whole run of the step */
+            s->has_history = 1;
+            s->last_cpu = cpu;
+            if (k >= 0) {
+                lg->tools[k].cpu_sum += cpu;
+                lg->tools[k].finished++;
+            }
+        }
+        if (in_run) {
+            rv->ended += !s->ended;
+            s->ended = 1;
+            s->cpu = cpu;
+        }
+        if (strcmp(tgt, target) == 0) {
+            rv->found = 1;
+            rv->exit_code = code;
+            rv->cpu = cpu;
+            snprintf(rv->tool, sizeof rv->tool, "%s", tool);
+        }
+    }
+    return 1;
+}
+
+/* Seconds until this run's planned steps are done, from what they are
+ * expected to cost and the rate at which the run uses CPU; NAN when the log
+ * cannot tell (nothing left, or no CPU used yet). */
+static double eta_seconds(const ledger *lg, const run_view *rv)
+{
+    double left = 0, used = 0;
+    long unfinished = 0;
+    for (size_t i = 0; i < lg->cap; i++) {
+        const step *s = &lg->slots[i];
+        if (!s->target)
+            continue;
+        if (s->ended) {
+            used += s->cpu;
+            continue;
+        }
+        double running = isnan(s->started) ? 0 : rv->now - s->started;
+        used += running;
+        if (!s->planned)
+            continue;
+        unfinished++;
+        const tool_cost *tc = s->tool >= 0 ? &lg->tools[s->tool] : NULL;
+        double expect = s->has_history ? s->last_cpu
+                      : tc && tc->finished ? tc->cpu_sum / tc->finished : 0;
+        left += expect > running ? expect - running : 0;
+    }
+    if (unfinished == 0 || !(used > 0) || !(rv->now > rv->began))
+        return NAN;
+    return left / (used / (rv->now - rv->began));
+}
+
 int main(int argc, char **argv)
 {
     const char *events = NULL, *target = NULL, *run = NULL;
@@ -212,131 +293,51 @@ int main(int argc, char **argv)
         if (c == 'e') events = optarg;
         else if (c == 't') target = optarg;
         else if (c == 'r') run = optarg[0] ? optarg : NULL;
-        else { fputs(usage, stderr); return EXIT_USAGE; }
+        else { fputs(usage, stderr); return jam_exit_code(JAM_ERR_USAGE); }
     }
     if (!events || !target || optind != argc) {
         fputs(usage, stderr);
-        return EXIT_USAGE;
+        return jam_exit_code(JAM_ERR_USAGE);
     }
     FILE *f = fopen(events, "r");
     if (!f) {
         fprintf(stderr, "jam_progress: error: %s: cannot read the event log\n", events);
-        return EXIT_IO;
+        return jam_exit_code(JAM_ERR_IO);
     }
-
     ledger lg = {0};
-    char line[16384], ev[32], tool[64], tgt[4096], val[128], line_run[128];
-    double now = -INFINITY, run_began = INFINITY;
-    long planned = 0, ended = 0;
-    int found = 0, mine_exit = 0;   /* the step this line is about: its last end */
-    double mine_cpu = 0;
-    char mine_tool[64] = "";
-    while (fgets(line, sizeof line, f)) {
-        if (!field(line, "event", ev, sizeof ev) || !field(line, "tool", tool, sizeof tool) ||
-            !field(line, "target", tgt, sizeof tgt) || !field(line, "time", val, sizeof val))
-            continue;
-        double t = parse_time(val);
-        if (t > now)
-            now = t;
-        int in_run = run && field(line, "run", line_run, sizeof line_run) &&
-                     strcmp(line_run, run) == 0;
-        int is_end = (strcmp(ev, "finish") == 0 || strcmp(ev, "failure") == 0) &&
-                     field(line, "exit", val, sizeof val);
-        if (!is_end && !(in_run && (strcmp(ev, "planned") == 0 || strcmp(ev, "start") == 0)))
-            continue;   /* a tool's own event, or another run's plan or start */
-        step *s = entry(&lg, tgt);
-        int k = tool_index(&lg, tool);
-        if (!s) {
-            fputs("jam_progress: error: out of memory\n", stderr);
-            return EXIT_NOMEM;
-        }
-        s->tool = k;
-        if (strcmp(ev, "planned") == 0) {
-            planned += !s->planned;
-            s->planned = 1;
-        } else if (strcmp(ev, "start") == 0) {
-            s->started = t;
-            if (t < run_began)
-                run_began = t;
-        } else {
-            int code = atoi(val);
-            double cpu = field(line, "cpu_s", val, sizeof val) ? atof(val) : 0;
-            if (code == 0 || code == EXIT_NOT_CONVERGED) {   /* a whole run of the step */
-                s->has_history = 1;
-                s->last_cpu = cpu;
-                if (k >= 0) {
-                    lg.tools[k].cpu_sum += cpu;
-                    lg.tools[k].finished++;
-                }
-            }
-            if (in_run) {
-                ended += !s->ended;
-                s->ended = 1;
-                s->cpu = cpu;
-            }
-            if (strcmp(tgt, target) == 0) {
-                found = 1;
-                mine_exit = code;
-                mine_cpu = cpu;
-                snprintf(mine_tool, sizeof mine_tool, "%s", tool);
-            }
-        }
-    }
+    run_view rv = {.now = -INFINITY, .began = INFINITY};
+    int read_ok = read_log(f, run, target, &lg, &rv);
     fclose(f);
-    if (!found) {
+    if (!read_ok) {
+        fputs("jam_progress: error: out of memory\n", stderr);
+        return jam_exit_code(JAM_ERR_NOMEM);
+    }
+    if (!rv.found) {
         fprintf(stderr, "jam_progress: error: %s: no finish or failure event of %s\n", events,
                 target);
-        return EXIT_IO;
+        return jam_exit_code(JAM_ERR_IO);
     }
 
-    /* Expected CPU of the unfinished planned steps, and the CPU this run has used. */
-    double all_sum = 0;
-    long all_finished = 0;
-    for (int k = 0; k < lg.ntools; k++) {
-        all_sum += lg.tools[k].cpu_sum;
-        all_finished += lg.tools[k].finished;
-    }
-    double left = 0, used = 0;
-    long unfinished = 0;
-    for (size_t i = 0; i < lg.cap; i++) {
-        const step *s = &lg.slots[i];
-        if (!s->target)
-            continue;
-        if (s->ended) {
-            used += s->cpu;
-            continue;
-        }
-        double running = isnan(s->started) ? 0 : now - s->started;
-        used += running;
-        if (!s->planned)
-            continue;
-        unfinished++;
-        const tool_cost *tc = s->tool >= 0 ? &lg.tools[s->tool] : NULL;
-        double expect = s->has_history ? s->last_cpu
-                      : tc && tc->finished ? tc->cpu_sum / tc->finished
-                      : all_finished ? all_sum / all_finished : 0;
-        left += expect > running ? expect - running : 0;
-    }
-
-    char what[256], eta[32] = "";
-    describe(mine_tool, target, what, sizeof what);
-    int counted = run && planned > 0;   /* a make run that wrote its plan */
-    if (counted && unfinished > 0 && used > 0 && now > run_began) {
-        char t[24];
-        format_eta(left / (used / (now - run_began)), t, sizeof t);
-        snprintf(eta, sizeof eta, "   ETA %s", t);
-    }
-    char outcome[48] = "";
-    if (mine_exit == EXIT_NOT_CONVERGED)
-        snprintf(outcome, sizeof outcome, "   not converged (kept)");
-    else if (mine_exit != 0)
-        snprintf(outcome, sizeof outcome, "   FAILED (exit %d)", mine_exit);
+    int counted = run && rv.planned > 0;   /* a make run that wrote its plan */
     if (counted) {
-        long total = planned > ended ? planned : ended;
+        long total = rv.planned > rv.ended ? rv.planned : rv.ended;
         int width = snprintf(NULL, 0, "%ld", total);
-        printf("[%*ld/%ld] ", width, ended, total);
+        printf("[%*ld/%ld] ", width, rv.ended, total);
     }
-    printf("%-36s %7.1f s%s%s\n", what, mine_cpu, outcome, eta);
+    char what[256];
+    describe(rv.tool, target, what, sizeof what);
+    printf("%-36s %7.1f s", what, rv.cpu);
+    if (rv.exit_code == jam_exit_code(JAM_NOT_CONVERGED))
+        printf("   not converged (kept)");
+    else if (rv.exit_code != 0)
+        printf("   FAILED (exit %d)", rv.exit_code);
+    double eta = counted ? eta_seconds(&lg, &rv) : NAN;
+    if (!isnan(eta)) {
+        char t[24];
+        format_eta(eta, t, sizeof t);
+        printf("   ETA %s", t);
+    }
+    putchar('\n');
 
     for (size_t i = 0; i < lg.cap; i++)
         free(lg.slots[i].target);
