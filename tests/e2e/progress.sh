@@ -12,7 +12,10 @@ root=$(mktemp -d)
 trap 'rm -rf "$root"' EXIT
 fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-mk() { make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
+# Each make is a top-level one, as a user's is, also under `make test`: the
+# outer make's MAKEFLAGS (its -s, its jobserver) would change what it prints.
+mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
 progress_re='^\[ *[0-9]+/[0-9]+\] '
 
 mk -j2 figures > "$root/first.out" 2> "$root/first.err"

@@ -15,7 +15,10 @@ root=$(mktemp -d)
 trap 'rm -rf "$root"' EXIT
 fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-mk() { make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
+# Each make is a top-level one, as a user's is, also under `make test`: the
+# outer make's MAKEFLAGS (its -s, its jobserver) would change what it prints.
+mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
 newer() { [ -e "$1" ] && [ -e "$2" ] && [ "$1" -nt "$2" ]; }   # (test -nt alone: true if $2 is missing)
 point=$root/w/tiny/points/mu_0.1/p_1e-3
 broken=$root/broken_simulator
