@@ -195,8 +195,13 @@ $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv: $(OUT)/points/%.h5 $(BIN
 $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv figures/packing.gp $(FIG_DEPS)
 	gnuplot -c figures/packing.gp $(OUT)/points/$* $(OUT)/points/$*.disks.tsv $(OUT)/points/$*.contacts.tsv
 
+# make status: packings done (their file there, their last event a finish),
+# running, failed; with SLURM=1 also queued, from squeue/sacct where they
+# answer (pipeline/slurm-status.sh), else from the event log.
+N_PACKINGS := $(words $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS)))
 status: $(BIN)/jam_log
-	@$(BIN)/jam_log status --events $(EVENTS) --expect $(words $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS)))
+	@$(if $(filter 1,$(SLURM)),pipeline/slurm-status.sh $(BIN)/jam_log $(EVENTS) $(N_PACKINGS),\
+	  $(BIN)/jam_log status --events $(EVENTS) --expect $(N_PACKINGS))
 # make plan: the scene's CPU and wall time predicted from every event log
 # under DATA (all scenes run so far), most expensive points first.
 PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
