@@ -4,6 +4,10 @@
 set -euo pipefail
 pkgs=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev libcmocka-dev gnuplot-nox)
 [ "${WITH_LAMMPS:-0}" = 1 ] && pkgs+=(lammps)
+# WITH_SLURM=1: a SLURM controller, node daemon and clients, for SLURM=1 on
+# this machine and the localhost cluster of the tests (pipeline/slurm-local.sh;
+# the tests start their own daemons, on their own ports and slurm.conf)
+[ "${WITH_SLURM:-0}" = 1 ] && pkgs+=(slurmctld slurmd slurm-client)
 # HARDENING=1: what `make san-test valgrind-test fuzz` need
 [ "${HARDENING:-0}" = 1 ] && pkgs+=(clang libclang-rt-14-dev valgrind)
 missing=()
