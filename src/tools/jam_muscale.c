@@ -243,12 +243,13 @@ static int select_range(const series *s, double lo, double hi, int hi_open, doub
     return m;
 }
 
-/* The outcome of a law: its column and its reason. */
+/* The outcome of a law: its column, and its reason as the comment
+ * "<name>: <why>" that jam_verify quotes. */
 static void record(jam_tsv_writer *w, double *row, int col, const char *name,
                    const jam_law *law)
 {
     row[col] = law->status;
-    jam_tsv_comment(w, "%s: %s: %s", name, jam_law_status_name(law->status), law->why);
+    jam_tsv_comment(w, "%s: %s", name, law->why);
 }
 
 static void need(jam_law *law, const char *what, const char *needs)

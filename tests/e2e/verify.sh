@@ -87,13 +87,13 @@ run unres_strict 1 --strict --targets "$tmp/one.tsv" --muscale "$tmp/m_unres.tsv
 printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint" \
     "b	0.77	0.10	paper	muscale	b	b_se	b_fit	row	test	b hint" > "$tmp/b.tsv"
 case_b() {     # NAME OUTCOME WANT_RC VERDICT
-    { echo "# b_fit: whatever: phi_pR0 vs mu: series is not monotonic at mu = 0.00316"
+    { echo "# b_fit: phi_pR0 vs mu: series is not monotonic at mu = 0.00316"
       printf 'b\tb_se\tb_fit\nnan\tnan\t%s\n' "$2"; } > "$tmp/mb_$1.tsv"
     run "$1" "$3" --targets "$tmp/b.tsv" --muscale "$tmp/mb_$1.tsv"
     verdict "$1" b "$4"
 }
 case_b refused -1 1 FAIL
-has refused '^b .*FAIL +fit refused, the data contradict its law: whatever: phi_pR0 vs mu: series is not monotonic at mu = 0\.00316'
+has refused '^b .*FAIL +fit refused, the data contradict its law: phi_pR0 vs mu: series is not monotonic at mu = 0\.00316'
 case_b undetermined -2 0 UNRESOLVED
 case_b nodata 0 0 "NOT CHECKED"
 case_b untested 3 0 "NOT CHECKED"

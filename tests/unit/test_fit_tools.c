@@ -425,7 +425,7 @@ static void test_muscale_outcomes(void **state)
     assert_float_equal(get(&t, 0, "a_fit"), 0, 0);
     assert_float_equal(get(&t, 0, "c_fit"), 0, 0);
     assert_true(isnan(get(&t, 0, "a")) && isnan(get(&t, 0, "z00")));
-    assert_true(has_comment(&t, "a_fit: no data: z0 vs mu: 2 points in the range"));
+    assert_true(has_comment(&t, "a_fit: z0 vs mu: 2 points in the range"));
     jam_table_free(&t);
     /* no plateau: zinf, phiinf and e have no data, a is still fitted */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
@@ -455,7 +455,7 @@ static void test_muscale_outcomes(void **state)
     assert_float_equal(get(&t, 0, "a_fit"), -1, 0);
     assert_float_equal(get(&t, 0, "b_fit"), 1, 0);
     assert_float_equal(get(&t, 0, "c_fit"), -1, 0);
-    assert_true(has_comment(&t, "a_fit: refused: z0 vs mu: series is not monotonic"));
+    assert_true(has_comment(&t, "a_fit: z0 vs mu: series is not monotonic"));
     jam_table_free(&t);
     /* a table without the outcome columns is bad input */
     write_text("zero.tsv", "mu\tz0\tz0_se\tphi_pR0\tphi_pR0_se\n0.1\t3.9\t0.01\t0.83\t0.001\n");
