@@ -13,13 +13,16 @@
 # ETA 3 min"); the count is that of this make invocation, whose steps
 # pipeline/plan_run.sh writes into the event log before the first one runs.
 BIN        := $(BUILD)/bin
+# (SCENE_FILE=path on the command line: a scene file kept elsewhere, named
+# SCENE in the data folder; tests/e2e/slurm_cluster.sh uses one.)
 SCENE_FILE := pipeline/scenes/$(SCENE).scene
 DATA       ?= $(BUILD)
 OUT        := $(DATA)/$(SCENE)
 EVENTS     := $(OUT)/events.jsonl
 STEP        = pipeline/run_step.sh $(EVENTS)
 PROGRESS   := $(BIN)/jam_progress
-# SLURM=1: each packing is one SLURM job (pipeline/slurm-submit.sh); the
+# SLURM=1: each packing is one SLURM job (pipeline/slurm-submit.sh: its
+# output in rNN.slurm.log, its job in the event log; docs/CLUSTER.md); the
 # cheap analysis steps stay local.
 LAUNCH     := $(if $(filter 1,$(SLURM)),pipeline/slurm-submit.sh,)
 
