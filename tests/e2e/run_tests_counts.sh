@@ -46,7 +46,9 @@ counts() {
   local env=()
   while [ "$1" != "--" ]; do env+=("$1"); shift; done
   shift
-  env "${env[@]}" bash "$RUN" "$@" > "$root/out" 2>&1; local rc=$?
+  # the inner runs see only the ENV given here: CI's own REQUIRE_NO_SKIPS=1
+  # must not turn the skips this test makes on purpose into failures
+  env -u REQUIRE_NO_SKIPS "${env[@]}" bash "$RUN" "$@" > "$root/out" 2>&1; local rc=$?
   check "$name: exit $want_rc" "[ $rc -eq $want_rc ] || { echo \"  got $rc\"; false; }"
   check "$name: '$want'" "[ \"\$(tail -n 1 $root/out)\" = \"$want\" ] || { echo \"  got: \$(tail -n 1 $root/out)\"; false; }"
 }
