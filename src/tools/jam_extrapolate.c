@@ -261,8 +261,8 @@ static void free_exponent(const jam_p0fit *f, const mu_group *g, double *const *
     if (f->status == JAM_P0_NO_DATA || f->exact || k < 3 || !(f->sigma > 0) ||
         f->n - 3 < 1)
         return;
-    double mean[64], se[64];
-    if (k > 64) return;
+    double *mean = malloc(2 * (size_t)k * sizeof *mean), *se = mean ? mean + k : NULL;
+    if (!mean) return;   /* NaN: the check is not made (said by the NaN) */
     for (int j = 0; j < k; j++) {
         double s = 0;
         for (int r = 0; r < g->nr[j]; r++) s += y[j][r];
@@ -270,10 +270,11 @@ static void free_exponent(const jam_p0fit *f, const mu_group *g, double *const *
         se[j] = f->sigma / sqrt((double)g->nr[j]);
     }
     jam_fit ff;
-    if (jam_fit_power_free(k, g->p, mean, se, BETA_FREE_LO, BETA_FREE_HI, &ff) != JAM_OK)
-        return;
-    *out_beta = ff.par[JAM_POW_BETA];
-    *out_se = jam_t975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
+    if (jam_fit_power_free(k, g->p, mean, se, BETA_FREE_LO, BETA_FREE_HI, &ff) == JAM_OK) {
+        *out_beta = ff.par[JAM_POW_BETA];
+        *out_se = jam_t975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
+    }
+    free(mean);
 }
 
 static jam_status do_mu(const options *o, const jam_table *pt, const point_cols *pc,
