@@ -5,7 +5,8 @@
 #   make valgrind-test   memcheck with full leak checking on the tiny scene:
 #                        a run to convergence, a run interrupted by SIGINT and
 #                        resumed from its checkpoint, a --from run, jam_extract,
-#                        and three error paths
+#                        three error paths, and the analysis chain (aggregate,
+#                        tsvcat, extrapolate, muscale, verify, plan)
 #   make fuzz            tests/fuzz/fuzz_*.c built with clang (libFuzzer, ASan,
 #                        UBSan) into build-fuzz/, each run FUZZ_SECONDS (30);
 #                        the corpus grows in build-fuzz/corpus_*/ (seeded from
@@ -56,7 +57,23 @@ valgrind-test: $(TOOLS)
 	@$(call vg_expect,3,$(BUILD)/bin/jam_extract $(VG_DIR)/cut.h5 -o $(VG_DIR)/cut.stats.h5)
 	@$(call vg_expect,3,$(BUILD)/bin/jam_simulate --scene $(VG_SCENE) --from $(VG_DIR)/cut.h5 \
 	    --evaluate -o $(VG_DIR)/cut2.h5 --quiet)
-	@echo "valgrind-test: clean (no memory errors, no leaks) in 9 runs"
+	@echo "valgrind-test: the analysis chain on that packing and on synthetic tables:"
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_aggregate -o $(VG_DIR)/point.tsv --cm $(VG_DIR)/cm.tsv \
+	    --scatter $(VG_DIR)/scatter.tsv $(VG_DIR)/r0.stats.h5
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_tsvcat -o $(VG_DIR)/points.tsv $(VG_DIR)/point.tsv
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_tsvcat -o $(VG_DIR)/realizations.tsv $(VG_DIR)/r0.stats.tsv
+	@# one pressure: every p -> 0 series is 'no data', a path of its own
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_extrapolate --points $(VG_DIR)/points.tsv \
+	    --realizations $(VG_DIR)/realizations.tsv --boot 20 -o $(VG_DIR)/zero1.tsv
+	bash -c '. tests/e2e/lib/synth.sh && synth $(VG_DIR)/syn'
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_muscale --zero $(VG_DIR)/syn/zero.tsv -o $(VG_DIR)/syn/mu.tsv
+	$(VALGRIND) $(VG_FLAGS) $(BUILD)/bin/jam_verify --targets paper_targets/targets.tsv \
+	    --points $(VG_DIR)/syn/points.tsv --zero $(VG_DIR)/syn/zero.tsv --muscale $(VG_DIR)/syn/muscale.tsv \
+	    --alt refit=$(VG_DIR)/syn/zero.tsv,$(VG_DIR)/syn/mu.tsv --tsv $(VG_DIR)/syn/verify.tsv > /dev/null
+	@# two packings are too few for the steps model: exit 3, through the error path
+	@$(call vg_expect,3,$(BUILD)/bin/jam_plan --scene $(VG_SCENE) --events $(VG_DIR)/events.jsonl \
+	    --events $(VG_DIR)/syn/none.jsonl)
+	@echo "valgrind-test: clean (no memory errors, no leaks) in 16 runs"
 
 # ---- libFuzzer ---------------------------------------------------------------
 FUZZ_SECONDS ?= 30
