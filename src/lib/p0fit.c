@@ -181,6 +181,7 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
     /* The range: the longest run of lowest pressures the law fits. */
     int k = np;
     jam_p0ols o;
+    int have_o = 0;        /* o already fitted on the k chosen */
     jam_status st;
     out->status = JAM_P0_OK;
     if (exact) {
@@ -206,6 +207,7 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
                 break;
             }
             if (q >= par->accept_p) {
+                have_o = 1;
                 snprintf(out->why, sizeof out->why, "lowest %d of %d pressures (p <= %g): "
                          "lack-of-fit p = %.3g%s", k, np, p[k - 1], q,
                          k < np ? "" : " with every pressure");
@@ -220,7 +222,7 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
                      "lowest %d used", par->beta, par->min_pressures, first_p, np, k);
         }
     }
-    if ((st = jam_p0fit_ols(k, p, nr, y, par->beta, &o))) return st;
+    if (!have_o && (st = jam_p0fit_ols(k, p, nr, y, par->beta, &o))) return st;
     out->np = k;
     out->n = o.n;
     out->p_hi = p[k - 1];

@@ -25,13 +25,30 @@ double jam_verdict_t_factor(double n)
     return n >= 2 ? jam_t975(n - 1) / Z975 : NAN;
 }
 
+/* A verdict with no number to compare: the outcome alone decides. */
+static void vwithout_value(jam_judgement *j, jam_verdict v, const char *fmt, va_list ap)
+{
+    memset(j, 0, sizeof *j);
+    j->v = v;
+    j->x = j->e = j->delta = j->sigma = j->dz = NAN;
+    vsnprintf(j->reason, sizeof j->reason, fmt, ap);
+}
+
+static void without_value(jam_judgement *j, jam_verdict v, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void without_value(jam_judgement *j, jam_verdict v, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vwithout_value(j, v, fmt, ap);
+    va_end(ap);
+}
+
 void jam_verdict_not_checked(jam_judgement *j, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    j->v = JAM_V_NOT_CHECKED;
-    j->x = j->e = j->delta = j->sigma = j->dz = NAN;
-    vsnprintf(j->reason, sizeof j->reason, fmt, ap);
+    vwithout_value(j, JAM_V_NOT_CHECKED, fmt, ap);
     va_end(ap);
 }
 
@@ -84,25 +101,16 @@ void jam_verdict_judge_outcome(double v, double t, double x, double e, int outco
         return;
     }
     case JAM_OUTCOME_REFUSED:
-        memset(j, 0, sizeof *j);
-        j->v = JAM_V_FAIL;
-        j->x = j->e = j->delta = j->sigma = j->dz = NAN;
-        snprintf(j->reason, sizeof j->reason, "fit refused, the data contradict its "
-                 "law: %s", w);
+        without_value(j, JAM_V_FAIL, "fit refused, the data contradict its law: %s", w);
         return;
     case JAM_OUTCOME_UNDETERMINED:
-        memset(j, 0, sizeof *j);
-        j->v = JAM_V_UNRESOLVED;
-        j->x = j->e = j->delta = j->sigma = j->dz = NAN;
-        snprintf(j->reason, sizeof j->reason, "not determined by the data: %s", w);
+        without_value(j, JAM_V_UNRESOLVED, "not determined by the data: %s", w);
         return;
     case JAM_OUTCOME_NO_DATA:
     case JAM_OUTCOME_UNTESTED:
-        memset(j, 0, sizeof *j);
-        jam_verdict_not_checked(j, "no data: %s", w);
+        without_value(j, JAM_V_NOT_CHECKED, "no data: %s", w);
         return;
     default:
-        memset(j, 0, sizeof *j);
-        jam_verdict_not_checked(j, "unknown fit outcome %d", outcome);
+        without_value(j, JAM_V_NOT_CHECKED, "unknown fit outcome %d", outcome);
     }
 }

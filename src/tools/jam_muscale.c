@@ -252,6 +252,42 @@ static void record(jam_tsv_writer *w, double *row, int col, const char *name,
     jam_tsv_comment(w, "%s: %s", name, law->why);
 }
 
+/* A fitted small-mu law into its columns: limit, its se, exponent, its se,
+ * chi2/dof from `lim` on (z00 z00_se a a_se a_chi2dof; phi00 ... b_chi2dof),
+ * amplitude and its se from `amp` on. */
+_Static_assert(C_a_chi2dof == C_z00 + 4 && C_b_chi2dof == C_phi00 + 4 &&
+               C_a_amp_se == C_a_amp + 1 && C_b_amp_se == C_b_amp + 1,
+               "put_small_mu: column order of COLS");
+static void put_small_mu(double *row, const jam_law *l, int lim, int amp)
+{
+    if (l->status != JAM_LAW_OK) return;
+    row[lim] = l->fit.par[JAM_POW_Y0];
+    row[lim + 1] = l->fit.se[JAM_POW_Y0];
+    row[lim + 2] = l->fit.par[JAM_POW_BETA];
+    row[lim + 3] = l->fit.se[JAM_POW_BETA];
+    row[lim + 4] = l->fit.chi2dof;
+    row[amp] = -l->fit.par[JAM_POW_AMP];
+    row[amp + 1] = l->fit.se[JAM_POW_AMP];
+}
+
+/* A fitted relation dy = C dx^k: exponent, its se, chi2/dof from `k` on
+ * (c c_se c_chi2dof; e e_se e_chi2dof), C and its se from `amp` on, the
+ * points used at `n`.  Returns 1 if it was fitted. */
+_Static_assert(C_c_chi2dof == C_c + 2 && C_e_chi2dof == C_e + 2 &&
+               C_c_amp_se == C_c_amp + 1 && C_e_amp_se == C_e_amp + 1,
+               "put_relation: column order of COLS");
+static int put_relation(double *row, const jam_law *l, int k, int amp, int n)
+{
+    if (l->status != JAM_LAW_OK) return 0;
+    row[k] = l->fit.par[JAM_OP_K];
+    row[k + 1] = l->fit.se[JAM_OP_K];
+    row[k + 2] = l->fit.chi2dof;
+    row[amp] = l->fit.par[JAM_OP_C];
+    row[amp + 1] = l->fit.se[JAM_OP_C];
+    row[n] = l->fit.n;
+    return 1;
+}
+
 static void need(jam_law *law, const char *what, const char *needs)
 {
     memset(law, 0, sizeof *law);
@@ -313,24 +349,8 @@ static jam_status run(const options *o)
         goto done;
     record(&w, row, C_a_fit, "a_fit", &la);
     record(&w, row, C_b_fit, "b_fit", &lb);
-    if (la.status == JAM_LAW_OK) {
-        row[C_z00] = la.fit.par[JAM_POW_Y0];
-        row[C_z00_se] = la.fit.se[JAM_POW_Y0];
-        row[C_a] = la.fit.par[JAM_POW_BETA];
-        row[C_a_se] = la.fit.se[JAM_POW_BETA];
-        row[C_a_chi2dof] = la.fit.chi2dof;
-        row[C_a_amp] = -la.fit.par[JAM_POW_AMP];
-        row[C_a_amp_se] = la.fit.se[JAM_POW_AMP];
-    }
-    if (lb.status == JAM_LAW_OK) {
-        row[C_phi00] = lb.fit.par[JAM_POW_Y0];
-        row[C_phi00_se] = lb.fit.se[JAM_POW_Y0];
-        row[C_b] = lb.fit.par[JAM_POW_BETA];
-        row[C_b_se] = lb.fit.se[JAM_POW_BETA];
-        row[C_b_chi2dof] = lb.fit.chi2dof;
-        row[C_b_amp] = -lb.fit.par[JAM_POW_AMP];
-        row[C_b_amp_se] = lb.fit.se[JAM_POW_AMP];
-    }
+    put_small_mu(row, &la, C_z00, C_a_amp);
+    put_small_mu(row, &lb, C_phi00, C_b_amp);
 
     /* (c): z-phi relation against the small-mu limits. */
     if (la.status == JAM_LAW_OK && lb.status == JAM_LAW_OK) {
@@ -340,13 +360,7 @@ static jam_status run(const options *o)
         if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phi00], row[C_phi00_se],
                                  row[C_z00], row[C_z00_se], +1, 0, what, used, &lc)))
             goto done;
-        if (lc.status == JAM_LAW_OK) {
-            row[C_c] = lc.fit.par[JAM_OP_K];
-            row[C_c_se] = lc.fit.se[JAM_OP_K];
-            row[C_c_chi2dof] = lc.fit.chi2dof;
-            row[C_c_amp] = lc.fit.par[JAM_OP_C];
-            row[C_c_amp_se] = lc.fit.se[JAM_OP_C];
-            row[C_n_c] = lc.fit.n;
+        if (put_relation(row, &lc, C_c, C_c_amp, C_n_c)) {
             for (int k = 0; k < m; k++)
                 if (!used[k])
                     jam_tsv_comment(&w, "fit c: mu = %g left out (z0 = %.6g, phi_pR0 "
@@ -387,13 +401,7 @@ static jam_status run(const options *o)
         if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phiinf], row[C_phiinf_se],
                                  row[C_zinf], row[C_zinf_se], -1, -1, what, used, &le)))
             goto done;
-        if (le.status == JAM_LAW_OK) {
-            row[C_e] = le.fit.par[JAM_OP_K];
-            row[C_e_se] = le.fit.se[JAM_OP_K];
-            row[C_e_chi2dof] = le.fit.chi2dof;
-            row[C_e_amp] = le.fit.par[JAM_OP_C];
-            row[C_e_amp_se] = le.fit.se[JAM_OP_C];
-            row[C_n_large] = le.fit.n;
+        if (put_relation(row, &le, C_e, C_e_amp, C_n_large)) {
             for (int k = 0; k < m; k++)
                 if (!used[k])
                     jam_tsv_comment(&w, "fit e: mu = %g left out (z0 = %.6g, phi_pR0 "

@@ -31,11 +31,11 @@
 #include <gsl/gsl_statistics_double.h>
 #include <gsl/gsl_sort.h>
 
-#include "atomic_file.h"
 #include "jsonl.h"
 #include "parse_num.h"
 #include "scene.h"
 #include "status.h"
+#include "tsv.h"
 
 #define MIN_SEEN 2
 #define MU_FLOOR 1e-4
@@ -304,31 +304,32 @@ static jam_status plan(const char *scene_path, const runs *rs, long jobs, const 
            hms(total, b1, sizeof b1), hms(sqrt(var), b2, sizeof b2),
            hms(wall, b3, sizeof b3), jobs, hms(longest, (char[32]){0}, 32));
     if (tsv) {
-        char tmp[4096];
-        FILE *f = NULL;
-        if ((st = jam_tmp_name(tsv, tmp, sizeof tmp)) || !(f = fopen(tmp, "w"))) {
-            free(pts);
-            return st ? st : JAM_FAIL(JAM_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
-        }
-        fprintf(f, "# tool: jam_plan\n# scene: %s\n# cpu_total_s: %.6g\n# cpu_sd_s: %.6g\n",
-                scene_path, total, sqrt(var));
-        fprintf(f, "mu\tp_target\tseen\tsteps\tcpu_s\tcpu_s_all\n");
-        for (k = 0; k < npt; k++)
-            fprintf(f, "%.10g\t%.10g\t%d\t%.10g\t%.10g\t%.10g\n", pts[k].mu, pts[k].p,
-                    pts[k].seen, pts[k].steps, pts[k].cpu, pts[k].cpu_total);
-        if (ferror(f) | fclose(f)) {
-            remove(tmp);
-            free(pts);
-            return JAM_FAIL(JAM_ERR_IO, "%s: write error", tmp);
-        }
-        if ((st = jam_commit_file(tmp, tsv))) {
-            remove(tmp);
+        static const char *const names[] = {"mu", "p_target", "seen", "steps", "cpu_s",
+                                            "cpu_s_all"};
+        static const char *const docs[] = {
+            "1, friction coefficient", "E<d>, target pressure",
+            "1, finished packings of this point in the logs",
+            "steps, predicted per packing", "s, predicted CPU per packing",
+            "s, predicted CPU of all its realizations"};
+        jam_tsv_writer w;
+        if ((st = jam_tsv_open(&w, tsv))) {
             free(pts);
             return st;
         }
+        jam_tsv_comment(&w, "tool: jam_plan");
+        jam_tsv_comment(&w, "scene: %s", scene_path);
+        jam_tsv_comment(&w, "cpu_total_s: %.6g", total);
+        jam_tsv_comment(&w, "cpu_sd_s: %.6g", sqrt(var));
+        jam_tsv_columns(&w, 6, names, docs);
+        for (k = 0; k < npt; k++) {
+            double row[6] = {pts[k].mu, pts[k].p, pts[k].seen, pts[k].steps, pts[k].cpu,
+                             pts[k].cpu_total};
+            jam_tsv_row(&w, row);
+        }
+        st = jam_tsv_commit(&w);
     }
     free(pts);
-    return JAM_OK;
+    return st;
 }
 
 int main(int argc, char **argv)

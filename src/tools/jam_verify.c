@@ -18,7 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomic_file.h"
 #include "parse_num.h"
 #include "status.h"
 #include "tsv.h"
@@ -700,6 +699,7 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
 #define MAXALT 4
 typedef struct {
     const char *label, *path[NTAB];
+    int owned;             /* label and paths allocated (--alt), freed with it */
     jam_table tab[NTAB];
     int loaded[NTAB];
 } table_set;
@@ -745,13 +745,14 @@ static void tsv_text(FILE *f, const char *s)
 static jam_status write_tsv(const char *path, const target_list *tl, result *const *res,
                             int nalt, const table_set *alt, result *const *ares)
 {
-    char tmp[4096];
-    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
+    jam_tsv_writer w;
+    jam_status st = jam_tsv_open(&w, path);
     if (st) return st;
-    FILE *f = fopen(tmp, "w");
-    if (!f)
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open for writing: %s", tmp, strerror(errno));
-    fprintf(f, "# tool: jam_verify\n# rule: paper_targets/README.md (verdict rule)\n");
+    jam_tsv_comment(&w, "tool: jam_verify");
+    jam_tsv_comment(&w, "rule: paper_targets/README.md (verdict rule)");
+    /* text columns: the header and rows are written here, the writer only
+     * provides the temporary, the comments and the commit */
+    FILE *f = w.f;
     fprintf(f, "name\tvalue\ttol\ttol_by\tx\te\tdelta_over_sigma\tverdict\treason\trows");
     for (int a = 0; a < nalt; a++)
         fprintf(f, "\t%s_x\t%s_e\t%s_verdict", alt[a].label, alt[a].label, alt[a].label);
@@ -773,13 +774,7 @@ static jam_status write_tsv(const char *path, const target_list *tl, result *con
         }
         fputc('\n', f);
     }
-    if (ferror(f) | fclose(f)) {
-        remove(tmp);
-        return JAM_FAIL(JAM_ERR_IO, "%s: write error", tmp);
-    }
-    st = jam_commit_file(tmp, path);
-    if (st) remove(tmp);
-    return st;
+    return jam_tsv_commit(&w);
 }
 
 /* ----------------------------------------------------------------- main */
@@ -791,17 +786,12 @@ static jam_status parse_alt(const char *arg, table_set *s)
     if (!eq || !comma || eq == arg || comma == eq + 1 || !comma[1])
         return JAM_FAIL(JAM_ERR_USAGE, "--alt '%s': expected LABEL=ZERO.tsv,MUSCALE.tsv",
                         arg);
-    static char store[MAXALT][3][1024];
-    static int used = 0;
-    if (used == MAXALT || strlen(arg) >= sizeof store[0][0])
-        return JAM_FAIL(JAM_ERR_USAGE, "--alt: at most %d, each shorter than 1024", MAXALT);
-    snprintf(store[used][0], sizeof store[0][0], "%.*s", (int)(eq - arg), arg);
-    snprintf(store[used][1], sizeof store[0][1], "%.*s", (int)(comma - eq - 1), eq + 1);
-    snprintf(store[used][2], sizeof store[0][2], "%s", comma + 1);
-    s->label = store[used][0];
-    s->path[TAB_ZERO] = store[used][1];
-    s->path[TAB_MUSCALE] = store[used][2];
-    used++;
+    s->label = strndup(arg, (size_t)(eq - arg));
+    s->path[TAB_ZERO] = strndup(eq + 1, (size_t)(comma - eq - 1));
+    s->path[TAB_MUSCALE] = strdup(comma + 1);
+    s->owned = 1;
+    if (!s->label || !s->path[TAB_ZERO] || !s->path[TAB_MUSCALE])
+        return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     return JAM_OK;
 }
 
@@ -820,6 +810,10 @@ static void free_set(table_set *s)
 {
     for (int k = 0; k < NTAB; k++)
         if (s->loaded[k]) jam_table_free(&s->tab[k]);
+    if (s->owned) {
+        free((char *)s->label);
+        for (int k = 0; k < NTAB; k++) free((char *)s->path[k]);
+    }
 }
 
 static jam_status evaluate_set(const target_list *tl, const table_set *s, result *res)
@@ -858,7 +852,7 @@ int main(int argc, char **argv)
         case 'm': main_set.path[TAB_MUSCALE] = optarg; break;
         case 'a':
             if (nalt == MAXALT) st = JAM_FAIL(JAM_ERR_USAGE, "--alt: at most %d", MAXALT);
-            else if (!(st = parse_alt(optarg, &alt[nalt]))) nalt++;
+            else st = parse_alt(optarg, &alt[nalt++]);   /* counted: freed below */
             break;
         case 'o': tsv_path = optarg; break;
         case 's': strict = 1; break;
@@ -868,12 +862,14 @@ int main(int argc, char **argv)
     }
     if (st) {
         fprintf(stderr, "jam_verify: error: %s\n", jam_last_error());
+        for (int a = 0; a < nalt; a++) free_set(&alt[a]);
         return jam_exit_code(st);
     }
     if (!targets_path || optind < argc) {
         fprintf(stderr, "jam_verify: error: %s\n",
                 !targets_path ? "missing --targets FILE" : "unexpected argument");
         fputs(usage_text, stderr);
+        for (int a = 0; a < nalt; a++) free_set(&alt[a]);
         return jam_exit_code(JAM_ERR_USAGE);
     }
 
