@@ -8,7 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-jam_status jam_tmp_name(const char *path, char *buf, size_t size)
+jam_status jam_atomic_tmp_name(const char *path, char *buf, size_t size)
 {
     int n = snprintf(buf, size, "%s.tmp.%ld", path, (long)getpid());
     if (n < 0 || (size_t)n >= size)
@@ -25,7 +25,7 @@ static void fsync_path(const char *p, int flags)
     }
 }
 
-jam_status jam_commit_file(const char *tmp, const char *path)
+jam_status jam_atomic_commit(const char *tmp, const char *path)
 {
     int fd = open(tmp, O_RDONLY);
     if (fd < 0) {

@@ -12,21 +12,21 @@
 
 #include "h5util.h"
 
-const double jam_cs_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
-const char *const jam_cs_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4"};
+const double jam_contact_stats_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
+const char *const jam_contact_stats_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4"};
 
 /* Rounding when the simulator truncates F_t to mu F_n (and the final length
  * rescale) can put m a few ulps above 1; beyond this it is a real violation
  * of the Coulomb condition and is counted as such. */
 #define OVER_CONE_TOL 1e-9
 
-jam_cs_params jam_cs_defaults(void)
+jam_contact_stats_params jam_contact_stats_defaults(void)
 {
-    jam_cs_params p = {.weak_cut = 1e-3, .z_min = 2, .nm_eps = 1e-6, .iso_tol = 0.005};
+    jam_contact_stats_params p = {.weak_cut = 1e-3, .z_min = 2, .nm_eps = 1e-6, .iso_tol = 0.005};
     return p;
 }
 
-void jam_cs_free(jam_contact_stats *st)
+void jam_contact_stats_free(jam_contact_stats *st)
 {
     free(st->net_index);
     free(st->m);
@@ -38,7 +38,7 @@ void jam_cs_free(jam_contact_stats *st)
 
 static const char *nm(const char *name) { return name ? name : "(packing)"; }
 
-static jam_status check_params(const jam_cs_params *par, const char *name)
+static jam_status check_params(const jam_contact_stats_params *par, const char *name)
 {
     if (!(par->weak_cut >= 0) || !isfinite(par->weak_cut))
         return JAM_FAIL(JAM_ERR_USAGE, "%s: weak cut %g must be finite and >= 0",
@@ -136,7 +136,7 @@ static jam_status remove_rattlers(const jam_packing *pk, const unsigned char *br
     return JAM_OK;
 }
 
-jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
+jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_stats_params *par,
                           long realization, const char *name,
                           jam_contact_stats *st)
 {
@@ -161,7 +161,7 @@ jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
     st->rattler = calloc((size_t)n, 1);
     if (!broken || !st->rattler) {
         free(broken);
-        jam_cs_free(st);
+        jam_contact_stats_free(st);
         return JAM_FAIL(JAM_ERR_NOMEM, "%s: analysis buffers", nm(name));
     }
 
@@ -182,7 +182,7 @@ jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
     s = remove_rattlers(pk, broken, par->z_min, st->rattler, &st->rattler_rounds);
     if (s) {
         free(broken);
-        jam_cs_free(st);
+        jam_contact_stats_free(st);
         return s;
     }
 
@@ -212,7 +212,7 @@ jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
     st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
     if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm) {
         free(broken);
-        jam_cs_free(st);
+        jam_contact_stats_free(st);
         return JAM_FAIL(JAM_ERR_NOMEM, "%s: network arrays", nm(name));
     }
     int k = 0;
@@ -243,7 +243,7 @@ jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
         if (k == 0 || m > st->max_m)
             st->max_m = m;
         for (int e = 0; e < JAM_CS_NEPS; e++)
-            if (m >= 1.0 - jam_cs_eps[e])
+            if (m >= 1.0 - jam_contact_stats_eps[e])
                 st->n_m_count[e]++;
         if (m >= 1.0 - par->nm_eps)
             st->n_m_nm++;
@@ -274,12 +274,12 @@ jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
 
 /* ---- table row -------------------------------------------------------- */
 
-const char *const jam_cs_col_name[JAM_CS_NCOLS] = {
+const char *const jam_contact_stats_col_name[JAM_CS_NCOLS] = {
     "mu", "p_target", "realization", "converged", "N", "N_i", "N_c",
     "N_rattlers", "z", "n_m", "rattler_fraction", "phi_pR", "phi_mR",
     "pressure", "mean_fn", "N_m_1e-8", "N_m_1e-6", "N_m_1e-4"};
 
-const char *const jam_cs_col_doc[JAM_CS_NCOLS] = {
+const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS] = {
     "1, Coulomb friction coefficient",
     "E<d>, target pressure p/(E<d>) of the packing",
     "1, realization index (-1 if unknown)",
@@ -300,7 +300,7 @@ const char *const jam_cs_col_doc[JAM_CS_NCOLS] = {
     "1, network contacts with m >= 1 - 1e-6 (0 if mu = 0)",
     "1, network contacts with m >= 1 - 1e-4 (0 if mu = 0)"};
 
-void jam_cs_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS])
+void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS])
 {
     double v[JAM_CS_NCOLS] = {
         st->mu, st->p_target, (double)st->realization, st->converged, st->n,
@@ -385,16 +385,16 @@ static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *i
     TRY(jam_h5_attr_str(f, "rattler_rule",
                         "iterative: remove particles with fewer than z_min unbroken "
                         "contacts to non-removed particles until nothing changes"));
-    TRY(attr_dbl_array(f, "mobilisation_eps", jam_cs_eps, JAM_CS_NEPS));
+    TRY(attr_dbl_array(f, "mobilisation_eps", jam_contact_stats_eps, JAM_CS_NEPS));
     TRY(jam_h5_attr_dbl(f, "nm_eps", st->par.nm_eps));
     TRY(jam_h5_attr_dbl(f, "iso_tol", st->par.iso_tol));
     TRY(jam_h5_attr_int(f, "mobilisation_defined", st->mobilisation_defined));
 
     GROUP(sc, f, "scalars");
     double row[JAM_CS_NCOLS];
-    jam_cs_row(st, row);
+    jam_contact_stats_row(st, row);
     for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(write_scalar(sc, jam_cs_col_name[k], row[k]));
+        TRY(write_scalar(sc, jam_contact_stats_col_name[k], row[k]));
 
     GROUP(diag, f, "diagnostics");
     TRY(jam_h5_attr_int(diag, "n_contacts_input", st->nc_all));
@@ -443,7 +443,7 @@ static jam_status cs_body(hid_t f, const void *ctx)
     return write_body(f, c->st, c->input);
 }
 
-jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
+jam_status jam_contact_stats_write(const char *path, const jam_contact_stats *st,
                         const char *input)
 {
     cs_body_ctx c = {st, input};
@@ -482,7 +482,7 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
         goto done;
     }
     for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(read_scalar(sc, jam_cs_col_name[k], &row[k]));
+        TRY(read_scalar(sc, jam_contact_stats_col_name[k], &row[k]));
     st->mu = row[0];
     st->p_target = row[1];
     st->realization = (long)row[2];
@@ -499,7 +499,7 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     st->pressure = row[13];
     st->mean_fn = row[14];
     for (int e = 0; e < JAM_CS_NEPS; e++)
-        TRY(as_count(row[15 + e], jam_cs_col_name[15 + e], &st->n_m_count[e]));
+        TRY(as_count(row[15 + e], jam_contact_stats_col_name[15 + e], &st->n_m_count[e]));
     if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0) {
         s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
                      st->n, st->n_i, st->n_rattlers);
@@ -566,7 +566,7 @@ done:
     return s;
 }
 
-jam_status jam_cs_read(const char *path, jam_contact_stats *st)
+jam_status jam_contact_stats_read(const char *path, jam_contact_stats *st)
 {
     memset(st, 0, sizeof *st);
     if (access(path, R_OK) != 0)
@@ -577,13 +577,13 @@ jam_status jam_cs_read(const char *path, jam_contact_stats *st)
     jam_status s = read_body(f, path, st);
     H5Fclose(f);
     if (s)
-        jam_cs_free(st);
+        jam_contact_stats_free(st);
     return in_file(s, path);
 }
 
 /* ---- mobilisation histogram ------------------------------------------ */
 
-jam_status jam_cs_mhist_alloc(int nbins, double eps, gsl_histogram **h)
+jam_status jam_contact_stats_mhist_alloc(int nbins, double eps, gsl_histogram **h)
 {
     *h = NULL;
     if (nbins < 2 || nbins > 1000000)
@@ -611,7 +611,7 @@ jam_status jam_cs_mhist_alloc(int nbins, double eps, gsl_histogram **h)
     return JAM_OK;
 }
 
-void jam_cs_mhist_add(gsl_histogram *h, const double *m, int n)
+void jam_contact_stats_mhist_add(gsl_histogram *h, const double *m, int n)
 {
     for (int k = 0; k < n; k++) {
         double x = m[k];
@@ -625,7 +625,7 @@ void jam_cs_mhist_add(gsl_histogram *h, const double *m, int n)
     }
 }
 
-double jam_cs_mhist_upper(const gsl_histogram *h, size_t k)
+double jam_contact_stats_mhist_upper(const gsl_histogram *h, size_t k)
 {
     if (k + 1 >= gsl_histogram_bins(h))
         return 1.0;

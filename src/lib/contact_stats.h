@@ -34,22 +34,22 @@
 /* The fixed list of "fully mobilised" tolerances whose counts N_m are
  * reported, to show that the jump at m = 1 does not depend on eps. */
 #define JAM_CS_NEPS 3
-extern const double jam_cs_eps[JAM_CS_NEPS];          /* 1e-8, 1e-6, 1e-4 */
-extern const char *const jam_cs_eps_name[JAM_CS_NEPS]; /* "1e-8", ...      */
+extern const double jam_contact_stats_eps[JAM_CS_NEPS];          /* 1e-8, 1e-6, 1e-4 */
+extern const char *const jam_contact_stats_eps_name[JAM_CS_NEPS]; /* "1e-8", ...      */
 
 typedef struct {
     double weak_cut;  /* broken if F_n < weak_cut * <F_n>_all; default 1e-3 */
     int z_min;        /* rattler if fewer contacts than this; default 2     */
     double nm_eps;    /* eps of n_m (m >= 1 - eps); default 1e-6            */
     double iso_tol;   /* slack of the isostaticity check; default 0.005     */
-} jam_cs_params;
+} jam_contact_stats_params;
 
 /* The defaults above. */
-jam_cs_params jam_cs_defaults(void);
+jam_contact_stats_params jam_contact_stats_defaults(void);
 
 typedef struct {
     /* analysis parameters used (written as root attributes) */
-    jam_cs_params par;
+    jam_contact_stats_params par;
 
     /* from the packing */
     double mu, p_target, pressure;
@@ -71,7 +71,7 @@ typedef struct {
     /* step 6 */
     int mobilisation_defined;  /* 0 when mu = 0                              */
     double mean_fn;            /* <F_n> over the n_c network contacts        */
-    int n_m_count[JAM_CS_NEPS];/* N_m at jam_cs_eps[k]                       */
+    int n_m_count[JAM_CS_NEPS];/* N_m at jam_contact_stats_eps[k]                       */
     int n_m_nm;                /* N_m at par.nm_eps                          */
     double n_m;                /* n_m_nm / n_i                               */
     int n_over_cone;           /* network contacts with m > 1 + 1e-9         */
@@ -93,24 +93,24 @@ typedef struct {
 /* Analyse one packing.  `name` (the input file, may be NULL) names the input
  * in error messages.  realization is copied into st (pass -1 if unknown).
  * On failure *st is left empty. */
-jam_status jam_cs_analyse(const jam_packing *pk, const jam_cs_params *par,
+jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_stats_params *par,
                           long realization, const char *name,
                           jam_contact_stats *st);
-void jam_cs_free(jam_contact_stats *st);
+void jam_contact_stats_free(jam_contact_stats *st);
 
 /* The per-packing table row of FORMATS.md §2 (also the /scalars names). */
 #define JAM_CS_NCOLS 18
-extern const char *const jam_cs_col_name[JAM_CS_NCOLS];
-extern const char *const jam_cs_col_doc[JAM_CS_NCOLS];
-void jam_cs_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]);
+extern const char *const jam_contact_stats_col_name[JAM_CS_NCOLS];
+extern const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS];
+void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]);
 
-/* HDF5 file.  jam_cs_write is atomic (PATH.tmp.<pid>, fsync, rename) and
+/* HDF5 file.  jam_contact_stats_write is atomic (PATH.tmp.<pid>, fsync, rename) and
  * reproducible (no object times).  `input` is recorded as provenance (the
- * packing path; may be NULL).  jam_cs_read refuses other formats and
+ * packing path; may be NULL).  jam_contact_stats_read refuses other formats and
  * versions, naming the file and what it found; on failure *st is empty. */
-jam_status jam_cs_write(const char *path, const jam_contact_stats *st,
+jam_status jam_contact_stats_write(const char *path, const jam_contact_stats *st,
                         const char *input);
-jam_status jam_cs_read(const char *path, jam_contact_stats *st);
+jam_status jam_contact_stats_read(const char *path, jam_contact_stats *st);
 
 /* The fixed mobilisation grid.  nbins regular bins of width 1/nbins on
  * [0, 1), except that the last regular bin ends at 1 - eps, followed by one
@@ -118,10 +118,10 @@ jam_status jam_cs_read(const char *path, jam_contact_stats *st);
  * above 1, i.e. rounding past the cone, are counted there too).  So the
  * cumulative count up to the edge 1 - eps is N_c - N_m(eps): the jump of
  * C(m) at m = 1 is one bin of its own.  nbins >= 2, 0 < eps < 1/nbins. */
-jam_status jam_cs_mhist_alloc(int nbins, double eps, gsl_histogram **h);
+jam_status jam_contact_stats_mhist_alloc(int nbins, double eps, gsl_histogram **h);
 /* Add the finite values of m (NaN skipped). */
-void jam_cs_mhist_add(gsl_histogram *h, const double *m, int n);
+void jam_contact_stats_mhist_add(gsl_histogram *h, const double *m, int n);
 /* Upper edge of bin k as it should be printed (the last one prints as 1). */
-double jam_cs_mhist_upper(const gsl_histogram *h, size_t k);
+double jam_contact_stats_mhist_upper(const gsl_histogram *h, size_t k);
 
 #endif

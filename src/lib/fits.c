@@ -564,7 +564,7 @@ static int cmp_by_x(const void *a, const void *b)
     return (xa > xb) - (xa < xb);
 }
 
-jam_status jam_check_monotonic(int n, const double *x, const double *y,
+jam_status jam_fit_check_monotonic(int n, const double *x, const double *y,
                                const double *se, int sign, double nsigma)
 {
     if (n < 2) return JAM_OK;

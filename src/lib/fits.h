@@ -84,7 +84,7 @@ jam_status jam_fit_wmean(int n, const double *y, const double *se,
  * increasing, -1 decreasing) by more than nsigma combined standard errors,
  * or if the net change from the first to the last point is not in the
  * direction `sign`.  Steps within noise are allowed. */
-jam_status jam_check_monotonic(int n, const double *x, const double *y,
+jam_status jam_fit_check_monotonic(int n, const double *x, const double *y,
                                const double *se, int sign, double nsigma);
 
 #endif

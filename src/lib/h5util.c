@@ -255,7 +255,7 @@ jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_f
                                const void *ctx)
 {
     char tmp[4200];
-    jam_status st = jam_tmp_name(path, tmp, sizeof tmp);
+    jam_status st = jam_atomic_tmp_name(path, tmp, sizeof tmp);
     if (st)
         return st;
     hid_t f = jam_h5_create(tmp);
@@ -267,7 +267,7 @@ jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_f
     if (H5Fclose(f) < 0 && !st)
         st = JAM_FAIL(JAM_ERR_IO, "%s: close failed (disk full?)", path);
     if (!st)
-        st = jam_commit_file(tmp, path);
+        st = jam_atomic_commit(tmp, path);
     if (st)
         unlink(tmp);   /* never renamed: what is left there is no committed file */
     return st;

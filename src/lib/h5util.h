@@ -36,7 +36,7 @@ jam_status jam_h5_get_attr_dbl(hid_t loc, const char *name, double *v);
 
 /* Write PATH atomically: body(file, ctx) fills a new file created under a
  * temporary name (jam_h5_create), which is then closed, fsynced and renamed
- * (jam_commit_file).  On any failure the temporary is removed and PATH is
+ * (jam_atomic_commit).  On any failure the temporary is removed and PATH is
  * left as it was; WHAT names the kind of file in the create error. */
 typedef jam_status (*jam_h5_body_fn)(hid_t file, const void *ctx);
 jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_fn body,

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-const char *jam_law_status_name(jam_law_status s)
+const char *jam_mulaw_status_name(jam_mulaw_status s)
 {
     switch (s) {
     case JAM_LAW_OK: return "OK";
@@ -16,9 +16,9 @@ const char *jam_law_status_name(jam_law_status s)
     }
 }
 
-static void outcome(jam_law *out, jam_law_status s, const char *fmt, ...)
+static void outcome(jam_mulaw *out, jam_mulaw_status s, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-static void outcome(jam_law *out, jam_law_status s, const char *fmt, ...)
+static void outcome(jam_mulaw *out, jam_mulaw_status s, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -27,7 +27,7 @@ static void outcome(jam_law *out, jam_law_status s, const char *fmt, ...)
     va_end(ap);
 }
 
-static void law_clear(jam_law *out)
+static void law_clear(jam_mulaw *out)
 {
     memset(out, 0, sizeof *out);
     out->birge = 1;
@@ -35,7 +35,7 @@ static void law_clear(jam_law *out)
 }
 
 /* sqrt(chi2/dof) when above 1: the scatter is larger than the errors say. */
-static void birge_scale(jam_law *out)
+static void birge_scale(jam_mulaw *out)
 {
     jam_fit *f = &out->fit;
     out->birge = (f->dof > 0 && f->chi2dof > 1) ? sqrt(f->chi2dof) : 1;
@@ -47,7 +47,7 @@ static void birge_scale(jam_law *out)
 
 /* A library failure becomes an outcome; only running out of memory stays
  * an error of the caller. */
-static jam_status classify(jam_status st, jam_law *out, jam_law_status as,
+static jam_status classify(jam_status st, jam_mulaw *out, jam_mulaw_status as,
                            const char *what)
 {
     if (st == JAM_ERR_NOMEM) return st;
@@ -55,8 +55,8 @@ static jam_status classify(jam_status st, jam_law *out, jam_law_status as,
     return JAM_OK;
 }
 
-jam_status jam_law_small_mu(int m, const double *mu, const double *y,
-                            const double *sy, const char *what, jam_law *out)
+jam_status jam_mulaw_small_mu(int m, const double *mu, const double *y,
+                            const double *sy, const char *what, jam_mulaw *out)
 {
     law_clear(out);
     if (m < 3) {
@@ -66,7 +66,7 @@ jam_status jam_law_small_mu(int m, const double *mu, const double *y,
     }
     char ctx[96];
     snprintf(ctx, sizeof ctx, "%s vs mu", what);
-    jam_status st = jam_check_monotonic(m, mu, y, sy, -1, JAM_LAW_MONO_NSIGMA);
+    jam_status st = jam_fit_check_monotonic(m, mu, y, sy, -1, JAM_LAW_MONO_NSIGMA);
     if (st) return classify(st, out, JAM_LAW_REFUSED, ctx);
     st = jam_fit_power_free(m, mu, y, sy, JAM_LAW_EXP_LO, JAM_LAW_EXP_HI, &out->fit);
     if (st) return classify(st, out, JAM_LAW_UNDETERMINED, ctx);
@@ -81,10 +81,10 @@ jam_status jam_law_small_mu(int m, const double *mu, const double *y,
     return JAM_OK;
 }
 
-jam_status jam_law_offset(int m, const double *t, const double *x, const double *sx,
+jam_status jam_mulaw_offset(int m, const double *t, const double *x, const double *sx,
                           const double *y, const double *sy, double x0, double sx0,
                           double y0, double sy0, int sign, int mono_sign,
-                          const char *what, int *used, jam_law *out)
+                          const char *what, int *used, jam_mulaw *out)
 {
     law_clear(out);
     if (m < 2) {
@@ -98,8 +98,8 @@ jam_status jam_law_offset(int m, const double *t, const double *x, const double 
     }
     jam_status st;
     if (mono_sign &&
-        ((st = jam_check_monotonic(m, t, x, sx, mono_sign, JAM_LAW_MONO_NSIGMA)) ||
-         (st = jam_check_monotonic(m, t, y, sy, mono_sign, JAM_LAW_MONO_NSIGMA))))
+        ((st = jam_fit_check_monotonic(m, t, x, sx, mono_sign, JAM_LAW_MONO_NSIGMA)) ||
+         (st = jam_fit_check_monotonic(m, t, y, sy, mono_sign, JAM_LAW_MONO_NSIGMA))))
         return classify(st, out, JAM_LAW_REFUSED, what);
     int on_side = 0;
     for (int i = 0; i < m; i++)
@@ -120,8 +120,8 @@ jam_status jam_law_offset(int m, const double *t, const double *x, const double 
     return JAM_OK;
 }
 
-jam_status jam_law_plateau(int m, const double *y, const double *sy,
-                           const char *what, jam_law *out)
+jam_status jam_mulaw_plateau(int m, const double *y, const double *sy,
+                           const char *what, jam_mulaw *out)
 {
     law_clear(out);
     if (m < 1) {

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-jam_status jam_nlist_init(jam_nlist *nl, int n, int with_history)
+jam_status jam_neighbor_init(jam_neighbor_list *nl, int n, int with_history)
 {
     memset(nl, 0, sizeof *nl);
     nl->n = n;
@@ -25,7 +25,7 @@ jam_status jam_nlist_init(jam_nlist *nl, int n, int with_history)
     return JAM_OK;
 }
 
-void jam_nlist_free(jam_nlist *nl)
+void jam_neighbor_free(jam_neighbor_list *nl)
 {
     free(nl->pi); free(nl->pj); free(nl->ft); free(nl->ap); free(nl->touch);
     free(nl->x0); free(nl->y0); free(nl->head); free(nl->next); free(nl->cand);
@@ -55,7 +55,7 @@ static inline double wrap_d(double d, double L, double invL)
 }
 
 /* Room for `need` pairs plus the padding in every per-pair array. */
-static int reserve(jam_nlist *nl, int need)
+static int reserve(jam_neighbor_list *nl, int need)
 {
     if (need + JAM_NLIST_PAD <= nl->cap)
         return 1;
@@ -73,7 +73,7 @@ static int reserve(jam_nlist *nl, int need)
 }
 
 /* Append pair (i, j) to the new list, growing it as needed. */
-static int push_pair(jam_nlist *nl, int i, int j)
+static int push_pair(jam_neighbor_list *nl, int i, int j)
 {
     if (!reserve(nl, nl->npairs + 1))
         return 0;
@@ -88,7 +88,7 @@ static int push_pair(jam_nlist *nl, int i, int j)
 
 /* After the pairs are in: pad them to whole vectors, size the force slots
  * and index each grain's slots in pair order. */
-static int finish_list(jam_nlist *nl)
+static int finish_list(jam_neighbor_list *nl)
 {
     const int n = nl->n, np = nl->npairs;
     if (!reserve(nl, np))
@@ -134,7 +134,7 @@ static int finish_list(jam_nlist *nl)
     return 1;
 }
 
-jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
+jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const double *y,
                            const double *r0, double rs, double r0max,
                            double L, double skin_abs)
 {
@@ -248,7 +248,7 @@ jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
     return JAM_OK;
 }
 
-int jam_nlist_stale(const jam_nlist *nl, const double *x, const double *y,
+int jam_neighbor_stale(const jam_neighbor_list *nl, const double *x, const double *y,
                     double rs, double r0max, double L)
 {
     if (nl->builds == 0)

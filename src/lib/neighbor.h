@@ -39,18 +39,18 @@ typedef struct {
     int *old_pi, *old_pj, old_cap;
     double *old_ft, *old_ap;
     unsigned char *old_touch;
-} jam_nlist;
+} jam_neighbor_list;
 
-jam_status jam_nlist_init(jam_nlist *nl, int n, int with_history);
-void jam_nlist_free(jam_nlist *nl);
+jam_status jam_neighbor_init(jam_neighbor_list *nl, int n, int with_history);
+void jam_neighbor_free(jam_neighbor_list *nl);
 
 /* Rebuild: every pair with |l| < rs (R0i + R0j) + skin_abs, minimum image
  * in the box L.  History of pairs present before is carried over. */
-jam_status jam_nlist_build(jam_nlist *nl, const double *x, const double *y,
+jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const double *y,
                            const double *r0, double rs, double r0max,
                            double L, double skin_abs);
 /* True if some pair not in the list could now be in contact. */
-int jam_nlist_stale(const jam_nlist *nl, const double *x, const double *y,
+int jam_neighbor_stale(const jam_neighbor_list *nl, const double *x, const double *y,
                     double rs, double r0max, double L);
 
 #endif

@@ -55,7 +55,7 @@ typedef enum {
                                   lowest pressures, misfit in its error bar   */
     JAM_P0_UNTESTED = 3        /* fewer pressures than the rule needs: X0
                                   from all of them, the law not tested        */
-} jam_p0_status;
+} jam_p0fit_status;
 
 typedef struct {
     double beta;           /* fixed exponent of the law (> 0)                 */
@@ -69,7 +69,7 @@ typedef struct {
 jam_p0fit_params jam_p0fit_defaults(double beta);
 
 typedef struct {
-    jam_p0_status status;
+    jam_p0fit_status status;
     char why[256];         /* one line: the range chosen and why             */
     int np;                /* pressures used: the lowest np of the series     */
     int n;                 /* realizations used                               */

@@ -49,11 +49,11 @@ void jam_packing_free(jam_packing *pk)
     free(pk->x); free(pk->y); free(pk->r);
     free(pk->vx); free(pk->vy); free(pk->omega);
     free(pk->ci); free(pk->cj); free(pk->fn); free(pk->ft); free(pk->overlap);
-    jam_meta_free(&pk->meta);
+    jam_packing_meta_free(&pk->meta);
     memset(pk, 0, sizeof *pk);
 }
 
-jam_status jam_meta_set(jam_meta *m, const char *key, const char *value)
+jam_status jam_packing_meta_set(jam_packing_meta *m, const char *key, const char *value)
 {
     for (int k = 0; k < m->n; k++)
         if (strcmp(m->key[k], key) == 0) {
@@ -80,17 +80,17 @@ jam_status jam_meta_set(jam_meta *m, const char *key, const char *value)
     return JAM_OK;
 }
 
-jam_status jam_meta_setf(jam_meta *m, const char *key, const char *fmt, ...)
+jam_status jam_packing_meta_setf(jam_packing_meta *m, const char *key, const char *fmt, ...)
 {
     char buf[4096];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    return jam_meta_set(m, key, buf);
+    return jam_packing_meta_set(m, key, buf);
 }
 
-const char *jam_meta_get(const jam_meta *m, const char *key)
+const char *jam_packing_meta_get(const jam_packing_meta *m, const char *key)
 {
     for (int k = 0; k < m->n; k++)
         if (strcmp(m->key[k], key) == 0)
@@ -98,7 +98,7 @@ const char *jam_meta_get(const jam_meta *m, const char *key)
     return NULL;
 }
 
-void jam_meta_free(jam_meta *m)
+void jam_packing_meta_free(jam_packing_meta *m)
 {
     for (int k = 0; k < m->n; k++) {
         free(m->key[k]);
@@ -210,11 +210,11 @@ static herr_t collect_attr(hid_t loc, const char *name, const H5A_info_t *info,
                            void *data)
 {
     (void)info;
-    jam_meta *m = data;
+    jam_packing_meta *m = data;
     char buf[8192];
     if (jam_h5_get_attr_str(loc, name, buf, sizeof buf) != JAM_OK)
         return -1;
-    return jam_meta_set(m, name, buf) == JAM_OK ? 0 : -1;
+    return jam_packing_meta_set(m, name, buf) == JAM_OK ? 0 : -1;
 }
 
 /* Every number a packing holds is finite: NaN or Inf read from a file would

@@ -20,7 +20,7 @@ typedef struct {
     int n;
     char **key;
     char **value;
-} jam_meta;
+} jam_packing_meta;
 
 typedef struct {
     int n;                 /* particles                                   */
@@ -42,7 +42,7 @@ typedef struct {
     int converged;         /* 1 if the stopping rule held, 0 otherwise    */
     long steps;            /* integration steps taken                     */
 
-    jam_meta meta;         /* parameters and provenance                   */
+    jam_packing_meta meta;         /* parameters and provenance                   */
 } jam_packing;
 
 /* Allocate zeroed arrays for n particles and nc contacts (either may be 0). */
@@ -51,11 +51,11 @@ jam_status jam_packing_alloc(jam_packing *pk, int n, int nc);
 jam_status jam_packing_alloc_contacts(jam_packing *pk, int nc);
 void jam_packing_free(jam_packing *pk);
 
-jam_status jam_meta_set(jam_meta *m, const char *key, const char *value);
-jam_status jam_meta_setf(jam_meta *m, const char *key, const char *fmt, ...)
+jam_status jam_packing_meta_set(jam_packing_meta *m, const char *key, const char *value);
+jam_status jam_packing_meta_setf(jam_packing_meta *m, const char *key, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-const char *jam_meta_get(const jam_meta *m, const char *key); /* NULL if absent */
-void jam_meta_free(jam_meta *m);
+const char *jam_packing_meta_get(const jam_packing_meta *m, const char *key); /* NULL if absent */
+void jam_packing_meta_free(jam_packing_meta *m);
 
 /* Write atomically (PATH.tmp.<pid>, fsync, rename).  No timestamps: the same
  * packing gives the same bytes. */

@@ -30,7 +30,7 @@ int jam_parse_long(const char *s, long *v)
     return end != s && only_blanks(end) && errno == 0;
 }
 
-jam_status jam_option_double(const char *option, const char *text, double lo, double hi,
+jam_status jam_parse_option_double(const char *option, const char *text, double lo, double hi,
                              double *v)
 {
     if (jam_parse_double(text, v) && *v >= lo && *v <= hi)
@@ -40,7 +40,7 @@ jam_status jam_option_double(const char *option, const char *text, double lo, do
     return JAM_FAIL(JAM_ERR_INPUT, "%s '%s': not a number in [%g, %g]", option, text, lo, hi);
 }
 
-jam_status jam_option_long(const char *option, const char *text, long lo, long hi, long *v)
+jam_status jam_parse_option_long(const char *option, const char *text, long lo, long hi, long *v)
 {
     if (jam_parse_long(text, v) && *v >= lo && *v <= hi)
         return JAM_OK;

@@ -13,8 +13,8 @@ int jam_parse_long(const char *s, long *v);
  * [lo, hi] (hi = HUGE_VAL / LONG_MAX: no upper bound).  On failure:
  * JAM_ERR_INPUT (exit 3) with the message "OPTION 'TEXT': not a number in
  * [lo, hi]" (or "not an integer", ">= lo"). */
-jam_status jam_option_double(const char *option, const char *text, double lo, double hi,
+jam_status jam_parse_option_double(const char *option, const char *text, double lo, double hi,
                              double *v);
-jam_status jam_option_long(const char *option, const char *text, long lo, long hi, long *v);
+jam_status jam_parse_option_long(const char *option, const char *text, long lo, long hi, long *v);
 
 #endif

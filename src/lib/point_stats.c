@@ -12,10 +12,10 @@
 
 #include "contact_stats.h"
 
-const char *const jam_ps_x_name[JAM_PS_NX] = {
+const char *const jam_point_stats_x_name[JAM_PS_NX] = {
     "z", "n_m", "phi_pR", "phi_mR", "rattler_fraction", "pressure"};
 
-const char *const jam_ps_x_doc[JAM_PS_NX] = {
+const char *const jam_point_stats_x_doc[JAM_PS_NX] = {
     "1, contact number 2 N_c / N_i",
     "1, fully mobilised contacts per interacting particle N_m/N_i",
     "1, packing fraction with rattlers",
@@ -23,15 +23,15 @@ const char *const jam_ps_x_doc[JAM_PS_NX] = {
     "1, rattler fraction 1 - N_i/N",
     "E<d>, measured pressure"};
 
-jam_ps_params jam_ps_defaults(void)
+jam_point_stats_params jam_point_stats_defaults(void)
 {
-    jam_ps_params p = {.n_boot = JAM_PS_DEFAULT_BOOT, .seed = JAM_PS_DEFAULT_SEED,
+    jam_point_stats_params p = {.n_boot = JAM_PS_DEFAULT_BOOT, .seed = JAM_PS_DEFAULT_SEED,
                        .nbins = JAM_PS_DEFAULT_BINS, .scatter_max = 0};
     return p;
 }
 
-jam_status jam_ps_summarise(int n, int nx, const double *const *x, int n_boot,
-                            gsl_rng *r, jam_ps_summary *out)
+jam_status jam_point_stats_summarise(int n, int nx, const double *const *x, int n_boot,
+                            gsl_rng *r, jam_point_stats_summary *out)
 {
     if (n < 0 || nx < 0 || n_boot < 1)
         return JAM_FAIL(JAM_ERR_USAGE, "summary of %d values x %d with %d "
@@ -40,7 +40,7 @@ jam_status jam_ps_summarise(int n, int nx, const double *const *x, int n_boot,
     if (!bad)
         return JAM_FAIL(JAM_ERR_NOMEM, "summary flags");
     for (int j = 0; j < nx; j++) {
-        jam_ps_summary *o = &out[j];
+        jam_point_stats_summary *o = &out[j];
         o->mean = o->se = o->lo = o->hi = NAN;
         for (int i = 0; i < n; i++)
             if (isnan(x[j][i]))
@@ -83,7 +83,7 @@ jam_status jam_ps_summarise(int n, int nx, const double *const *x, int n_boot,
     return JAM_OK;
 }
 
-void jam_point_free(jam_point *pt)
+void jam_point_stats_free(jam_point_stats *pt)
 {
     for (int i = 0; i < pt->n_dropped; i++)
         free(pt->dropped[i]);
@@ -138,8 +138,8 @@ static jam_status check_same(const item *ref, const item *it)
 
 static char *dup_or_null(const char *s) { return s ? strdup(s) : NULL; }
 
-jam_status jam_ps_aggregate(int n, const char *const *paths,
-                            const jam_ps_params *par, jam_point *pt)
+jam_status jam_point_stats_aggregate(int n, const char *const *paths,
+                            const jam_point_stats_params *par, jam_point_stats *pt)
 {
     memset(pt, 0, sizeof *pt);
     if (n < 1)
@@ -157,7 +157,7 @@ jam_status jam_ps_aggregate(int n, const char *const *paths,
 
     for (int i = 0; i < n; i++) {
         it[i].path = paths[i];
-        if ((s = jam_cs_read(paths[i], &it[i].st)) != JAM_OK)
+        if ((s = jam_contact_stats_read(paths[i], &it[i].st)) != JAM_OK)
             goto done;
         nread++;
         if (i > 0 && (s = check_same(&it[0], &it[i])) != JAM_OK)
@@ -187,7 +187,7 @@ jam_status jam_ps_aggregate(int n, const char *const *paths,
         s = JAM_FAIL(JAM_ERR_NOMEM, "aggregate of %d inputs", n);
         goto done;
     }
-    if ((s = jam_cs_mhist_alloc(par->nbins, pt->nm_eps, &pt->mhist)) != JAM_OK)
+    if ((s = jam_contact_stats_mhist_alloc(par->nbins, pt->nm_eps, &pt->mhist)) != JAM_OK)
         goto done;
 
     for (int i = 0; i < n; i++) {
@@ -211,7 +211,7 @@ jam_status jam_ps_aggregate(int n, const char *const *paths,
         for (int j = 0; j < JAM_PS_NX; j++)
             xbuf[(size_t)j * n + r] = v[j];
         if (pt->mobilisation_defined)
-            jam_cs_mhist_add(pt->mhist, st->m, st->n_c);
+            jam_contact_stats_mhist_add(pt->mhist, st->m, st->n_c);
         pt->n_pooled += st->n_c;
         pt->n_m_pooled += st->n_m_nm;
     }
@@ -225,7 +225,7 @@ jam_status jam_ps_aggregate(int n, const char *const *paths,
     const double *xs[JAM_PS_NX];
     for (int j = 0; j < JAM_PS_NX; j++)
         xs[j] = xbuf + (size_t)j * n;
-    if ((s = jam_ps_summarise(pt->n_real, JAM_PS_NX, xs, par->n_boot, rng, pt->x)) != JAM_OK)
+    if ((s = jam_point_stats_summarise(pt->n_real, JAM_PS_NX, xs, par->n_boot, rng, pt->x)) != JAM_OK)
         goto done;
 
     /* Scatter: every network contact of every used packing, or, if capped,
@@ -259,24 +259,24 @@ done:
         gsl_rng_free(rng);
     free(xbuf);
     for (int i = 0; i < nread; i++)
-        jam_cs_free(&it[i].st);
+        jam_contact_stats_free(&it[i].st);
     free(it);
     if (s)
-        jam_point_free(pt);
+        jam_point_stats_free(pt);
     return s;
 }
 
-int jam_ps_cm_rows(const jam_point *pt)
+int jam_point_stats_cm_rows(const jam_point_stats *pt)
 {
     return pt->mhist ? (int)gsl_histogram_bins(pt->mhist) : 0;
 }
 
-void jam_ps_cm_row(const jam_point *pt, int k, double *m, double *c, double *p)
+void jam_point_stats_cm_row(const jam_point_stats *pt, int k, double *m, double *c, double *p)
 {
     const gsl_histogram *h = pt->mhist;
     size_t nb = gsl_histogram_bins(h);
     double lo, hi, cum = 0;
-    *m = jam_cs_mhist_upper(h, (size_t)k);
+    *m = jam_contact_stats_mhist_upper(h, (size_t)k);
     gsl_histogram_get_range(h, (size_t)k, &lo, &hi);
     /* the top edge is stored just above 1 so that m = 1 is inside; the bin's
      * width is nm_eps */

@@ -23,14 +23,14 @@ typedef struct {
     unsigned long seed;    /* gsl mt19937 seed, default 2007                 */
     int nbins;             /* regular bins of C(m), P(m) on [0,1]; 200       */
     long scatter_max;      /* cap on scatter samples; 0 = every contact      */
-} jam_ps_params;
+} jam_point_stats_params;
 
-jam_ps_params jam_ps_defaults(void);
+jam_point_stats_params jam_point_stats_defaults(void);
 
 /* The aggregated scalars, in POINT.tsv order. */
 #define JAM_PS_NX 6
-extern const char *const jam_ps_x_name[JAM_PS_NX];
-extern const char *const jam_ps_x_doc[JAM_PS_NX];   /* "unit, meaning" */
+extern const char *const jam_point_stats_x_name[JAM_PS_NX];
+extern const char *const jam_point_stats_x_doc[JAM_PS_NX];   /* "unit, meaning" */
 
 typedef struct {
     double mean;   /* over the n values                                     */
@@ -38,14 +38,14 @@ typedef struct {
     double lo, hi; /* bootstrap percentile interval: 2.5% and 97.5% of the
                       means of n_boot resamples (with replacement) of the n
                       realizations; NaN if n = 0 or any value is NaN        */
-} jam_ps_summary;
+} jam_point_stats_summary;
 
 /* Summaries of nx quantities x[j][0..n-1] measured on the same n
  * realizations.  Each bootstrap replicate resamples realization indices once
  * and uses them for every quantity (paired), so the RNG stream, and hence
  * every interval, does not depend on nx or on NaNs. */
-jam_status jam_ps_summarise(int n, int nx, const double *const *x, int n_boot,
-                            gsl_rng *r, jam_ps_summary *out);
+jam_status jam_point_stats_summarise(int n, int nx, const double *const *x, int n_boot,
+                            gsl_rng *r, jam_point_stats_summary *out);
 
 typedef struct {
     double mu, p_target;
@@ -55,31 +55,31 @@ typedef struct {
     char **dropped;           /* n_dropped paths of non-converged inputs    */
     char **used;              /* n_real paths, in the order used            */
     int mobilisation_defined; /* 0 if mu = 0                                */
-    jam_ps_summary x[JAM_PS_NX];
+    jam_point_stats_summary x[JAM_PS_NX];
 
     /* Pooled mobilisation of every network contact of every used packing,
-     * on the grid of jam_cs_mhist_alloc(nbins, nm_eps). */
+     * on the grid of jam_contact_stats_mhist_alloc(nbins, nm_eps). */
     gsl_histogram *mhist;
     long n_pooled;            /* network contacts pooled                    */
     long n_m_pooled;          /* of which m >= 1 - nm_eps                   */
     /* Scatter samples F_n/<F_n>, F_t/(mu <F_n>), per-packing normalisation. */
     long n_scatter, scatter_total;
     double *sc_fn, *sc_ft;
-} jam_point;
+} jam_point_stats;
 
 /* Read the jam-stats files, check that they agree, and aggregate.  Inputs
  * are ordered by (realization, path) first, so the result does not depend
  * on the command-line order.  Errors name the offending file. */
-jam_status jam_ps_aggregate(int n, const char *const *paths,
-                            const jam_ps_params *par, jam_point *pt);
-void jam_point_free(jam_point *pt);
+jam_status jam_point_stats_aggregate(int n, const char *const *paths,
+                            const jam_point_stats_params *par, jam_point_stats *pt);
+void jam_point_stats_free(jam_point_stats *pt);
 
 /* One row of CM.tsv per histogram bin k (0 <= k < bins): m = upper edge of
  * the bin (the last prints as 1), C = fraction of pooled contacts below it
  * (cumulative through bin k, so C = 1 on the last row and C = 1 - N_m/N_c on
  * the row m = 1 - nm_eps), P = density in the bin (count / (N_c width)); the
  * last bin has width nm_eps and holds the fully mobilised contacts. */
-int jam_ps_cm_rows(const jam_point *pt);
-void jam_ps_cm_row(const jam_point *pt, int k, double *m, double *c, double *p);
+int jam_point_stats_cm_rows(const jam_point_stats *pt);
+void jam_point_stats_cm_row(const jam_point_stats *pt, int k, double *m, double *c, double *p);
 
 #endif

@@ -36,7 +36,7 @@ static int append(char *buf, size_t size, size_t *len, const char *text)
     return 1;
 }
 
-char *jam_path_relative(const char *input, const char *output, char *buf, size_t size)
+char *jam_relpath(const char *input, const char *output, char *buf, size_t size)
 {
     char in_dir[PATH_MAX], out_dir[PATH_MAX];
     const char *in_name, *out_name;

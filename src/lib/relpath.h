@@ -13,6 +13,6 @@
  * it.  If a folder cannot be resolved (it does not exist: reading or writing
  * then fails anyway) or the result does not fit, INPUT is copied as given.
  * Returns BUF. */
-char *jam_path_relative(const char *input, const char *output, char *buf, size_t size);
+char *jam_relpath(const char *input, const char *output, char *buf, size_t size);
 
 #endif

@@ -386,18 +386,18 @@ void jam_scene_write_physics(FILE *f, const jam_scene *s)
     fprintf(f, "mu = %.17g\np_target = %.17g\n", s->mu, s->p_target);
 }
 
-jam_status jam_scene_to_meta(const jam_scene *s, jam_meta *m)
+jam_status jam_scene_to_meta(const jam_scene *s, jam_packing_meta *m)
 {
     char buf[4096];
-    jam_status st = jam_meta_set(m, "scene", s->name);
+    jam_status st = jam_packing_meta_set(m, "scene", s->name);
     for (int k = 0; k < NROWS && !st; k++) {
         format_row(buf, sizeof buf, s, &TABLE[k]);
-        st = jam_meta_set(m, TABLE[k].name, buf);
+        st = jam_packing_meta_set(m, TABLE[k].name, buf);
     }
     if (!st)
-        st = jam_meta_setf(m, "mu", "%.17g", s->mu);
+        st = jam_packing_meta_setf(m, "mu", "%.17g", s->mu);
     if (!st)
-        st = jam_meta_setf(m, "p_target", "%.17g", s->p_target);
+        st = jam_packing_meta_setf(m, "p_target", "%.17g", s->p_target);
     return st;
 }
 

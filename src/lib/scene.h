@@ -85,7 +85,7 @@ jam_status jam_scene_validate(const jam_scene *s);
  * (same content => same bytes, so Make reruns a point only when it changed). */
 void jam_scene_write_physics(FILE *f, const jam_scene *s);
 /* Record every parameter into packing metadata. */
-jam_status jam_scene_to_meta(const jam_scene *s, jam_meta *m);
+jam_status jam_scene_to_meta(const jam_scene *s, jam_packing_meta *m);
 /* --help text: one line per key with type, default, unit, range and doc. */
 void jam_scene_print_help(FILE *f);
 

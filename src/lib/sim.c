@@ -59,7 +59,7 @@ static inline __attribute__((always_inline)) ATTR void                          
 pairs_##SUF(jam_sim *s, const int HERTZ, const int FRIC, const int DASH)               \
 {                                                                                      \
     typedef __typeof__((V){0} < (V){0}) VM;   /* lane mask: all ones or zero */       \
-    jam_nlist *nl = &s->nl;                                                            \
+    jam_neighbor_list *nl = &s->nl;                                                            \
     const int np = nl->npairs, jslot = nl->jslot;                                      \
     const double L = s->L, hL = 0.5 * L, rs = s->rs;                                   \
     const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;        \
@@ -295,7 +295,7 @@ DEFINE_PAIRS(w8, __attribute__((target("avx512f"))), jam_v8d, jam_v8i, 8, _mm512
 static inline __attribute__((always_inline)) void
 sum_slots(jam_sim *s, const int FRIC)
 {
-    const jam_nlist *nl = &s->nl;
+    const jam_neighbor_list *nl = &s->nl;
     const int *restrict start = nl->adj_start, *restrict adj = nl->adj;
     const double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
     const double *restrict stq = nl->slot_tq;
@@ -526,7 +526,7 @@ void jam_sim_free(jam_sim *s)
     free(s->fx); free(s->fy); free(s->tq); free(s->r0);
     free(s->invm0); free(s->invI0);
     free(s->pair_r0i); free(s->pair_r0j); free(s->pair_rstar0); free(s->pair_mstar0);
-    jam_nlist_free(&s->nl);
+    jam_neighbor_free(&s->nl);
     memset(s, 0, sizeof *s);
 }
 
@@ -650,7 +650,7 @@ static jam_status common_setup(jam_sim *s)
         return JAM_FAIL(JAM_ERR_INPUT,
                         "n = %d is too small for its box (L = %.3g < 2 x interaction range %.3g)",
                         s->n, s->L, cut);
-    jam_status st = jam_nlist_init(&s->nl, s->n, s->friction);
+    jam_status st = jam_neighbor_init(&s->nl, s->n, s->friction);
     if (!st)
         st = jam_sim_evaluate(s);
     if (!st)
@@ -790,7 +790,7 @@ jam_status jam_sim_init_from(jam_sim *s, const jam_scene *sc, const jam_packing 
 
 static jam_status rebuild(jam_sim *s)
 {
-    jam_status st = jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
+    jam_status st = jam_neighbor_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max,
                                     s->L, s->sc.skin * s->rs);
     s->disp = 0.0;
     return st;
@@ -801,7 +801,7 @@ static jam_status rebuild(jam_sim *s)
  * renewed after every list build, wherever it happened. */
 static jam_status pair_constants(jam_sim *s)
 {
-    jam_nlist *nl = &s->nl;
+    jam_neighbor_list *nl = &s->nl;
     if (!nl->rebuilt && s->pair_cap >= nl->cap)
         return JAM_OK;
     if (s->pair_cap < nl->cap) {
@@ -861,7 +861,7 @@ jam_status jam_sim_evaluate(jam_sim *s)
 
 static jam_status evaluate_now(jam_sim *s)
 {
-    if (jam_nlist_stale(&s->nl, s->x, s->y, s->rs, s->r0max, s->L)) {
+    if (jam_neighbor_stale(&s->nl, s->x, s->y, s->rs, s->r0max, s->L)) {
         jam_status st = rebuild(s);
         if (st)
             return st;
@@ -877,7 +877,7 @@ static jam_status evaluate_now(jam_sim *s)
  * only that it is rebuilt before a pair outside it can touch. */
 static jam_status evaluate_step(jam_sim *s)
 {
-    const jam_nlist *nl = &s->nl;
+    const jam_neighbor_list *nl = &s->nl;
     double growth = 2.0 * fabs(s->rs - nl->rs0) * s->r0max;
     if (2.0 * s->disp + growth >= 0.999 * nl->skin_abs) {
         s->disp = max_disp(s);

@@ -56,7 +56,7 @@ struct jam_sim {
     jam_drift_fn drift;          /* the step's two passes over the grains,    */
     jam_kick_fn kick;            /* ... at the same vector width              */
     const char *force_kernel;    /* its name                                  */
-    jam_nlist nl;
+    jam_neighbor_list nl;
     /* internal: cached constants of the force loop */
     double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
     double disp;                 /* bound on any grain's move since the last list build */

@@ -139,7 +139,7 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
     s->controller = (int)controller;
     s->converged = 0;
     jam_sim_update_mass_scale(s);
-    TRY(jam_nlist_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max, s->L,
+    TRY(jam_neighbor_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max, s->L,
                         s->sc.skin * s->rs));
     for (int c = 0, p = 0; c < nt; c++) {
         while (p < s->nl.npairs &&

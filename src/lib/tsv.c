@@ -101,7 +101,7 @@ static int parse_number(const char *s, double *out)
     return 0;
 }
 
-jam_status jam_table_read(const char *path, jam_table *t)
+jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
 {
     memset(t, 0, sizeof *t);
     FILE *f = fopen(path, "r");
@@ -230,7 +230,7 @@ fail:
     return st;
 }
 
-void jam_table_free(jam_table *t)
+void jam_tsv_table_free(jam_tsv_table *t)
 {
     if (!t) return;
     for (int i = 0; i < t->ncols; i++) free(t->name ? t->name[i] : NULL);
@@ -241,17 +241,17 @@ void jam_table_free(jam_table *t)
     memset(t, 0, sizeof *t);
 }
 
-int jam_table_col(const jam_table *t, const char *name)
+int jam_tsv_table_col(const jam_tsv_table *t, const char *name)
 {
     for (int c = 0; c < t->ncols; c++)
         if (strcmp(t->name[c], name) == 0) return c;
     return -1;
 }
 
-jam_status jam_table_require_col(const jam_table *t, const char *path,
+jam_status jam_tsv_table_require_col(const jam_tsv_table *t, const char *path,
                                  const char *name, int *col)
 {
-    *col = jam_table_col(t, name);
+    *col = jam_tsv_table_col(t, name);
     if (*col < 0)
         return JAM_FAIL(JAM_ERR_INPUT, "%s: required column '%s' is missing",
                         path ? path : "(table)", name);
@@ -301,7 +301,7 @@ void jam_tsv_warn(jam_tsv_writer *w, const char *tool, const char *fmt, ...)
 void jam_tsv_input(jam_tsv_writer *w, const char *key, const char *input, const char *suffix)
 {
     char rel[PATH_MAX];
-    jam_tsv_comment(w, "%s: %s%s", key, jam_path_relative(input, w->path, rel, sizeof rel),
+    jam_tsv_comment(w, "%s: %s%s", key, jam_relpath(input, w->path, rel, sizeof rel),
                     suffix);
 }
 

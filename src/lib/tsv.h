@@ -19,16 +19,16 @@ typedef struct {
     double *v;             /* nrows * ncols values, row-major           */
     int ncomments;
     char **comment;        /* '#' lines without the leading "# "        */
-} jam_table;
+} jam_tsv_table;
 
-jam_status jam_table_read(const char *path, jam_table *t);
-void jam_table_free(jam_table *t);
-int jam_table_col(const jam_table *t, const char *name);   /* -1 if absent */
-/* Like jam_table_col, but a missing column is JAM_ERR_INPUT naming `path`
+jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t);
+void jam_tsv_table_free(jam_tsv_table *t);
+int jam_tsv_table_col(const jam_tsv_table *t, const char *name);   /* -1 if absent */
+/* Like jam_tsv_table_col, but a missing column is JAM_ERR_INPUT naming `path`
  * (may be NULL) and the column. */
-jam_status jam_table_require_col(const jam_table *t, const char *path,
+jam_status jam_tsv_table_require_col(const jam_tsv_table *t, const char *path,
                                  const char *name, int *col);
-static inline double jam_table_get(const jam_table *t, int row, int col)
+static inline double jam_tsv_table_get(const jam_tsv_table *t, int row, int col)
 {
     return t->v[(size_t)row * t->ncols + col];
 }

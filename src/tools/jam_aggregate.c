@@ -45,7 +45,7 @@ static const char *usage_text =
     "      truncated/corrupt, mixed mu/p_target/parameters, repeated\n"
     "      realization), 4 I/O error, 8 out of memory.\n";
 
-static void provenance(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
+static void provenance(jam_tsv_writer *w, int n, char **in, const jam_point_stats *pt)
 {
     jam_tsv_comment(w, "tool: jam_aggregate");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
@@ -71,8 +71,8 @@ static void split_doc(const char *doc, char *unit, size_t nu, const char **meani
 
 enum { NPOINT = 4 + 4 * JAM_PS_NX };
 
-static void write_point(jam_tsv_writer *w, int n, char **in, const jam_point *pt,
-                        const jam_ps_params *par)
+static void write_point(jam_tsv_writer *w, int n, char **in, const jam_point_stats *pt,
+                        const jam_point_stats_params *par)
 {
     static char names[NPOINT][64], docs[NPOINT][256];
     const char *np[NPOINT], *dp[NPOINT];
@@ -93,8 +93,8 @@ static void write_point(jam_tsv_writer *w, int n, char **in, const jam_point *pt
     for (int j = 0; j < JAM_PS_NX; j++) {
         char unit[32];
         const char *meaning;
-        split_doc(jam_ps_x_doc[j], unit, sizeof unit, &meaning);
-        const char *x = jam_ps_x_name[j];
+        split_doc(jam_point_stats_x_doc[j], unit, sizeof unit, &meaning);
+        const char *x = jam_point_stats_x_name[j];
         int b = 4 + 4 * j;
         snprintf(names[b], sizeof names[b], "%s", x);
         snprintf(docs[b], sizeof docs[b], "%s, mean over used realizations of: %s",
@@ -125,7 +125,7 @@ static void write_point(jam_tsv_writer *w, int n, char **in, const jam_point *pt
     jam_tsv_row(w, row);
 }
 
-static void write_cm(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
+static void write_cm(jam_tsv_writer *w, int n, char **in, const jam_point_stats *pt)
 {
     provenance(w, n, in, pt);
     jam_tsv_comment(w, "pooled: %ld network contacts of %d used realizations, "
@@ -135,7 +135,7 @@ static void write_cm(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
     jam_tsv_comment(w, "grid: %d regular bins on [0, 1), the last one ending at "
                     "1 - nm_eps, then one bin [1 - nm_eps, 1] of the fully "
                     "mobilised contacts (m above 1 by rounding counted there)",
-                    jam_ps_cm_rows(pt) - 1);
+                    jam_point_stats_cm_rows(pt) - 1);
     const char *names[3] = {"m", "C", "P"};
     const char *docs[3] = {
         "1, upper edge of the bin of mobilisation m = |F_t|/(mu F_n); the row "
@@ -146,14 +146,14 @@ static void write_cm(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
         "1, probability density of m in the bin ending at m (the last bin has "
             "width nm_eps, so its P is the mobilised fraction / nm_eps)"};
     jam_tsv_columns(w, 3, names, docs);
-    for (int k = 0; k < jam_ps_cm_rows(pt); k++) {
+    for (int k = 0; k < jam_point_stats_cm_rows(pt); k++) {
         double row[3];
-        jam_ps_cm_row(pt, k, &row[0], &row[1], &row[2]);
+        jam_point_stats_cm_row(pt, k, &row[0], &row[1], &row[2]);
         jam_tsv_row(w, row);
     }
 }
 
-static void write_scatter(jam_tsv_writer *w, int n, char **in, const jam_point *pt)
+static void write_scatter(jam_tsv_writer *w, int n, char **in, const jam_point_stats *pt)
 {
     provenance(w, n, in, pt);
     jam_tsv_comment(w, "samples: %ld of %ld network contacts%s", pt->n_scatter,
@@ -176,7 +176,7 @@ static int cmp_str(const void *a, const void *b)
 }
 
 static jam_status run(const char *out, const char *cm, const char *sc, int n,
-                      char **argin, const jam_ps_params *par)
+                      char **argin, const jam_point_stats_params *par)
 {
     /* The provenance lists the inputs sorted, so that, like the numbers, the
      * bytes of every output do not depend on the command-line order. */
@@ -185,11 +185,11 @@ static jam_status run(const char *out, const char *cm, const char *sc, int n,
         return JAM_FAIL(JAM_ERR_NOMEM, "input list");
     memcpy(in, argin, (size_t)n * sizeof *in);
     qsort(in, (size_t)n, sizeof *in, cmp_str);
-    jam_point pt;
+    jam_point_stats pt;
     jam_tsv_writer w[3];
     const char *paths[3] = {out, cm, sc};
     memset(w, 0, sizeof w);
-    jam_status s = jam_ps_aggregate(n, (const char *const *)in, par, &pt);
+    jam_status s = jam_point_stats_aggregate(n, (const char *const *)in, par, &pt);
     if (s) {
         free(in);
         return s;
@@ -230,7 +230,7 @@ static jam_status run(const char *out, const char *cm, const char *sc, int n,
             fprintf(stderr, "jam_aggregate: note: mu = 0, mobilisation undefined: "
                     "C, P and ft_mu are nan\n");
     }
-    jam_point_free(&pt);
+    jam_point_stats_free(&pt);
     free(in);
     return s;
 }
@@ -250,7 +250,7 @@ int main(int argc, char **argv)
         {NULL, 0, NULL, 0},
     };
     gsl_set_error_handler_off();   /* errors are values, GSL must not abort */
-    jam_ps_params par = jam_ps_defaults();
+    jam_point_stats_params par = jam_point_stats_defaults();
     const char *out = NULL, *cm = NULL, *sc = NULL;
     long v = 0;
     jam_status st = JAM_OK;
@@ -262,19 +262,19 @@ int main(int argc, char **argv)
         case 's': sc = optarg; break;
         /* a bad number is bad input (exit 3), named with its option */
         case 'b':
-            st = jam_option_long("--bootstrap", optarg, 1, 10000000, &v);
+            st = jam_parse_option_long("--bootstrap", optarg, 1, 10000000, &v);
             par.n_boot = (int)v;
             break;
         case 'S':
-            st = jam_option_long("--seed", optarg, 0, LONG_MAX, &v);
+            st = jam_parse_option_long("--seed", optarg, 0, LONG_MAX, &v);
             par.seed = (unsigned long)v;
             break;
         case OPT_BINS:
-            st = jam_option_long("--bins", optarg, 2, 100000, &v);
+            st = jam_parse_option_long("--bins", optarg, 2, 100000, &v);
             par.nbins = (int)v;
             break;
         case OPT_SCMAX:
-            st = jam_option_long("--scatter-max", optarg, 0, LONG_MAX, &v);
+            st = jam_parse_option_long("--scatter-max", optarg, 0, LONG_MAX, &v);
             par.scatter_max = v;
             break;
         case 'h': fputs(usage_text, stdout); return 0;

@@ -84,15 +84,15 @@ static jam_status write_tsv(jam_tsv_writer *w, const char *path, const char *in,
     jam_tsv_comment(w, "z_min: %d (iterative rattler removal)", st->par.z_min);
     jam_tsv_comment(w, "nm_eps: %.10g (n_m counts m >= 1 - nm_eps)", st->par.nm_eps);
     jam_tsv_comment(w, "iso_tol: %.10g", st->par.iso_tol);
-    jam_tsv_columns(w, JAM_CS_NCOLS, jam_cs_col_name, jam_cs_col_doc);
+    jam_tsv_columns(w, JAM_CS_NCOLS, jam_contact_stats_col_name, jam_contact_stats_col_doc);
     double row[JAM_CS_NCOLS];
-    jam_cs_row(st, row);
+    jam_contact_stats_row(st, row);
     jam_tsv_row(w, row);
     return JAM_OK;
 }
 
 static jam_status run(const char *in, const char *out, const char *tsv,
-                      const jam_cs_params *par, int have_real, long real)
+                      const jam_contact_stats_params *par, int have_real, long real)
 {
     jam_packing pk;
     jam_contact_stats st;
@@ -103,7 +103,7 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     if (s)
         return s;
     if (!have_real) {
-        const char *v = jam_meta_get(&pk.meta, "realization");
+        const char *v = jam_packing_meta_get(&pk.meta, "realization");
         real = -1;
         if (v && !jam_parse_long(v, &real)) {
             s = JAM_FAIL(JAM_ERR_INPUT, "%s: parameter realization = '%s' is not "
@@ -111,7 +111,7 @@ static jam_status run(const char *in, const char *out, const char *tsv,
             goto done;
         }
     }
-    s = jam_cs_analyse(&pk, par, real, in, &st);
+    s = jam_contact_stats_analyse(&pk, par, real, in, &st);
     if (s)
         goto done;
     /* The table is committed first and the HDF5 file (the Make target) last,
@@ -127,7 +127,7 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     /* the packing as seen from the statistics' folder: not where the data
      * folder lies (FORMATS.md 2) */
     char in_rel[PATH_MAX];
-    s = jam_cs_write(out, &st, jam_path_relative(in, out, in_rel, sizeof in_rel));
+    s = jam_contact_stats_write(out, &st, jam_relpath(in, out, in_rel, sizeof in_rel));
     if (s) {
         if (tsv)
             unlink(tsv);
@@ -137,7 +137,7 @@ static jam_status run(const char *in, const char *out, const char *tsv,
 done:
     if (s && w.tmp)
         jam_tsv_abort(&w);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
     return s;
 }
@@ -157,7 +157,7 @@ int main(int argc, char **argv)
     };
     /* Library code reports errors as values; GSL must not abort instead. */
     gsl_set_error_handler_off();
-    jam_cs_params par = jam_cs_defaults();
+    jam_contact_stats_params par = jam_contact_stats_defaults();
     const char *out = NULL, *tsv = NULL;
     int have_real = 0;
     long real = -1, zmin = 0;
@@ -174,12 +174,12 @@ int main(int argc, char **argv)
             real = (long)num;
             have_real = 1;
             break;
-        case 'w': st = jam_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
+        case 'w': st = jam_parse_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
         case 'z':
-            st = jam_option_long("--zmin", optarg, 0, 64, &zmin);
+            st = jam_parse_option_long("--zmin", optarg, 0, 64, &zmin);
             par.z_min = (int)zmin;
             break;
-        case OPT_ISO_TOL: st = jam_option_double("--iso-tol", optarg, 0, HUGE_VAL, &par.iso_tol); break;
+        case OPT_ISO_TOL: st = jam_parse_option_double("--iso-tol", optarg, 0, HUGE_VAL, &par.iso_tol); break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }

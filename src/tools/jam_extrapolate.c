@@ -165,15 +165,15 @@ static void group_free(mu_group *g)
     memset(g, 0, sizeof *g);
 }
 
-static jam_status build_group(const options *o, const jam_table *pt,
-                              const point_cols *pc, const jam_table *rt,
+static jam_status build_group(const options *o, const jam_tsv_table *pt,
+                              const point_cols *pc, const jam_tsv_table *rt,
                               const real_cols *rc, double mu, mu_group *g)
 {
     memset(g, 0, sizeof *g);
     int n = 0;
     for (int r = 0; r < pt->nrows; r++)
-        if (jam_table_get(pt, r, pc->c_mu) == mu &&
-            jam_table_get(pt, r, pc->c_p) <= o->p_max)
+        if (jam_tsv_table_get(pt, r, pc->c_mu) == mu &&
+            jam_tsv_table_get(pt, r, pc->c_p) <= o->p_max)
             n++;
     g->prow = malloc((size_t)(n ? n : 1) * sizeof *g->prow);
     g->p = malloc((size_t)(n ? n : 1) * sizeof *g->p);
@@ -183,8 +183,8 @@ static jam_status build_group(const options *o, const jam_table *pt,
         return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     /* Insertion in p order (a handful of pressures per mu). */
     for (int r = 0; r < pt->nrows; r++) {
-        if (jam_table_get(pt, r, pc->c_mu) != mu) continue;
-        double p = jam_table_get(pt, r, pc->c_p);
+        if (jam_tsv_table_get(pt, r, pc->c_mu) != mu) continue;
+        double p = jam_tsv_table_get(pt, r, pc->c_p);
         if (!(p <= o->p_max)) continue;
         if (!(p > 0))
             return JAM_FAIL(JAM_ERR_INPUT, "%s: mu = %g: p_target = %g (must be > 0)",
@@ -204,11 +204,11 @@ static jam_status build_group(const options *o, const jam_table *pt,
     for (int j = 0; j < g->np; j++) {
         int cnt = 0;
         for (int r = 0; r < rt->nrows; r++)
-            if (same_value(jam_table_get(rt, r, rc->c_mu), mu) &&
-                same_value(jam_table_get(rt, r, rc->c_p), g->p[j]) &&
-                jam_table_get(rt, r, rc->c_conv) != 0)
+            if (same_value(jam_tsv_table_get(rt, r, rc->c_mu), mu) &&
+                same_value(jam_tsv_table_get(rt, r, rc->c_p), g->p[j]) &&
+                jam_tsv_table_get(rt, r, rc->c_conv) != 0)
                 cnt++;
-        double nreal = jam_table_get(pt, g->prow[j], pc->c_nreal);
+        double nreal = jam_tsv_table_get(pt, g->prow[j], pc->c_nreal);
         if (cnt == 0)
             return JAM_FAIL(JAM_ERR_INPUT,
                             "%s: no converged realization for mu = %g, p_target = %g",
@@ -223,16 +223,16 @@ static jam_status build_group(const options *o, const jam_table *pt,
         if (!g->rrow[j]) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         g->nr[j] = 0;
         for (int r = 0; r < rt->nrows; r++)
-            if (same_value(jam_table_get(rt, r, rc->c_mu), mu) &&
-                same_value(jam_table_get(rt, r, rc->c_p), g->p[j]) &&
-                jam_table_get(rt, r, rc->c_conv) != 0) {
+            if (same_value(jam_tsv_table_get(rt, r, rc->c_mu), mu) &&
+                same_value(jam_tsv_table_get(rt, r, rc->c_p), g->p[j]) &&
+                jam_tsv_table_get(rt, r, rc->c_conv) != 0) {
                 for (int x = 0; x < NMEAS; x++)
-                    if (!isfinite(jam_table_get(rt, r, rc->c_x[x])))
+                    if (!isfinite(jam_tsv_table_get(rt, r, rc->c_x[x])))
                         return JAM_FAIL(JAM_ERR_INPUT,
                                         "%s: data row %d (mu = %g, p_target = %g, "
                                         "converged): %s is %g",
                                         o->reals, r + 1, mu, g->p[j], xname[x],
-                                        jam_table_get(rt, r, rc->c_x[x]));
+                                        jam_tsv_table_get(rt, r, rc->c_x[x]));
                 g->rrow[j][g->nr[j]++] = r;
             }
     }
@@ -243,10 +243,10 @@ static jam_status build_group(const options *o, const jam_table *pt,
 #define NCOL (2 + NX * NPERX)
 
 /* Value of X for one realization row. */
-static double real_value(const jam_table *rt, const real_cols *rc, int r, int x)
+static double real_value(const jam_tsv_table *rt, const real_cols *rc, int r, int x)
 {
-    if (x < NMEAS) return jam_table_get(rt, r, rc->c_x[x]);
-    return jam_table_get(rt, r, rc->c_x[X_Z]) - 3.0 - jam_table_get(rt, r, rc->c_x[X_NM]);
+    if (x < NMEAS) return jam_tsv_table_get(rt, r, rc->c_x[x]);
+    return jam_tsv_table_get(rt, r, rc->c_x[X_Z]) - 3.0 - jam_tsv_table_get(rt, r, rc->c_x[X_NM]);
 }
 
 /* The exponent fitted freely on the range the rule chose: means with errors
@@ -277,8 +277,8 @@ static void free_exponent(const jam_p0fit *f, const mu_group *g, double *const *
     free(mean);
 }
 
-static jam_status do_mu(const options *o, const jam_table *pt, const point_cols *pc,
-                        const jam_table *rt, const real_cols *rc, double mu,
+static jam_status do_mu(const options *o, const jam_tsv_table *pt, const point_cols *pc,
+                        const jam_tsv_table *rt, const real_cols *rc, double mu,
                         jam_tsv_writer *w, double *row)
 {
     mu_group g;
@@ -339,30 +339,30 @@ done:
 
 static jam_status run(const options *o)
 {
-    jam_table pt = {0}, rt = {0};
+    jam_tsv_table pt = {0}, rt = {0};
     jam_tsv_writer w = {0};
     double *mus = NULL, *rows = NULL;
     char *names[NCOL] = {0}, *docs[NCOL] = {0};
-    jam_status st = jam_table_read(o->points, &pt);
+    jam_status st = jam_tsv_table_read(o->points, &pt);
     if (st) goto done;
-    st = jam_table_read(o->reals, &rt);
+    st = jam_tsv_table_read(o->reals, &rt);
     if (st) goto done;
 
     point_cols pc;
     real_cols rc;
-    if ((st = jam_table_require_col(&pt, o->points, "mu", &pc.c_mu)) ||
-        (st = jam_table_require_col(&pt, o->points, "p_target", &pc.c_p)) ||
-        (st = jam_table_require_col(&pt, o->points, "n_real", &pc.c_nreal)) ||
-        (st = jam_table_require_col(&rt, o->reals, "mu", &rc.c_mu)) ||
-        (st = jam_table_require_col(&rt, o->reals, "p_target", &rc.c_p)) ||
-        (st = jam_table_require_col(&rt, o->reals, "converged", &rc.c_conv)))
+    if ((st = jam_tsv_table_require_col(&pt, o->points, "mu", &pc.c_mu)) ||
+        (st = jam_tsv_table_require_col(&pt, o->points, "p_target", &pc.c_p)) ||
+        (st = jam_tsv_table_require_col(&pt, o->points, "n_real", &pc.c_nreal)) ||
+        (st = jam_tsv_table_require_col(&rt, o->reals, "mu", &rc.c_mu)) ||
+        (st = jam_tsv_table_require_col(&rt, o->reals, "p_target", &rc.c_p)) ||
+        (st = jam_tsv_table_require_col(&rt, o->reals, "converged", &rc.c_conv)))
         goto done;
     for (int x = 0; x < NMEAS; x++) {
         char se_name[64];
         snprintf(se_name, sizeof se_name, "%s_se", xname[x]);
-        if ((st = jam_table_require_col(&pt, o->points, xname[x], &pc.c_x[x])) ||
-            (st = jam_table_require_col(&pt, o->points, se_name, &pc.c_se[x])) ||
-            (st = jam_table_require_col(&rt, o->reals, xname[x], &rc.c_x[x])))
+        if ((st = jam_tsv_table_require_col(&pt, o->points, xname[x], &pc.c_x[x])) ||
+            (st = jam_tsv_table_require_col(&pt, o->points, se_name, &pc.c_se[x])) ||
+            (st = jam_tsv_table_require_col(&rt, o->reals, xname[x], &rc.c_x[x])))
             goto done;
     }
     if (pt.nrows == 0) {
@@ -370,10 +370,10 @@ static jam_status run(const options *o)
         goto done;
     }
     for (int r = 0; r < pt.nrows; r++)
-        if (!isfinite(jam_table_get(&pt, r, pc.c_mu)) ||
-            jam_table_get(&pt, r, pc.c_mu) < 0) {
+        if (!isfinite(jam_tsv_table_get(&pt, r, pc.c_mu)) ||
+            jam_tsv_table_get(&pt, r, pc.c_mu) < 0) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s: data row %d: mu = %g", o->points,
-                          r + 1, jam_table_get(&pt, r, pc.c_mu));
+                          r + 1, jam_tsv_table_get(&pt, r, pc.c_mu));
             goto done;
         }
 
@@ -383,7 +383,7 @@ static jam_status run(const options *o)
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
-    for (int r = 0; r < pt.nrows; r++) mus[r] = jam_table_get(&pt, r, pc.c_mu);
+    for (int r = 0; r < pt.nrows; r++) mus[r] = jam_tsv_table_get(&pt, r, pc.c_mu);
     qsort(mus, (size_t)pt.nrows, sizeof *mus, cmp_double);
     int nmu = 0;
     for (int r = 0; r < pt.nrows; r++)
@@ -455,8 +455,8 @@ done:
     }
     free(rows);
     free(mus);
-    jam_table_free(&pt);
-    jam_table_free(&rt);
+    jam_tsv_table_free(&pt);
+    jam_tsv_table_free(&rt);
     return st;
 }
 
@@ -496,13 +496,13 @@ int main(int argc, char **argv)
             else st = JAM_FAIL(JAM_ERR_USAGE, "--range must be rule or all, not '%s'",
                                optarg);
             break;
-        case O_BOOT: st = jam_option_long("--boot", optarg, 2, 100000000, &o.boot); break;
+        case O_BOOT: st = jam_parse_option_long("--boot", optarg, 2, 100000000, &o.boot); break;
         case O_SEED:
-            st = jam_option_long("--seed", optarg, 0, 4294967295L, &lv);
+            st = jam_parse_option_long("--seed", optarg, 0, 4294967295L, &lv);
             o.seed = (unsigned long)lv;
             break;
         case O_PMAX:
-            st = jam_option_double("--p-max", optarg, 1e-300, HUGE_VAL, &o.p_max);
+            st = jam_parse_option_double("--p-max", optarg, 1e-300, HUGE_VAL, &o.p_max);
             break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);

@@ -265,7 +265,7 @@ int main(int argc, char **argv)
         else if (c == 'j') jobs_path = optarg, slurm = 1;
         else if (c == 'q') queue_source = optarg;
         else if (c == 'n') {
-            jam_status st = jam_option_long("--expect", optarg, 0, LONG_MAX, &expect);
+            jam_status st = jam_parse_option_long("--expect", optarg, 0, LONG_MAX, &expect);
             if (st) {   /* bad input, exit 3, like every tool's bad number */
                 fprintf(stderr, "jam_log: error: %s\n", jam_last_error());
                 return jam_exit_code(st);

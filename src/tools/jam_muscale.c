@@ -158,20 +158,20 @@ static int cmp_idx(const void *a, const void *b)
 
 static jam_status read_series(const options *o, jam_tsv_writer *w, series *s)
 {
-    jam_table t;
+    jam_tsv_table t;
     memset(s, 0, sizeof *s);
-    jam_status st = jam_table_read(o->zero, &t);
+    jam_status st = jam_tsv_table_read(o->zero, &t);
     if (st) return st;
     int cmu, cz, czs, czf, cp, cps, cpf;
     int *idx = NULL;
     double *mu_raw = NULL;
-    if ((st = jam_table_require_col(&t, o->zero, "mu", &cmu)) ||
-        (st = jam_table_require_col(&t, o->zero, "z0", &cz)) ||
-        (st = jam_table_require_col(&t, o->zero, "z0_se", &czs)) ||
-        (st = jam_table_require_col(&t, o->zero, "z_fit", &czf)) ||
-        (st = jam_table_require_col(&t, o->zero, "phi_pR0", &cp)) ||
-        (st = jam_table_require_col(&t, o->zero, "phi_pR0_se", &cps)) ||
-        (st = jam_table_require_col(&t, o->zero, "phi_pR_fit", &cpf)))
+    if ((st = jam_tsv_table_require_col(&t, o->zero, "mu", &cmu)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "z0", &cz)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "z0_se", &czs)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "z_fit", &czf)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "phi_pR0", &cp)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "phi_pR0_se", &cps)) ||
+        (st = jam_tsv_table_require_col(&t, o->zero, "phi_pR_fit", &cpf)))
         goto done;
     int n = t.nrows;
     s->mu = malloc(5 * (size_t)(n ? n : 1) * sizeof *s->mu);
@@ -185,7 +185,7 @@ static jam_status read_series(const options *o, jam_tsv_writer *w, series *s)
     s->sz = s->mu + 2 * n;
     s->phi = s->mu + 3 * n;
     s->sphi = s->mu + 4 * n;
-    for (int r = 0; r < n; r++) mu_raw[r] = jam_table_get(&t, r, cmu);
+    for (int r = 0; r < n; r++) mu_raw[r] = jam_tsv_table_get(&t, r, cmu);
     for (int r = 0; r < n; r++) idx[r] = r;
     g_mu = mu_raw;
     qsort(idx, (size_t)n, sizeof *idx, cmp_idx);
@@ -200,9 +200,9 @@ static jam_status read_series(const options *o, jam_tsv_writer *w, series *s)
             st = JAM_FAIL(JAM_ERR_INPUT, "%s: two rows for mu = %g", o->zero, mu);
             goto done;
         }
-        double z = jam_table_get(&t, r, cz), sz = jam_table_get(&t, r, czs);
-        double phi = jam_table_get(&t, r, cp), sphi = jam_table_get(&t, r, cps);
-        int usable = jam_table_get(&t, r, czf) != 0 && jam_table_get(&t, r, cpf) != 0 &&
+        double z = jam_tsv_table_get(&t, r, cz), sz = jam_tsv_table_get(&t, r, czs);
+        double phi = jam_tsv_table_get(&t, r, cp), sphi = jam_tsv_table_get(&t, r, cps);
+        int usable = jam_tsv_table_get(&t, r, czf) != 0 && jam_tsv_table_get(&t, r, cpf) != 0 &&
                      isfinite(z) && isfinite(phi) && sz > 0 && sphi > 0 &&
                      isfinite(sz) && isfinite(sphi);
         if (!usable) {
@@ -220,7 +220,7 @@ static jam_status read_series(const options *o, jam_tsv_writer *w, series *s)
 done:
     free(idx);
     free(mu_raw);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     if (st) series_free(s);
     return st;
 }
@@ -246,7 +246,7 @@ static int select_range(const series *s, double lo, double hi, int hi_open, doub
 /* The outcome of a law: its column, and its reason as the comment
  * "<name>: <why>" that jam_verify quotes. */
 static void record(jam_tsv_writer *w, double *row, int col, const char *name,
-                   const jam_law *law)
+                   const jam_mulaw *law)
 {
     row[col] = law->status;
     jam_tsv_comment(w, "%s: %s", name, law->why);
@@ -258,7 +258,7 @@ static void record(jam_tsv_writer *w, double *row, int col, const char *name,
 _Static_assert(C_a_chi2dof == C_z00 + 4 && C_b_chi2dof == C_phi00 + 4 &&
                C_a_amp_se == C_a_amp + 1 && C_b_amp_se == C_b_amp + 1,
                "put_small_mu: column order of COLS");
-static void put_small_mu(double *row, const jam_law *l, int lim, int amp)
+static void put_small_mu(double *row, const jam_mulaw *l, int lim, int amp)
 {
     if (l->status != JAM_LAW_OK) return;
     row[lim] = l->fit.par[JAM_POW_Y0];
@@ -276,7 +276,7 @@ static void put_small_mu(double *row, const jam_law *l, int lim, int amp)
 _Static_assert(C_c_chi2dof == C_c + 2 && C_e_chi2dof == C_e + 2 &&
                C_c_amp_se == C_c_amp + 1 && C_e_amp_se == C_e_amp + 1,
                "put_relation: column order of COLS");
-static int put_relation(double *row, const jam_law *l, int k, int amp, int n)
+static int put_relation(double *row, const jam_mulaw *l, int k, int amp, int n)
 {
     if (l->status != JAM_LAW_OK) return 0;
     row[k] = l->fit.par[JAM_OP_K];
@@ -288,7 +288,7 @@ static int put_relation(double *row, const jam_law *l, int k, int amp, int n)
     return 1;
 }
 
-static void need(jam_law *law, const char *what, const char *needs)
+static void need(jam_mulaw *law, const char *what, const char *needs)
 {
     memset(law, 0, sizeof *law);
     law->status = JAM_LAW_NO_DATA;
@@ -338,14 +338,14 @@ static jam_status run(const options *o)
     }
     double *mu = buf, *z = buf + n, *sz = buf + 2 * n, *phi = buf + 3 * n,
            *sphi = buf + 4 * n;
-    jam_law la, lb, lc, linf_z, linf_p, le;
+    jam_mulaw la, lb, lc, linf_z, linf_p, le;
     int m;
 
     /* (a), (b): small mu. */
     m = select_range(&s, 0, o->small_mu_max, 0, mu, z, sz, phi, sphi);
     row[C_n_small] = m;
-    if ((st = jam_law_small_mu(m, mu, z, sz, "z0", &la)) ||
-        (st = jam_law_small_mu(m, mu, phi, sphi, "phi_pR0", &lb)))
+    if ((st = jam_mulaw_small_mu(m, mu, z, sz, "z0", &la)) ||
+        (st = jam_mulaw_small_mu(m, mu, phi, sphi, "phi_pR0", &lb)))
         goto done;
     record(&w, row, C_a_fit, "a_fit", &la);
     record(&w, row, C_b_fit, "b_fit", &lb);
@@ -357,7 +357,7 @@ static jam_status run(const options *o)
         m = select_range(&s, 0, o->c_mu_max, 0, mu, z, sz, phi, sphi);
         char what[96];
         snprintf(what, sizeof what, "z00 - z0 vs phi00 - phi_pR0 (mu <= %g)", o->c_mu_max);
-        if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phi00], row[C_phi00_se],
+        if ((st = jam_mulaw_offset(m, mu, phi, sphi, z, sz, row[C_phi00], row[C_phi00_se],
                                  row[C_z00], row[C_z00_se], +1, 0, what, used, &lc)))
             goto done;
         if (put_relation(row, &lc, C_c, C_c_amp, C_n_c)) {
@@ -378,11 +378,11 @@ static jam_status run(const options *o)
     /* Plateau: zinf, phiinf. */
     m = select_range(&s, o->plateau_mu_min, INFINITY, 0, mu, z, sz, phi, sphi);
     row[C_n_plateau] = m;
-    if ((st = jam_law_plateau(m, z, sz, "zinf: z0 at mu >= plateau_mu_min", &linf_z)) ||
-        (st = jam_law_plateau(m, phi, sphi, "phiinf: phi_pR0 at mu >= plateau_mu_min",
+    if ((st = jam_mulaw_plateau(m, z, sz, "zinf: z0 at mu >= plateau_mu_min", &linf_z)) ||
+        (st = jam_mulaw_plateau(m, phi, sphi, "phiinf: phi_pR0 at mu >= plateau_mu_min",
                               &linf_p)))
         goto done;
-    jam_law *linf = linf_z.status != JAM_LAW_OK ? &linf_z : &linf_p;
+    jam_mulaw *linf = linf_z.status != JAM_LAW_OK ? &linf_z : &linf_p;
     record(&w, row, C_inf_fit, "inf_fit", linf);
     if (linf_z.status == JAM_LAW_OK && linf_p.status == JAM_LAW_OK) {
         row[C_zinf] = linf_z.fit.par[0];
@@ -398,7 +398,7 @@ static jam_status run(const options *o)
         char what[96];
         snprintf(what, sizeof what, "z0 - zinf vs phi_pR0 - phiinf (%g <= mu < %g)",
                  o->large_mu_min, o->plateau_mu_min);
-        if ((st = jam_law_offset(m, mu, phi, sphi, z, sz, row[C_phiinf], row[C_phiinf_se],
+        if ((st = jam_mulaw_offset(m, mu, phi, sphi, z, sz, row[C_phiinf], row[C_phiinf_se],
                                  row[C_zinf], row[C_zinf_se], -1, -1, what, used, &le)))
             goto done;
         if (put_relation(row, &le, C_e, C_e_amp, C_n_large)) {
@@ -446,16 +446,16 @@ int main(int argc, char **argv)
         case O_ZERO: o.zero = optarg; break;
         case 'o': o.out = optarg; break;
         case O_SMALL:
-            st = jam_option_double("--small-mu-max", optarg, 1e-300, HUGE_VAL, &o.small_mu_max);
+            st = jam_parse_option_double("--small-mu-max", optarg, 1e-300, HUGE_VAL, &o.small_mu_max);
             break;
         case O_LARGE:
-            st = jam_option_double("--large-mu-min", optarg, 1e-300, HUGE_VAL, &o.large_mu_min);
+            st = jam_parse_option_double("--large-mu-min", optarg, 1e-300, HUGE_VAL, &o.large_mu_min);
             break;
         case O_CMAX:
-            st = jam_option_double("--c-mu-max", optarg, 1e-300, HUGE_VAL, &o.c_mu_max);
+            st = jam_parse_option_double("--c-mu-max", optarg, 1e-300, HUGE_VAL, &o.c_mu_max);
             break;
         case O_PLAT:
-            st = jam_option_double("--plateau-mu-min", optarg, 1e-300, HUGE_VAL,
+            st = jam_parse_option_double("--plateau-mu-min", optarg, 1e-300, HUGE_VAL,
                                    &o.plateau_mu_min);
             break;
         case 'h': fputs(usage_text, stdout); return 0;

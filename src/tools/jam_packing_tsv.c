@@ -42,7 +42,7 @@ static const char *usage_text =
     "      4 I/O error, 8 out of memory.  On error no output file is left.\n";
 
 static void provenance(jam_tsv_writer *w, const char *in, const jam_packing *pk,
-                       const jam_cs_params *par)
+                       const jam_contact_stats_params *par)
 {
     jam_tsv_comment(w, "tool: jam_packing_tsv");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
@@ -55,7 +55,7 @@ static void provenance(jam_tsv_writer *w, const char *in, const jam_packing *pk,
 }
 
 static jam_status write_disks(jam_tsv_writer *w, const char *path, const char *in,
-                              const jam_packing *pk, const jam_cs_params *par,
+                              const jam_packing *pk, const jam_contact_stats_params *par,
                               const jam_contact_stats *st)
 {
     static const char *const names[] = {"x", "y", "r", "rattler", "box"};
@@ -78,7 +78,7 @@ static jam_status write_disks(jam_tsv_writer *w, const char *path, const char *i
 
 static jam_status write_contacts(jam_tsv_writer *w, const char *path,
                                  const char *in, const jam_packing *pk,
-                                 const jam_cs_params *par,
+                                 const jam_contact_stats_params *par,
                                  const jam_contact_stats *st)
 {
     static const char *const names[] = {"x1", "y1", "x2", "y2", "fn", "fn_norm",
@@ -129,7 +129,7 @@ static jam_status write_contacts(jam_tsv_writer *w, const char *path,
 }
 
 static jam_status run(const char *in, const char *disks, const char *contacts,
-                      const jam_cs_params *par)
+                      const jam_contact_stats_params *par)
 {
     jam_packing pk;
     jam_contact_stats st;
@@ -139,7 +139,7 @@ static jam_status run(const char *in, const char *disks, const char *contacts,
     jam_status s = jam_packing_read(in, &pk);
     if (s)
         return s;
-    s = jam_cs_analyse(&pk, par, -1, in, &st);
+    s = jam_contact_stats_analyse(&pk, par, -1, in, &st);
     if (s)
         goto done;
     /* Both tables are staged before either is renamed into place. */
@@ -165,7 +165,7 @@ done:
         jam_tsv_abort(&wd);
     if (s && wc.tmp)
         jam_tsv_abort(&wc);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
     return s;
 }
@@ -182,7 +182,7 @@ int main(int argc, char **argv)
         {NULL, 0, NULL, 0},
     };
     gsl_set_error_handler_off();
-    jam_cs_params par = jam_cs_defaults();
+    jam_contact_stats_params par = jam_contact_stats_defaults();
     const char *disks = NULL, *contacts = NULL;
     long zmin = 0;
     jam_status st = JAM_OK;
@@ -193,13 +193,13 @@ int main(int argc, char **argv)
         case 'c': contacts = optarg; break;
         /* a bad number is bad input (exit 3), named with its option */
         case 'e':
-            st = jam_option_double("--eps", optarg, 0, 1, &par.nm_eps);
+            st = jam_parse_option_double("--eps", optarg, 0, 1, &par.nm_eps);
             if (!st && !(par.nm_eps > 0 && par.nm_eps < 1))   /* both ends open */
                 st = JAM_FAIL(JAM_ERR_INPUT, "--eps '%s': not a number in (0, 1)", optarg);
             break;
-        case 'w': st = jam_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
+        case 'w': st = jam_parse_option_double("--weak-cut", optarg, 0, HUGE_VAL, &par.weak_cut); break;
         case 'z':
-            st = jam_option_long("--zmin", optarg, 0, 64, &zmin);
+            st = jam_parse_option_long("--zmin", optarg, 0, 64, &zmin);
             par.z_min = (int)zmin;
             break;
         case 'h': fputs(usage_text, stdout); return 0;

@@ -351,7 +351,7 @@ int main(int argc, char **argv)
         switch (c) {
         case 's': scene = optarg; break;
         case 'e': nlogs++; st = read_log(optarg, &rs); break;
-        case 'j': st = jam_option_long("--jobs", optarg, 1, 100000, &jobs); break;
+        case 'j': st = jam_parse_option_long("--jobs", optarg, 1, 100000, &jobs); break;
         case 'o': tsv = optarg; break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);

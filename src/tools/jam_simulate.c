@@ -127,24 +127,24 @@ static jam_status write_result(const jam_sim *s, const jam_scene *sc, const opti
     if (st)
         return st;
     st = jam_scene_to_meta(sc, &pk.meta);
-    if (!st) st = jam_meta_setf(&pk.meta, "realization", "%d", o->realization);
-    if (!st) st = jam_meta_setf(&pk.meta, "rng_seed", "%lu", seed);
-    if (!st) st = jam_meta_set(&pk.meta, "rng_type", "gsl_rng_mt19937");
-    if (!st) st = jam_meta_set(&pk.meta, "code_version", jam_code_version());
-    if (!st) st = jam_meta_set(&pk.meta, "force_kernel", s->force_kernel);
-    if (!st) st = jam_meta_set(&pk.meta, "tangential_law", s->friction ? "incremental-mindlin-coulomb" : "none");
-    if (!st) st = jam_meta_setf(&pk.meta, "rs_final", "%.17g", s->rs);
-    if (!st) st = jam_meta_setf(&pk.meta, "t_c", "%.17g", s->t_c);
-    if (!st) st = jam_meta_setf(&pk.meta, "dt_final", "%.17g", s->dt);
-    if (!st) st = jam_meta_setf(&pk.meta, "time_final", "%.17g", s->time);
-    if (!st) st = jam_meta_setf(&pk.meta, "ke_per_grain", "%.6g", s->last_ke);
-    if (!st) st = jam_meta_setf(&pk.meta, "force_residual", "%.6g", s->last_fres);
-    if (!st) st = jam_meta_setf(&pk.meta, "torque_residual", "%.6g", s->last_tres);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "realization", "%d", o->realization);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "rng_seed", "%lu", seed);
+    if (!st) st = jam_packing_meta_set(&pk.meta, "rng_type", "gsl_rng_mt19937");
+    if (!st) st = jam_packing_meta_set(&pk.meta, "code_version", jam_code_version());
+    if (!st) st = jam_packing_meta_set(&pk.meta, "force_kernel", s->force_kernel);
+    if (!st) st = jam_packing_meta_set(&pk.meta, "tangential_law", s->friction ? "incremental-mindlin-coulomb" : "none");
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "rs_final", "%.17g", s->rs);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "t_c", "%.17g", s->t_c);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "dt_final", "%.17g", s->dt);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "time_final", "%.17g", s->time);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "ke_per_grain", "%.6g", s->last_ke);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "force_residual", "%.6g", s->last_fres);
+    if (!st) st = jam_packing_meta_setf(&pk.meta, "torque_residual", "%.6g", s->last_tres);
     /* a --from input as seen from the output's folder, not where it lies */
     char from_rel[PATH_MAX];
-    const char *source = o->from ? jam_path_relative(o->from, o->out, from_rel, sizeof from_rel)
+    const char *source = o->from ? jam_relpath(o->from, o->out, from_rel, sizeof from_rel)
                                  : "random-dilute-start";
-    if (!st) st = jam_meta_set(&pk.meta, "source", source);
+    if (!st) st = jam_packing_meta_set(&pk.meta, "source", source);
     if (!st)
         st = jam_packing_write(o->out, &pk);
     jam_packing_free(&pk);

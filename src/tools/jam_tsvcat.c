@@ -61,7 +61,7 @@ static int starts_with(const char *s, const char *prefix)
     return strncmp(s, prefix, strlen(prefix)) == 0;
 }
 
-static int has_comment(const jam_table *t, const char *text)
+static int has_comment(const jam_tsv_table *t, const char *text)
 {
     for (int i = 0; i < t->ncomments; i++)
         if (strcmp(t->comment[i], text) == 0) return 1;
@@ -71,7 +71,7 @@ static int has_comment(const jam_table *t, const char *text)
 static jam_status run(const char *out, int nin, char **in)
 {
     jam_status st = JAM_OK;
-    jam_table *t = calloc((size_t)nin, sizeof *t);
+    jam_tsv_table *t = calloc((size_t)nin, sizeof *t);
     double *all = NULL;
     size_t *order = NULL;
     jam_tsv_writer w = {0};
@@ -80,7 +80,7 @@ static jam_status run(const char *out, int nin, char **in)
 
     size_t nrows = 0;
     for (int i = 0; i < nin; i++) {
-        st = jam_table_read(in[i], &t[i]);
+        st = jam_tsv_table_read(in[i], &t[i]);
         if (st) goto done;
         nread++;
         if (t[i].ncols != t[0].ncols) {
@@ -164,7 +164,7 @@ static jam_status run(const char *out, int nin, char **in)
 
 done:
     if (st && w.tmp) jam_tsv_abort(&w);
-    for (int i = 0; i < nread; i++) jam_table_free(&t[i]);
+    for (int i = 0; i < nread; i++) jam_tsv_table_free(&t[i]);
     free(t);
     free(all);
     free(order);

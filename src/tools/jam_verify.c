@@ -327,24 +327,24 @@ typedef struct {
     int status;            /* outcome column, -1 if none                  */
 } expr;
 
-static jam_status col_of(const jam_table *tb, const char *tpath, const target *t,
+static jam_status col_of(const jam_tsv_table *tb, const char *tpath, const target *t,
                          const char *name, int *c)
 {
-    *c = jam_table_col(tb, name);
+    *c = jam_tsv_table_col(tb, name);
     if (*c < 0)
         return JAM_FAIL(JAM_ERR_INPUT, "target '%s' (targets line %ld): %s has no "
                         "column '%s'", t->f[F_NAME], t->line, tpath, name);
     return JAM_OK;
 }
 
-static jam_status expr_build(const jam_table *tb, const char *tpath, const target *t,
+static jam_status expr_build(const jam_tsv_table *tb, const char *tpath, const target *t,
                              expr *e)
 {
     jam_status st;
     char buf[256];
     const char *c = t->f[F_COLUMN];
     e->b = -1;
-    if (jam_table_col(tb, c) >= 0 || !strchr(c, '-')) {
+    if (jam_tsv_table_col(tb, c) >= 0 || !strchr(c, '-')) {
         if ((st = col_of(tb, tpath, t, c, &e->a)))
             return st;
     } else {
@@ -392,23 +392,23 @@ static jam_status expr_build(const jam_table *tb, const char *tpath, const targe
     return JAM_OK;
 }
 
-static double expr_value(const jam_table *tb, const expr *e, int r)
+static double expr_value(const jam_tsv_table *tb, const expr *e, int r)
 {
-    double v = jam_table_get(tb, r, e->a);
-    return e->b < 0 ? v : v - jam_table_get(tb, r, e->b);
+    double v = jam_tsv_table_get(tb, r, e->a);
+    return e->b < 0 ? v : v - jam_tsv_table_get(tb, r, e->b);
 }
 
 /* NaN if a term has no finite column; fmax takes the finite one of two. */
-static double expr_error(const jam_table *tb, const expr *e, int r)
+static double expr_error(const jam_tsv_table *tb, const expr *e, int r)
 {
     if (e->nterm == 0) return NAN;   /* '-': no error bar at all */
     double s2 = 0;
     for (int k = 0; k < e->nterm; k++) {
-        double v = jam_table_get(tb, r, e->term[k][0]);
+        double v = jam_tsv_table_get(tb, r, e->term[k][0]);
         if (e->term[k][1] >= 0)
-            v = fmax(v, jam_table_get(tb, r, e->term[k][1]));
+            v = fmax(v, jam_tsv_table_get(tb, r, e->term[k][1]));
         if (e->tcount[k] >= 0)
-            v *= jam_verdict_t_factor(jam_table_get(tb, r, e->tcount[k]));
+            v *= jam_verdict_t_factor(jam_tsv_table_get(tb, r, e->tcount[k]));
         s2 += v * v;
     }
     return sqrt(s2);
@@ -416,17 +416,17 @@ static double expr_error(const jam_table *tb, const expr *e, int r)
 
 /* The reason a fit recorded for its outcome: the table comment
  * "<status col>: ..." (muscale) or "<status col> mu=<mu>: ..." (zero). */
-static void outcome_reason(const jam_table *tb, const expr *e, int r, char *buf,
+static void outcome_reason(const jam_tsv_table *tb, const expr *e, int r, char *buf,
                            size_t n)
 {
     buf[0] = '\0';
     if (e->status < 0) return;
     const char *col = tb->name[e->status];
     char key[160];
-    int cmu = jam_table_col(tb, "mu");
+    int cmu = jam_tsv_table_col(tb, "mu");
     for (int pass = 0; pass < 2; pass++) {
         if (pass == 0 && cmu >= 0)
-            snprintf(key, sizeof key, "%s mu=%.10g: ", col, jam_table_get(tb, r, cmu));
+            snprintf(key, sizeof key, "%s mu=%.10g: ", col, jam_tsv_table_get(tb, r, cmu));
         else
             snprintf(key, sizeof key, "%s: ", col);
         for (int k = 0; k < tb->ncomments; k++)
@@ -437,12 +437,12 @@ static void outcome_reason(const jam_table *tb, const expr *e, int r, char *buf,
     }
 }
 
-static jam_status row_outcome(const jam_table *tb, const char *tpath, const target *t,
+static jam_status row_outcome(const jam_tsv_table *tb, const char *tpath, const target *t,
                               const expr *e, int r, int *outcome)
 {
     *outcome = JAM_OUTCOME_OK;
     if (e->status < 0) return JAM_OK;
-    double o = jam_table_get(tb, r, e->status);
+    double o = jam_tsv_table_get(tb, r, e->status);
     if (!(o == JAM_OUTCOME_OK || o == JAM_OUTCOME_LAW_REJECTED || o == JAM_OUTCOME_NO_DATA ||
           o == JAM_OUTCOME_UNTESTED || o == JAM_OUTCOME_REFUSED ||
           o == JAM_OUTCOME_UNDETERMINED))
@@ -454,7 +454,7 @@ static jam_status row_outcome(const jam_table *tb, const char *tpath, const targ
 }
 
 /* One row judged with its fit's outcome first. */
-static jam_status judge_row(const target *t, const jam_table *tb, const char *tpath,
+static jam_status judge_row(const target *t, const jam_tsv_table *tb, const char *tpath,
                             const expr *e, int r, jam_judgement *j)
 {
     int outcome;
@@ -489,7 +489,7 @@ static int row_kept(const target *t, double mu)
 
 /* Rows of the extreme mu (then of the extreme p among them): the chosen row
  * or -1 with res filled in as not checked. */
-static jam_status pick_extreme(const jam_table *tb, const char *tpath, const target *t,
+static jam_status pick_extreme(const jam_tsv_table *tb, const char *tpath, const target *t,
                                result *res, int *row)
 {
     jam_status st;
@@ -514,7 +514,7 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
             continue;
         double best = NAN;
         for (int r = 0; r < n; r++) {
-            double v = jam_table_get(tb, r, cols[k]);
+            double v = jam_tsv_table_get(tb, r, cols[k]);
             if (!cand[r] || !isfinite(v))
                 continue;
             if (isnan(best) || (dirs[k] < 0 ? v < best : v > best))
@@ -541,7 +541,7 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
         }
         chosen[k] = best;
         for (int r = 0; r < n; r++)
-            if (cand[r] && !same(jam_table_get(tb, r, cols[k]), best))
+            if (cand[r] && !same(jam_tsv_table_get(tb, r, cols[k]), best))
                 cand[r] = 0;
     }
     int nc = 0;
@@ -568,7 +568,7 @@ static jam_status pick_extreme(const jam_table *tb, const char *tpath, const tar
 /* Every kept row must agree: FAIL if any row fails, else UNRESOLVED if any
  * is unresolved, else PASS if any passes; the row reported is the worst of
  * the deciding kind (largest delta/sigma). */
-static jam_status judge_all(const target *t, const jam_table *tb, const char *tpath,
+static jam_status judge_all(const target *t, const jam_tsv_table *tb, const char *tpath,
                             const expr *e, int cmu, result *res)
 {
     int count[4] = {0, 0, 0, 0}, nrow = 0, worst = -1;
@@ -576,7 +576,7 @@ static jam_status judge_all(const target *t, const jam_table *tb, const char *tp
     jam_judgement j1, best = {0};
     jam_status st;
     for (int r = 0; r < tb->nrows; r++) {
-        if (cmu >= 0 && !row_kept(t, jam_table_get(tb, r, cmu)))
+        if (cmu >= 0 && !row_kept(t, jam_tsv_table_get(tb, r, cmu)))
             continue;
         nrow++;
         if ((st = judge_row(t, tb, tpath, e, r, &j1)))
@@ -600,7 +600,7 @@ static jam_status judge_all(const target *t, const jam_table *tb, const char *tp
     res->j = best;
     char at[64] = "";
     if (cmu >= 0)
-        snprintf(at, sizeof at, " at mu = %g", jam_table_get(tb, worst, cmu));
+        snprintf(at, sizeof at, " at mu = %g", jam_tsv_table_get(tb, worst, cmu));
     snprintf(res->rows, sizeof res->rows, "worst of %d rows%s; %d pass, %d fail, "
              "%d unresolved, %d not checked", nrow, at, count[JAM_V_PASS],
              count[JAM_V_FAIL], count[JAM_V_UNRESOLVED], count[JAM_V_NOT_CHECKED]);
@@ -610,7 +610,7 @@ static jam_status judge_all(const target *t, const jam_table *tb, const char *tp
 /* Inverse-variance weighted mean of the kept rows that have a value and an
  * error; the error is scaled by sqrt(chi2/dof) when the rows scatter more
  * than their errors (Birge ratio > 1). */
-static jam_status judge_wmean(const target *t, const jam_table *tb, const char *tpath,
+static jam_status judge_wmean(const target *t, const jam_tsv_table *tb, const char *tpath,
                               const expr *e, int cmu, result *res)
 {
     double sw = 0, swx = 0;
@@ -619,7 +619,7 @@ static jam_status judge_wmean(const target *t, const jam_table *tb, const char *
     for (int pass = 0; pass < 2; pass++) {
         double mean = pass ? swx / sw : 0, chi2 = 0;
         for (int r = 0; r < tb->nrows; r++) {
-            if (cmu >= 0 && !row_kept(t, jam_table_get(tb, r, cmu)))
+            if (cmu >= 0 && !row_kept(t, jam_tsv_table_get(tb, r, cmu)))
                 continue;
             int outcome;
             if ((st = row_outcome(tb, tpath, t, e, r, &outcome)))
@@ -653,7 +653,7 @@ static jam_status judge_wmean(const target *t, const jam_table *tb, const char *
     return JAM_OK;
 }
 
-static jam_status evaluate(const target *t, const jam_table *tb, const char *tpath,
+static jam_status evaluate(const target *t, const jam_tsv_table *tb, const char *tpath,
                            result *res)
 {
     memset(res, 0, sizeof *res);
@@ -688,7 +688,7 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
     case SEL_WMEAN:
         return judge_wmean(t, tb, tpath, &e, cmu, res);
     case SEL_ALL:
-        if (cmu < 0) cmu = jam_table_col(tb, "mu");
+        if (cmu < 0) cmu = jam_tsv_table_col(tb, "mu");
         return judge_all(t, tb, tpath, &e, cmu, res);
     }
     return JAM_OK;
@@ -700,7 +700,7 @@ static jam_status evaluate(const target *t, const jam_table *tb, const char *tpa
 typedef struct {
     const char *label, *path[NTAB];
     int owned;             /* label and paths allocated (--alt), freed with it */
-    jam_table tab[NTAB];
+    jam_tsv_table tab[NTAB];
     int loaded[NTAB];
 } table_set;
 
@@ -799,7 +799,7 @@ static jam_status load_set(table_set *s)
 {
     for (int k = 0; k < NTAB; k++) {
         if (!s->path[k]) continue;
-        jam_status st = jam_table_read(s->path[k], &s->tab[k]);
+        jam_status st = jam_tsv_table_read(s->path[k], &s->tab[k]);
         if (st) return st;
         s->loaded[k] = 1;
     }
@@ -809,7 +809,7 @@ static jam_status load_set(table_set *s)
 static void free_set(table_set *s)
 {
     for (int k = 0; k < NTAB; k++)
-        if (s->loaded[k]) jam_table_free(&s->tab[k]);
+        if (s->loaded[k]) jam_tsv_table_free(&s->tab[k]);
     if (s->owned) {
         free((char *)s->label);
         for (int k = 0; k < NTAB; k++) free((char *)s->path[k]);

@@ -40,9 +40,9 @@ static void exercise(const jam_scene *s)
         jam_scene_write_physics(null, s);
         fclose(null);
     }
-    jam_meta m = {0};
+    jam_packing_meta m = {0};
     jam_scene_to_meta(s, &m);
-    jam_meta_free(&m);
+    jam_packing_meta_free(&m);
     (void)jam_scene_point_seed(s, s->mu, s->p_target, 3);
 }
 

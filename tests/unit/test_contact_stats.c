@@ -79,10 +79,10 @@ static void square(jam_packing *pk, int k, int extra_n, int extra_c, double mu)
 
 static const double SQUARE_PHI = M_PI / 4.0 / (SQUEEZE * SQUEEZE);
 
-static jam_contact_stats analyse(const jam_packing *pk, jam_cs_params par)
+static jam_contact_stats analyse(const jam_packing *pk, jam_contact_stats_params par)
 {
     jam_contact_stats st;
-    jam_status s = jam_cs_analyse(pk, &par, 7, "hand-built", &st);
+    jam_status s = jam_contact_stats_analyse(pk, &par, 7, "hand-built", &st);
     if (s)
         fail_msg("analysis failed: %s", jam_last_error());
     return st;
@@ -93,7 +93,7 @@ static void test_square_lattice(void **state)
     (void)state;
     jam_packing pk;
     square(&pk, 6, 0, 0, MU);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n, 36);
     assert_int_equal(st.n_i, 36);
     assert_int_equal(st.n_c, 72);
@@ -114,7 +114,7 @@ static void test_square_lattice(void **state)
     assert_true(st.n_m == 0.0);
     assert_true(st.iso_ok);
     assert_close(st.iso_bound, 3.0, 0);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -131,12 +131,12 @@ static void test_triangular_lattice(void **state)
             add(&pk, p, ((i + 1) % k) * k + j, -0.2);
             add(&pk, p, ((i + 1) % k) * k + (j + 1) % k, 0.3);
         }
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_c, 108);
     assert_true(st.z == 6.0);
     assert_close(st.phi_pR, 36 * M_PI * R0 * R0 / (6.1 * 6.1), 1e-12);
     assert_true(st.iso_ok);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -147,7 +147,7 @@ static void test_caged_rattler(void **state)
     square(&pk, 6, 1, 0, MU);
     double rr = 0.2345;
     pk.r[36] = rr;            /* sits in a lattice hole, touches nothing */
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n, 37);
     assert_int_equal(st.n_i, 36);
     assert_int_equal(st.n_rattlers, 1);
@@ -159,7 +159,7 @@ static void test_caged_rattler(void **state)
     double L2 = pk.box * pk.box;
     assert_close(st.phi_mR, SQUARE_PHI, 1e-12);
     assert_close(st.phi_pR, SQUARE_PHI + M_PI * rr * rr / L2, 1e-12);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -174,7 +174,7 @@ static void test_cascade(void **state)
     add(&pk, 0, A, 0.5);
     add(&pk, A, B, 0.5);
     add(&pk, B, C, 0.5);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_rattlers, 3);
     assert_int_equal(st.rattler_rounds, 3);
     assert_int_equal(st.n_c, 72);
@@ -184,7 +184,7 @@ static void test_cascade(void **state)
     /* the chain contacts are not in the network */
     for (int k = 0; k < st.n_c; k++)
         assert_true(st.net_index[k] < 72);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -197,19 +197,19 @@ static void test_ring_zmin(void **state)
     square(&pk, 6, 5, 5, MU);
     for (int q = 0; q < 5; q++)
         add(&pk, 36 + q, 36 + (q + 1) % 5, 0.2);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_i, 41);
     assert_int_equal(st.n_c, 77);
     assert_close(st.z, 2.0 * 77 / 41, 1e-15);
-    jam_cs_free(&st);
-    jam_cs_params p3 = jam_cs_defaults();
+    jam_contact_stats_free(&st);
+    jam_contact_stats_params p3 = jam_contact_stats_defaults();
     p3.z_min = 3;
     st = analyse(&pk, p3);
     assert_int_equal(st.n_i, 36);
     assert_int_equal(st.n_rattlers, 5);
     assert_int_equal(st.rattler_rounds, 1);
     assert_true(st.z == 4.0);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -226,7 +226,7 @@ static void test_weak_cut(void **state)
     double mean70 = 1.7 * 70.0 / 72.0;
     pk.fn[5] = 0.999e-3 * mean70;
     pk.fn[40] = 1.001e-3 * mean70;
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     double mean = 0;
     for (int c = 0; c < pk.nc; c++)
         mean += pk.fn[c];
@@ -239,14 +239,14 @@ static void test_weak_cut(void **state)
     for (int k = 0; k < st.n_c; k++)
         assert_int_not_equal(st.net_index[k], 5);
     assert_close(st.z, 2.0 * 71 / 36, 1e-15);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     /* the cut is a parameter: at 0 nothing breaks */
-    jam_cs_params p0 = jam_cs_defaults();
+    jam_contact_stats_params p0 = jam_contact_stats_defaults();
     p0.weak_cut = 0;
     st = analyse(&pk, p0);
     assert_int_equal(st.n_weak, 0);
     assert_int_equal(st.n_c, 72);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -263,13 +263,13 @@ static void test_weak_mean_before_removal(void **state)
     pk.fn[10] = 0.02;
     int c1 = add(&pk, 0, 36, 0), c2 = add(&pk, 36, 37, 0), c3 = add(&pk, 37, 38, 0);
     pk.fn[c1] = pk.fn[c2] = pk.fn[c3] = 1000.0;
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     /* mean_all = (71 + 0.02 + 3000)/75 = 40.9, cut 0.041 > 0.02 */
     assert_close(st.mean_fn_all, (71 + 0.02 + 3000) / 75.0, 1e-12);
     assert_int_equal(st.n_weak, 1);
     assert_int_equal(st.n_c, 71);
     assert_int_equal(st.n_rattlers, 3);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -295,7 +295,7 @@ static void test_mobilisation_counts(void **state)
     (void)state;
     jam_packing pk;
     mobilised_lattice(&pk);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_m_count[0], 3);    /* eps = 1e-8 */
     assert_int_equal(st.n_m_count[1], 5);    /* eps = 1e-6 */
     assert_int_equal(st.n_m_count[2], 9);    /* eps = 1e-4 */
@@ -312,11 +312,11 @@ static void test_mobilisation_counts(void **state)
     assert_true(st.ft_mu_norm[1] < 0 && st.ft_mu_norm[0] > 0);
     /* m just above the cone by rounding is tolerated, beyond it is counted */
     pk.ft[20] = (1 + 1e-6) * MU * pk.fn[20];
-    jam_cs_free(&st);
-    st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats_free(&st);
+    st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_over_cone, 1);
     assert_int_equal(st.n_m_count[0], 4);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -334,15 +334,15 @@ static void test_nm_equals_cm_jump(void **state)
     (void)state;
     jam_packing pk;
     mobilised_lattice(&pk);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     gsl_histogram *h;
-    assert_int_equal(jam_cs_mhist_alloc(200, st.par.nm_eps, &h), JAM_OK);
+    assert_int_equal(jam_contact_stats_mhist_alloc(200, st.par.nm_eps, &h), JAM_OK);
     assert_int_equal(gsl_histogram_bins(h), 201);
-    jam_cs_mhist_add(h, st.m, st.n_c);
+    jam_contact_stats_mhist_add(h, st.m, st.n_c);
     assert_true(hist_sum(h, 200) == st.n_c);           /* C(1) = 1 */
     double c_below = hist_sum(h, 199) / st.n_c;        /* C(1 - eps) */
-    assert_close(jam_cs_mhist_upper(h, 199), 1 - 1e-6, 0);
-    assert_true(jam_cs_mhist_upper(h, 200) == 1.0);
+    assert_close(jam_contact_stats_mhist_upper(h, 199), 1 - 1e-6, 0);
+    assert_true(jam_contact_stats_mhist_upper(h, 200) == 1.0);
     assert_close(c_below, 1.0 - 5.0 / 72, 1e-15);
     assert_close(st.n_m, st.z / 2 * (1 - c_below), 1e-15);
     /* 0.99 falls in [0.985, 0.99)/[0.99, 0.995) depending on rounding, and
@@ -352,12 +352,12 @@ static void test_nm_equals_cm_jump(void **state)
     assert_true(gsl_histogram_get(h, 199) == 4 + 1);   /* [0.995, 1 - eps) */
     /* m = 1 exactly and m above 1 go to the last bin; NaN is skipped */
     double extra[3] = {1.0, 1.0 + 1e-3, NAN};
-    jam_cs_mhist_add(h, extra, 3);
+    jam_contact_stats_mhist_add(h, extra, 3);
     assert_true(gsl_histogram_get(h, 200) == 5 + 2);
     gsl_histogram_free(h);
-    assert_int_equal(jam_cs_mhist_alloc(1, 1e-6, &h), JAM_ERR_USAGE);
-    assert_int_equal(jam_cs_mhist_alloc(200, 0.01, &h), JAM_ERR_USAGE);
-    jam_cs_free(&st);
+    assert_int_equal(jam_contact_stats_mhist_alloc(1, 1e-6, &h), JAM_ERR_USAGE);
+    assert_int_equal(jam_contact_stats_mhist_alloc(200, 0.01, &h), JAM_ERR_USAGE);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -366,7 +366,7 @@ static void test_mu_zero(void **state)
     (void)state;
     jam_packing pk;
     square(&pk, 6, 0, 0, 0.0);
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.mobilisation_defined, 0);
     for (int e = 0; e < JAM_CS_NEPS; e++)
         assert_int_equal(st.n_m_count[e], 0);
@@ -375,7 +375,7 @@ static void test_mu_zero(void **state)
     assert_true(!isnan(st.fn_norm[0]));
     assert_true(st.iso_bound == 4.0);          /* frictionless: z >= 2d */
     assert_true(st.iso_ok);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -387,25 +387,25 @@ static void test_iso_flag(void **state)
     square(&pk, 6, 0, 0, MU);
     for (int c = 0; c < pk.nc; c++)
         pk.ft[c] = MU * pk.fn[c];
-    jam_contact_stats st = analyse(&pk, jam_cs_defaults());
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
     assert_close(st.n_m, 2.0, 1e-15);
     assert_close(st.iso_margin, -1.0, 1e-15);
     assert_false(st.iso_ok);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     /* half of the contacts at the cone: n_m = 1, z = 4 = 3 + n_m, marginal */
     for (int c = 0; c < pk.nc; c++)
         pk.ft[c] = (c % 2 ? 0.5 : 1.0) * MU * pk.fn[c];
-    st = analyse(&pk, jam_cs_defaults());
+    st = analyse(&pk, jam_contact_stats_defaults());
     assert_close(st.n_m, 1.0, 1e-15);
     assert_true(st.iso_ok);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     /* three more at the cone: n_m = 39/36, margin -3/36 < -(2/36 + 0.005) */
     pk.ft[1] = MU * pk.fn[1];
     pk.ft[3] = MU * pk.fn[3];
     pk.ft[5] = MU * pk.fn[5];
-    st = analyse(&pk, jam_cs_defaults());
+    st = analyse(&pk, jam_contact_stats_defaults());
     assert_false(st.iso_ok);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -414,45 +414,45 @@ static void test_bad_packing(void **state)
     (void)state;
     jam_packing pk;
     jam_contact_stats st;
-    jam_cs_params par = jam_cs_defaults();
+    jam_contact_stats_params par = jam_contact_stats_defaults();
     square(&pk, 4, 0, 0, MU);
     pk.cj[3] = 99;
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
     assert_non_null(strstr(jam_last_error(), "bad.h5"));
     assert_non_null(strstr(jam_last_error(), "contact 3"));
     assert_null(st.m);
     pk.cj[3] = pk.ci[3];
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
     pk.cj[3] = pk.ci[3] + 1;
     pk.fn[2] = NAN;
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
     assert_non_null(strstr(jam_last_error(), "non-finite"));
     pk.fn[2] = 1;
     pk.mu = -0.1;
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_INPUT);
     pk.mu = MU;
     par.nm_eps = 0;
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_USAGE);
-    par = jam_cs_defaults();
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "bad.h5", &st), JAM_OK);
-    jam_cs_free(&st);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_ERR_USAGE);
+    par = jam_contact_stats_defaults();
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "bad.h5", &st), JAM_OK);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
     /* a packing with particles but no contacts: all rattlers, z is NaN, and
      * the stats file (empty network datasets) still round-trips */
     make(&pk, 5, 0, 3.0, MU);
-    assert_int_equal(jam_cs_analyse(&pk, &par, -1, "empty", &st), JAM_OK);
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, -1, "empty", &st), JAM_OK);
     assert_int_equal(st.n_i, 0);
     assert_true(isnan(st.z) && st.rattler_fraction == 1.0);
     char p[512];
     snprintf(p, sizeof p, "%s/empty.h5", dir);
-    assert_int_equal(jam_cs_write(p, &st, NULL), JAM_OK);
+    assert_int_equal(jam_contact_stats_write(p, &st, NULL), JAM_OK);
     jam_contact_stats rd;
-    assert_int_equal(jam_cs_read(p, &rd), JAM_OK);
+    assert_int_equal(jam_contact_stats_read(p, &rd), JAM_OK);
     assert_int_equal(rd.n_c, 0);
     assert_int_equal(rd.n_rattlers, 5);
     assert_true(isnan(rd.z) && isnan(rd.mean_fn));
-    jam_cs_free(&rd);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&rd);
+    jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
 
@@ -477,8 +477,8 @@ static void write_stats(const char *path, jam_contact_stats *st)
     mobilised_lattice(&pk);
     pk.r[3] = 0.1;
     pk.nc -= 4;      /* particle 35 keeps 1 contact: a rattler */
-    *st = analyse(&pk, jam_cs_defaults());
-    assert_int_equal(jam_cs_write(path, st, "in.h5"), JAM_OK);
+    *st = analyse(&pk, jam_contact_stats_defaults());
+    assert_int_equal(jam_contact_stats_write(path, st, "in.h5"), JAM_OK);
     jam_packing_free(&pk);
 }
 
@@ -491,7 +491,7 @@ static void test_stats_roundtrip(void **state)
     jam_contact_stats st, rd;
     write_stats(p1, &st);
     assert_int_equal(count_entries(), 1);       /* no temporary left */
-    assert_int_equal(jam_cs_read(p1, &rd), JAM_OK);
+    assert_int_equal(jam_contact_stats_read(p1, &rd), JAM_OK);
     assert_int_equal(rd.n, st.n);
     assert_int_equal(rd.n_i, st.n_i);
     assert_int_equal(rd.n_c, st.n_c);
@@ -512,23 +512,23 @@ static void test_stats_roundtrip(void **state)
     assert_memory_equal(rd.ft_mu_norm, st.ft_mu_norm, (size_t)st.n_c * sizeof(double));
     assert_memory_equal(rd.net_index, st.net_index, (size_t)st.n_c * sizeof(int));
     assert_memory_equal(rd.rattler, st.rattler, (size_t)st.n);
-    jam_cs_free(&rd);
+    jam_contact_stats_free(&rd);
     /* same inputs => same bytes */
     sleep(1);
-    assert_int_equal(jam_cs_write(p2, &st, "in.h5"), JAM_OK);
+    assert_int_equal(jam_contact_stats_write(p2, &st, "in.h5"), JAM_OK);
     long l1, l2;
     char *b1 = slurp(p1, &l1), *b2 = slurp(p2, &l2);
     assert_int_equal(l1, l2);
     assert_memory_equal(b1, b2, (size_t)l1);
     free(b1);
     free(b2);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
 }
 
 static void expect_refused(const char *path, jam_status want, const char *what)
 {
     jam_contact_stats rd;
-    jam_status s = jam_cs_read(path, &rd);
+    jam_status s = jam_contact_stats_read(path, &rd);
     if (s != want)
         fail_msg("%s: got status %d (%s), want %d", what, s, jam_last_error(), want);
     assert_non_null(strstr(jam_last_error(), path));
@@ -542,7 +542,7 @@ static void test_stats_bad_files(void **state)
     snprintf(good, sizeof good, "%s/good.h5", dir);
     jam_contact_stats st;
     write_stats(good, &st);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     long len;
     char *b = slurp(good, &len);
 
@@ -657,26 +657,26 @@ static void test_extract_cli(void **state)
     jam_packing pk;
     square(&pk, 6, 1, 0, MU);
     pk.r[36] = 0.2;
-    assert_int_equal(jam_meta_set(&pk.meta, "realization", "12"), JAM_OK);
+    assert_int_equal(jam_packing_meta_set(&pk.meta, "realization", "12"), JAM_OK);
     assert_int_equal(jam_packing_write(pkp, &pk), JAM_OK);
 
     snprintf(args, sizeof args, "%s -o %s --tsv %s", pkp, sp, tp);
     assert_int_equal(run_tool(args), 0);
     jam_contact_stats rd;
-    assert_int_equal(jam_cs_read(sp, &rd), JAM_OK);
+    assert_int_equal(jam_contact_stats_read(sp, &rd), JAM_OK);
     assert_int_equal(rd.realization, 12);
     assert_int_equal(rd.n_rattlers, 1);
     assert_true(rd.z == 4.0);
-    jam_cs_free(&rd);
-    jam_table t;
-    assert_int_equal(jam_table_read(tp, &t), JAM_OK);
+    jam_contact_stats_free(&rd);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(tp, &t), JAM_OK);
     assert_int_equal(t.nrows, 1);
     assert_int_equal(t.ncols, JAM_CS_NCOLS);
     for (int c = 0; c < JAM_CS_NCOLS; c++)
-        assert_string_equal(t.name[c], jam_cs_col_name[c]);
-    assert_true(jam_table_get(&t, 0, jam_table_col(&t, "z")) == 4.0);
-    assert_true(jam_table_get(&t, 0, jam_table_col(&t, "realization")) == 12);
-    assert_true(jam_table_get(&t, 0, jam_table_col(&t, "mu")) == MU);
+        assert_string_equal(t.name[c], jam_contact_stats_col_name[c]);
+    assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "z")) == 4.0);
+    assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "realization")) == 12);
+    assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "mu")) == MU);
     int has_tool = 0, has_inputs = 0, has_col = 0;
     for (int k = 0; k < t.ncomments; k++) {
         has_tool |= strcmp(t.comment[k], "tool: jam_extract") == 0;
@@ -684,19 +684,19 @@ static void test_extract_cli(void **state)
         has_col |= strncmp(t.comment[k], "col z: ", 7) == 0;
     }
     assert_true(has_tool && has_inputs && has_col);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
     /* --realization overrides the parameter; the weak cut is recorded */
     snprintf(args, sizeof args, "%s -o %s --realization 3 --weak-cut 0.8", pkp, sp);
     assert_int_equal(run_tool(args), 0);
-    assert_int_equal(jam_cs_read(sp, &rd), JAM_OK);
+    assert_int_equal(jam_contact_stats_read(sp, &rd), JAM_OK);
     assert_int_equal(rd.realization, 3);
     assert_true(rd.par.weak_cut == 0.8);
     assert_true(rd.n_weak > 0);
-    jam_cs_free(&rd);
+    jam_contact_stats_free(&rd);
 
     /* a realization parameter that is not an integer is bad input */
-    assert_int_equal(jam_meta_set(&pk.meta, "realization", "r12"), JAM_OK);
+    assert_int_equal(jam_packing_meta_set(&pk.meta, "realization", "r12"), JAM_OK);
     assert_int_equal(jam_packing_write(pkp, &pk), JAM_OK);
     rm("st.h5");
     snprintf(args, sizeof args, "%s -o %s", pkp, sp);
@@ -709,16 +709,16 @@ static void test_extract_cli(void **state)
     /* isostaticity violation is a warning, not an error */
     for (int c = 0; c < pk.nc; c++)
         pk.ft[c] = MU * pk.fn[c];
-    jam_meta_free(&pk.meta);
+    jam_packing_meta_free(&pk.meta);
     assert_int_equal(jam_packing_write(pkp, &pk), JAM_OK);
     snprintf(args, sizeof args, "%s -o %s", pkp, sp);
     assert_int_equal(run_tool(args), 0);
     char *e = err_text();
     assert_non_null(strstr(e, "isostaticity"));
     free(e);
-    assert_int_equal(jam_cs_read(sp, &rd), JAM_OK);
+    assert_int_equal(jam_contact_stats_read(sp, &rd), JAM_OK);
     assert_int_equal(rd.realization, -1);
-    jam_cs_free(&rd);
+    jam_contact_stats_free(&rd);
     jam_packing_free(&pk);
     rm("pk.h5"); rm("st.h5"); rm("st.tsv"); rm("out"); rm("err");
 }
@@ -768,7 +768,7 @@ static void test_extract_cli_errors(void **state)
     snprintf(sp, sizeof sp, "%s/stats.h5", dir);
     jam_contact_stats st;
     write_stats(sp, &st);
-    jam_cs_free(&st);
+    jam_contact_stats_free(&st);
     snprintf(args, sizeof args, "%s -o %s/s.h5 --tsv %s/s.tsv", sp, dir, dir);
     expect_cli_error(args, 3, "jam-stats");
 

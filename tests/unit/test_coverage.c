@@ -11,7 +11,7 @@
  * the lowest pressure than at the highest, so that the scatter differs
  * between pressures as it may in real data.  Each trial runs the shipped
  * estimators: jam_p0fit_run with its range rule and 1000 bootstrap
- * resamples, then jam_law_small_mu on the five z0 +- z0_se.
+ * resamples, then jam_mulaw_small_mu on the five z0 +- z0_se.
  *
  * Pass: the nominal 95% interval (x +- 1.96 e) covers the truth in 92-98%
  * of cases.  Trials: 2000 at 2 and 3 realizations, 1000 at 30 (the costly
@@ -101,8 +101,8 @@ static void run_trials(int nreal, int ntrials, unsigned long seed, coverage *c)
                                      Z975 * old.se[JAM_POW_Y0];
             }
         }
-        jam_law law;
-        assert_int_equal(jam_law_small_mu(NMU, MU, z0, e0, "z0", &law), JAM_OK);
+        jam_mulaw law;
+        assert_int_equal(jam_mulaw_small_mu(NMU, MU, z0, e0, "z0", &law), JAM_OK);
         c->a_trials++;
         if (law.status != JAM_LAW_OK) continue;
         c->a_n++;

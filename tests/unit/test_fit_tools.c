@@ -69,20 +69,20 @@ static void path_of(char *buf, size_t n, const char *name)
     snprintf(buf, n, "%s/%s", dir, name);
 }
 
-static jam_table read_table(const char *name)
+static jam_tsv_table read_table(const char *name)
 {
     char p[512];
     path_of(p, sizeof p, name);
-    jam_table t;
-    assert_int_equal(jam_table_read(p, &t), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(p, &t), JAM_OK);
     return t;
 }
 
-static double get(const jam_table *t, int row, const char *col)
+static double get(const jam_tsv_table *t, int row, const char *col)
 {
-    int c = jam_table_col(t, col);
+    int c = jam_tsv_table_col(t, col);
     if (c < 0) fail_msg("column %s missing", col);
-    return jam_table_get(t, row, c);
+    return jam_tsv_table_get(t, row, c);
 }
 
 /* --------------------------------------------------------- jam_tsvcat */
@@ -105,7 +105,7 @@ static void test_tsvcat(void **state)
     write_text("b.tsv", "# tool: x\n# scene: tiny\nmu\tp\tv\n0.1\t4e-3\t3\n"
                         "1\t2e-5\t4\n0.001\t5e-6\t5\n");
     assert_int_equal(tool("jam_tsvcat", "-o cat.tsv a.tsv b.tsv"), 0);
-    jam_table t = read_table("cat.tsv");
+    jam_tsv_table t = read_table("cat.tsv");
     assert_int_equal(t.nrows, 5);
     const double want[5] = {5, 2, 3, 1, 4};   /* by mu, then p; ties in order */
     for (int r = 0; r < 5; r++) assert_float_equal(get(&t, r, "v"), want[r], 0);
@@ -118,7 +118,7 @@ static void test_tsvcat(void **state)
     assert_int_equal(have_scene, 1);
     assert_int_equal(have_inputs, 2);
     assert_int_equal(have_doc, 1);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
     write_text("c.tsv", "mu\tq\tv\n1\t2\t3\n");
     assert_int_equal(tool("jam_tsvcat", "-o bad.tsv a.tsv c.tsv"), 3);
@@ -218,7 +218,7 @@ static void test_extrapolate(void **state)
     const char *args = "--points points.tsv --realizations realizations.tsv "
                        "--boot 400 -o zero.tsv";
     assert_int_equal(tool("jam_extrapolate", "%s", args), 0);
-    jam_table t = read_table("zero.tsv");
+    jam_tsv_table t = read_table("zero.tsv");
     assert_int_equal(t.nrows, 3);
     const char *xs[4] = {"z0", "phi_pR0", "phi_mR0", "n_m0"};
     for (int m = 0; m < 3; m++) {
@@ -254,7 +254,7 @@ static void test_extrapolate(void **state)
         double bf = get(&t, m, "z_beta_free"), bfe = get(&t, m, "z_beta_free_se");
         assert_true(fabs(bf - 1.0 / 3) < 4 * bfe);
     }
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
     /* same inputs, same bytes */
     char *first = slurp("zero.tsv");
@@ -268,7 +268,7 @@ static void test_extrapolate(void **state)
     assert_int_equal(tool("jam_extrapolate", "%s --law linear -o zl.tsv", args), 0);
     t = read_table("zl.tsv");
     assert_float_equal(get(&t, 0, "phi_pR_beta"), 0.5, 1e-12);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
     assert_int_equal(tool("jam_extrapolate", "%s --law cubic", args), 2);
     assert_int_equal(tool("jam_extrapolate", "--points points.tsv -o x.tsv"), 2);
@@ -283,18 +283,18 @@ static void test_extrapolate_bad_input(void **state)
      * numbers are NaN, not made up */
     make_scene(1, 10, 0);
     assert_int_equal(tool("jam_extrapolate", "%s", args), 0);
-    jam_table t = read_table("zero.tsv");
+    jam_tsv_table t = read_table("zero.tsv");
     assert_true(isnan(get(&t, 0, "z0")));
     assert_true(isnan(get(&t, 0, "z0_se")));
     assert_float_equal(get(&t, 0, "z_fit"), 0, 0);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     /* two pressures: fitted, but the range rule cannot test the law */
     make_scene(2, 10, 0);
     assert_int_equal(tool("jam_extrapolate", "%s -o z2.tsv", args), 0);
     t = read_table("z2.tsv");
     assert_true(isfinite(get(&t, 0, "z0")));
     assert_float_equal(get(&t, 0, "z_fit"), 3, 0);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     assert_int_equal(tool("jam_extrapolate", "%s --boot 1", args), 3);
     assert_int_equal(tool("jam_extrapolate", "%s --p-max -1", args), 3);
     assert_int_equal(tool("jam_extrapolate", "%s --range some", args), 2);
@@ -357,7 +357,7 @@ static void make_zero(double mus_extra_nan, int flip)
     gsl_rng_free(r);
 }
 
-static void near(const jam_table *t, const char *col, double truth, double k)
+static void near(const jam_tsv_table *t, const char *col, double truth, double k)
 {
     char se[64];
     snprintf(se, sizeof se, "%s_se", col);
@@ -373,7 +373,7 @@ static void test_muscale(void **state)
     /* c over mu <= 0.5: the synthetic mu = 1 point belongs to the large-mu
      * law, not to the small-mu ones c is built from */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o mu.tsv --c-mu-max 0.5"), 0);
-    jam_table t = read_table("mu.tsv");
+    jam_tsv_table t = read_table("mu.tsv");
     assert_int_equal(t.nrows, 1);
     near(&t, "z00", 3.975, 4);
     near(&t, "a", 0.7, 4);
@@ -393,7 +393,7 @@ static void test_muscale(void **state)
                                                        "inf_fit", "e_fit", NULL};
          *f; f++)
         assert_float_equal(get(&t, 0, *f), 1, 0);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
     /* a tighter small-mu range is honoured and recorded */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o mu2.tsv "
@@ -401,13 +401,13 @@ static void test_muscale(void **state)
     t = read_table("mu2.tsv");
     assert_float_equal(get(&t, 0, "n_small"), 4, 0);
     assert_float_equal(get(&t, 0, "small_mu_max"), 0.05, 0);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 }
 
 /* A law that cannot be fitted is an outcome with its reason, not a failure
  * of the tool: no data (too few points) is 0, a series that contradicts the
  * law is -1 (refused); bad options and bad input still fail. */
-static int has_comment(const jam_table *t, const char *prefix)
+static int has_comment(const jam_tsv_table *t, const char *prefix)
 {
     for (int k = 0; k < t->ncomments; k++)
         if (strncmp(t->comment[k], prefix, strlen(prefix)) == 0) return 1;
@@ -421,12 +421,12 @@ static void test_muscale_outcomes(void **state)
     /* two small-mu points: fewer than the 3 parameters of z00 - A mu^a */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
                           "--small-mu-max 0.003"), 0);
-    jam_table t = read_table("m.tsv");
+    jam_tsv_table t = read_table("m.tsv");
     assert_float_equal(get(&t, 0, "a_fit"), 0, 0);
     assert_float_equal(get(&t, 0, "c_fit"), 0, 0);
     assert_true(isnan(get(&t, 0, "a")) && isnan(get(&t, 0, "z00")));
     assert_true(has_comment(&t, "a_fit: z0 vs mu: 2 points in the range"));
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     /* no plateau: zinf, phiinf and e have no data, a is still fitted */
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
                           "--plateau-mu-min 5000"), 0);
@@ -435,7 +435,7 @@ static void test_muscale_outcomes(void **state)
     assert_float_equal(get(&t, 0, "inf_fit"), 0, 0);
     assert_float_equal(get(&t, 0, "e_fit"), 0, 0);
     assert_true(isfinite(get(&t, 0, "a")));
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
                           "--large-mu-min 200"), 2);
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m.tsv "
@@ -446,7 +446,7 @@ static void test_muscale_outcomes(void **state)
     t = read_table("m2.tsv");
     assert_float_equal(get(&t, 0, "n_small"), 4, 0);
     assert_true(has_comment(&t, "left out: mu = 0.01"));
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     /* a series that turns round contradicts the law: refused, and c (built
      * on a's limit) with it */
     make_zero(-1, 1);
@@ -456,7 +456,7 @@ static void test_muscale_outcomes(void **state)
     assert_float_equal(get(&t, 0, "b_fit"), 1, 0);
     assert_float_equal(get(&t, 0, "c_fit"), -1, 0);
     assert_true(has_comment(&t, "a_fit: z0 vs mu: series is not monotonic"));
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
     /* a table without the outcome columns is bad input */
     write_text("zero.tsv", "mu\tz0\tz0_se\tphi_pR0\tphi_pR0_se\n0.1\t3.9\t0.01\t0.83\t0.001\n");
     assert_int_equal(tool("jam_muscale", "--zero zero.tsv -o m4.tsv"), 3);

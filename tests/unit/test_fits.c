@@ -350,13 +350,13 @@ static void test_monotonic(void **state)
         y[i] = 3.975 - 1.1 * pow(x[i], 0.7);
         se[i] = 0.01;
     }
-    assert_int_equal(jam_check_monotonic(5, x, y, se, -1, 3.0), JAM_OK);
-    assert_int_equal(jam_check_monotonic(5, x, y, se, +1, 3.0), JAM_ERR_NUMERIC);
+    assert_int_equal(jam_fit_check_monotonic(5, x, y, se, -1, 3.0), JAM_OK);
+    assert_int_equal(jam_fit_check_monotonic(5, x, y, se, +1, 3.0), JAM_ERR_NUMERIC);
     /* a wiggle within noise passes, a real turn-round does not */
     y[1] += 0.02;   /* x = 0.01 up by 2 sigma-ish */
-    assert_int_equal(jam_check_monotonic(5, x, y, se, -1, 3.0), JAM_OK);
+    assert_int_equal(jam_fit_check_monotonic(5, x, y, se, -1, 3.0), JAM_OK);
     y[0] = 4.2;     /* the largest x jumps far above the rest */
-    assert_int_equal(jam_check_monotonic(5, x, y, se, -1, 3.0), JAM_ERR_NUMERIC);
+    assert_int_equal(jam_fit_check_monotonic(5, x, y, se, -1, 3.0), JAM_ERR_NUMERIC);
     assert_non_null(strstr(jam_last_error(), "monotonic"));
 }
 

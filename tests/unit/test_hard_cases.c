@@ -636,7 +636,7 @@ static void test_reader_refuses_non_finite(void **state)
     jam_packing_free(&pk);
 }
 
-/* neighbor.c, jam_nlist_build: a sparse box (2 grains, L = 1e6) has
+/* neighbor.c, jam_neighbor_build: a sparse box (2 grains, L = 1e6) has
  * floor(L / cut) = 869565 cells a side; squared in int that overflowed (UBSan:
  * "signed integer overflow: 869565 * 869565"), and the wrapped product still
  * asked for >= 2.3e8 cells for two grains (peak RSS 0.9-7 GB).  The grid is

@@ -43,11 +43,11 @@ static jam_packing sample(int n, int nc)
     pk.pressure = 2.0000137e-5;
     pk.converged = 1;
     pk.steps = 123456789012L;
-    assert_ok(jam_meta_set(&pk.meta, "scene", "tiny"));
-    assert_ok(jam_meta_set(&pk.meta, "omega0", "0.059999999999999998"));
-    assert_ok(jam_meta_set(&pk.meta, "a_key", "with spaces, = signs and \"quotes\""));
-    assert_ok(jam_meta_set(&pk.meta, "empty", ""));
-    assert_ok(jam_meta_setf(&pk.meta, "rng_seed", "%lu", 4294967295UL));
+    assert_ok(jam_packing_meta_set(&pk.meta, "scene", "tiny"));
+    assert_ok(jam_packing_meta_set(&pk.meta, "omega0", "0.059999999999999998"));
+    assert_ok(jam_packing_meta_set(&pk.meta, "a_key", "with spaces, = signs and \"quotes\""));
+    assert_ok(jam_packing_meta_set(&pk.meta, "empty", ""));
+    assert_ok(jam_packing_meta_setf(&pk.meta, "rng_seed", "%lu", 4294967295UL));
     return pk;
 }
 
@@ -152,7 +152,7 @@ static void test_no_contacts(void **state)
 {
     (void)state;
     jam_packing pk = sample(5, 0), got;
-    jam_meta_free(&pk.meta);
+    jam_packing_meta_free(&pk.meta);
     pk.converged = 0;
     set_path("empty.h5");
     assert_ok(jam_packing_write(path, &pk));
@@ -293,14 +293,14 @@ static void test_alloc_and_meta(void **state)
     assert_ok(jam_packing_alloc_contacts(&pk, 5));
     assert_int_equal(pk.nc, 5);
     assert_true(pk.fn[4] == 0.0);
-    assert_ok(jam_meta_set(&pk.meta, "k", "v1"));
-    assert_ok(jam_meta_setf(&pk.meta, "x", "%.17g", 0.1));
-    assert_ok(jam_meta_set(&pk.meta, "k", "v2"));   /* replaces, keeps its place */
+    assert_ok(jam_packing_meta_set(&pk.meta, "k", "v1"));
+    assert_ok(jam_packing_meta_setf(&pk.meta, "x", "%.17g", 0.1));
+    assert_ok(jam_packing_meta_set(&pk.meta, "k", "v2"));   /* replaces, keeps its place */
     assert_int_equal(pk.meta.n, 2);
     assert_string_equal(pk.meta.key[0], "k");
-    assert_string_equal(jam_meta_get(&pk.meta, "k"), "v2");
-    assert_string_equal(jam_meta_get(&pk.meta, "x"), "0.10000000000000001");
-    assert_null(jam_meta_get(&pk.meta, "nope"));
+    assert_string_equal(jam_packing_meta_get(&pk.meta, "k"), "v2");
+    assert_string_equal(jam_packing_meta_get(&pk.meta, "x"), "0.10000000000000001");
+    assert_null(jam_packing_meta_get(&pk.meta, "nope"));
     jam_packing_free(&pk);
     assert_null(pk.x);
     assert_int_equal(pk.meta.n, 0);

@@ -107,12 +107,12 @@ static void skip_without_tool(void)
     }
 }
 
-static double get(const jam_table *t, int row, const char *col)
+static double get(const jam_tsv_table *t, int row, const char *col)
 {
-    int c = jam_table_col(t, col);
+    int c = jam_tsv_table_col(t, col);
     if (c < 0)
         fail_msg("column %s missing", col);
-    return jam_table_get(t, row, c);
+    return jam_tsv_table_get(t, row, c);
 }
 
 static void test_tables(void **state)
@@ -124,9 +124,9 @@ static void test_tables(void **state)
     snprintf(args, sizeof args, "%s --disks %s --contacts %s", pkpath, dpath, cpath);
     assert_int_equal(run_tool(args), 0);
 
-    jam_table d, c;
-    assert_int_equal(jam_table_read(dpath, &d), JAM_OK);
-    assert_int_equal(jam_table_read(cpath, &c), JAM_OK);
+    jam_tsv_table d, c;
+    assert_int_equal(jam_tsv_table_read(dpath, &d), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(cpath, &c), JAM_OK);
     assert_int_equal(d.nrows, 6);
     assert_int_equal(c.nrows, 6);
     const int rattler[6] = {0, 0, 0, 1, 1, 1};
@@ -155,17 +155,17 @@ static void test_tables(void **state)
     assert_close(get(&c, 3, "x2"), 0.003, 1e-12);
     /* (0,2): towards the image of 2 at BOX + 0.003 */
     assert_close(get(&c, 1, "x2"), BOX + 0.003, 1e-9);
-    jam_table_free(&d);
-    jam_table_free(&c);
+    jam_tsv_table_free(&d);
+    jam_tsv_table_free(&c);
 
     /* a stricter eps drops the contact at m = 1 - 1e-7 */
     snprintf(args, sizeof args, "%s --disks %s --contacts %s --eps 1e-8", pkpath, dpath,
              cpath);
     assert_int_equal(run_tool(args), 0);
-    assert_int_equal(jam_table_read(cpath, &c), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(cpath, &c), JAM_OK);
     assert_close(get(&c, 0, "mobilised"), 1, 0);
     assert_close(get(&c, 3, "mobilised"), 0, 0);
-    jam_table_free(&c);
+    jam_tsv_table_free(&c);
     unlink(dpath);
     unlink(cpath);
 }

@@ -36,8 +36,8 @@ static void test_summary_known(void **state)
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     double a[4] = {1.25, 2.5, 3.75, 5.5};
     const double *x[1] = {a};
-    jam_ps_summary s;
-    assert_int_equal(jam_ps_summarise(4, 1, x, 500, r, &s), JAM_OK);
+    jam_point_stats_summary s;
+    assert_int_equal(jam_point_stats_summarise(4, 1, x, 500, r, &s), JAM_OK);
     double mean = (1.25 + 2.5 + 3.75 + 5.5) / 4;
     double ss = 0;
     for (int i = 0; i < 4; i++)
@@ -50,22 +50,22 @@ static void test_summary_known(void **state)
      * 2.5% and 97.5% points are exactly 0 and 1 (every index is drawn) */
     double zo[2] = {0, 1};
     const double *xz[1] = {zo};
-    assert_int_equal(jam_ps_summarise(2, 1, xz, 999, r, &s), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(2, 1, xz, 999, r, &s), JAM_OK);
     assert_true(s.lo == 0.0 && s.hi == 1.0 && s.mean == 0.5);
 
     /* n = 1: no error estimate, degenerate interval */
-    assert_int_equal(jam_ps_summarise(1, 1, x, 50, r, &s), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(1, 1, x, 50, r, &s), JAM_OK);
     assert_true(s.mean == 1.25 && isnan(s.se) && s.lo == 1.25 && s.hi == 1.25);
     /* n = 0: everything nan */
-    assert_int_equal(jam_ps_summarise(0, 1, x, 50, r, &s), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(0, 1, x, 50, r, &s), JAM_OK);
     assert_true(isnan(s.mean) && isnan(s.se) && isnan(s.lo) && isnan(s.hi));
     /* a NaN value poisons its quantity only */
     double b[4] = {1, NAN, 3, 4};
     const double *y[2] = {a, b};
-    jam_ps_summary s2[2];
-    assert_int_equal(jam_ps_summarise(4, 2, y, 50, r, s2), JAM_OK);
+    jam_point_stats_summary s2[2];
+    assert_int_equal(jam_point_stats_summarise(4, 2, y, 50, r, s2), JAM_OK);
     assert_true(isnan(s2[1].mean) && isnan(s2[1].lo) && !isnan(s2[0].lo));
-    assert_int_equal(jam_ps_summarise(4, 1, x, 0, r, &s), JAM_ERR_USAGE);
+    assert_int_equal(jam_point_stats_summarise(4, 1, x, 0, r, &s), JAM_ERR_USAGE);
     gsl_rng_free(r);
 }
 
@@ -76,17 +76,17 @@ static void test_bootstrap_deterministic_paired(void **state)
     for (int i = 0; i < 6; i++)
         b[i] = 10 * a[i] - 4;
     const double *x1[1] = {a}, *x2[2] = {b, a};
-    jam_ps_summary s1, s2[2], s3;
+    jam_point_stats_summary s1, s2[2], s3;
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(r, 2007);
-    assert_int_equal(jam_ps_summarise(6, 1, x1, 999, r, &s1), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(6, 1, x1, 999, r, &s1), JAM_OK);
     gsl_rng_set(r, 2007);
-    assert_int_equal(jam_ps_summarise(6, 2, x2, 999, r, s2), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(6, 2, x2, 999, r, s2), JAM_OK);
     /* paired: the same resamples for every quantity, whatever nx */
     assert_true(s2[1].lo == s1.lo && s2[1].hi == s1.hi);
     assert_close(s2[0].lo, 10 * s1.lo - 4, 1e-12);
     gsl_rng_set(r, 2008);
-    assert_int_equal(jam_ps_summarise(6, 1, x1, 999, r, &s3), JAM_OK);
+    assert_int_equal(jam_point_stats_summarise(6, 1, x1, 999, r, &s3), JAM_OK);
     assert_true(s3.lo != s1.lo || s3.hi != s1.hi);
     gsl_rng_free(r);
 }
@@ -111,8 +111,8 @@ static void test_bootstrap_coverage(void **state)
     for (int k = 0; k < reps; k++) {
         for (int i = 0; i < n; i++)
             x[i] = mu + gsl_ran_gaussian(data, sigma);
-        jam_ps_summary s;
-        assert_int_equal(jam_ps_summarise(n, 1, xs, B, boot, &s), JAM_OK);
+        jam_point_stats_summary s;
+        assert_int_equal(jam_point_stats_summarise(n, 1, xs, B, boot, &s), JAM_OK);
         covered += s.lo <= mu && mu <= s.hi;
         width_ratio += (s.hi - s.lo) / (2 * 1.959964 * sigma / sqrt(n));
     }
@@ -168,11 +168,11 @@ static jam_contact_stats stats_file(const char *name, long real, int caged, int 
     pk.converged = converged;
     pk.p_target = p_target;
     jam_contact_stats st;
-    jam_cs_params par = jam_cs_defaults();
-    assert_int_equal(jam_cs_analyse(&pk, &par, real, name, &st), JAM_OK);
+    jam_contact_stats_params par = jam_contact_stats_defaults();
+    assert_int_equal(jam_contact_stats_analyse(&pk, &par, real, name, &st), JAM_OK);
     char p[512];
     snprintf(p, sizeof p, "%s/%s", dir, name);
-    assert_int_equal(jam_cs_write(p, &st, "hand-built"), JAM_OK);
+    assert_int_equal(jam_contact_stats_write(p, &st, "hand-built"), JAM_OK);
     jam_packing_free(&pk);
     return st;
 }
@@ -197,16 +197,16 @@ static void make_point(void)
 static void free_point(void)
 {
     for (int r = 0; r <= NREAL; r++)
-        jam_cs_free(&ref[r]);
+        jam_contact_stats_free(&ref[r]);
 }
 
 static void test_aggregate(void **state)
 {
     (void)state;
     make_point();
-    jam_ps_params par = jam_ps_defaults();
-    jam_point pt;
-    assert_int_equal(jam_ps_aggregate(NREAL + 1, pathv, &par, &pt), JAM_OK);
+    jam_point_stats_params par = jam_point_stats_defaults();
+    jam_point_stats pt;
+    assert_int_equal(jam_point_stats_aggregate(NREAL + 1, pathv, &par, &pt), JAM_OK);
     assert_int_equal(pt.n_real, NREAL);
     assert_int_equal(pt.n_dropped, 1);
     assert_string_equal(pt.dropped[0], paths[NREAL]);
@@ -232,11 +232,11 @@ static void test_aggregate(void **state)
     /* pooled C(m): the dropped packing's contacts are not in it */
     assert_int_equal(pt.n_pooled, nc);
     assert_int_equal(pt.n_m_pooled, nm);
-    int rows = jam_ps_cm_rows(&pt);
+    int rows = jam_point_stats_cm_rows(&pt);
     assert_int_equal(rows, 201);
     double m, c, p, integral = 0, prev_c = 0, prev_m = 0;
     for (int k = 0; k < rows; k++) {
-        jam_ps_cm_row(&pt, k, &m, &c, &p);
+        jam_point_stats_cm_row(&pt, k, &m, &c, &p);
         assert_true(m > prev_m && c >= prev_c);
         integral += p * (m - prev_m);
         prev_m = m;
@@ -254,21 +254,21 @@ static void test_aggregate(void **state)
     assert_true(m == 1.0 && c == 1.0);
     assert_close(integral, 1.0, 1e-9);
     /* all non-mobilised contacts sit at m = 0.4321: C jumps there */
-    jam_ps_cm_row(&pt, 86, &m, &c, &p);   /* bin [0.43, 0.435) */
+    jam_point_stats_cm_row(&pt, 86, &m, &c, &p);   /* bin [0.43, 0.435) */
     assert_close(m, 0.435, 1e-15);
     assert_close(c, 1.0 - (double)nm / nc, 1e-15);
-    jam_ps_cm_row(&pt, 85, &m, &c, &p);
+    jam_point_stats_cm_row(&pt, 85, &m, &c, &p);
     assert_true(c == 0.0);
 
     /* scatter: every network contact, in (realization, contact) order */
     assert_int_equal(pt.n_scatter, nc);
     assert_true(pt.sc_fn[0] == ref[0].fn_norm[0] && pt.sc_ft[0] == ref[0].ft_mu_norm[0]);
     assert_true(pt.sc_fn[ref[0].n_c] == ref[1].fn_norm[0]);
-    jam_point_free(&pt);
+    jam_point_stats_free(&pt);
 
     /* capped scatter: evenly strided, deterministic */
     par.scatter_max = 50;
-    assert_int_equal(jam_ps_aggregate(NREAL + 1, pathv, &par, &pt), JAM_OK);
+    assert_int_equal(jam_point_stats_aggregate(NREAL + 1, pathv, &par, &pt), JAM_OK);
     assert_int_equal(pt.n_scatter, 50);
     assert_int_equal(pt.scatter_total, nc);
     assert_true(pt.sc_fn[0] == ref[0].fn_norm[0]);
@@ -276,7 +276,7 @@ static void test_aggregate(void **state)
     int r = 0;
     while (g >= ref[r].n_c) g -= ref[r++].n_c;
     assert_true(pt.sc_fn[25] == ref[r].fn_norm[g]);
-    jam_point_free(&pt);
+    jam_point_stats_free(&pt);
     free_point();
 }
 
@@ -285,17 +285,17 @@ static void test_aggregate_order(void **state)
 {
     (void)state;
     make_point();
-    jam_ps_params par = jam_ps_defaults();
+    jam_point_stats_params par = jam_point_stats_defaults();
     const char *rev[NREAL + 1];
     for (int r = 0; r <= NREAL; r++)
         rev[r] = pathv[NREAL - r];
-    jam_point a, b;
-    assert_int_equal(jam_ps_aggregate(NREAL + 1, pathv, &par, &a), JAM_OK);
-    assert_int_equal(jam_ps_aggregate(NREAL + 1, rev, &par, &b), JAM_OK);
+    jam_point_stats a, b;
+    assert_int_equal(jam_point_stats_aggregate(NREAL + 1, pathv, &par, &a), JAM_OK);
+    assert_int_equal(jam_point_stats_aggregate(NREAL + 1, rev, &par, &b), JAM_OK);
     assert_memory_equal(a.x, b.x, sizeof a.x);
     assert_memory_equal(a.sc_fn, b.sc_fn, (size_t)a.n_scatter * sizeof(double));
-    jam_point_free(&a);
-    jam_point_free(&b);
+    jam_point_stats_free(&a);
+    jam_point_stats_free(&b);
     /* (that the seed matters is tested in test_bootstrap_deterministic_paired:
      * with 4 realizations of discrete values, two seeds can give the same
      * percentiles) */
@@ -311,26 +311,26 @@ static void test_aggregate_mu_zero(void **state)
     snprintf(p0, sizeof p0, "%s/z0.h5", dir);
     snprintf(p1, sizeof p1, "%s/z1.h5", dir);
     const char *pv[2] = {p0, p1};
-    jam_ps_params par = jam_ps_defaults();
-    jam_point pt;
-    assert_int_equal(jam_ps_aggregate(2, pv, &par, &pt), JAM_OK);
+    jam_point_stats_params par = jam_point_stats_defaults();
+    jam_point_stats pt;
+    assert_int_equal(jam_point_stats_aggregate(2, pv, &par, &pt), JAM_OK);
     assert_int_equal(pt.mobilisation_defined, 0);
     assert_true(pt.x[1].mean == 0.0);
     double m, c, p;
-    jam_ps_cm_row(&pt, 10, &m, &c, &p);
+    jam_point_stats_cm_row(&pt, 10, &m, &c, &p);
     assert_true(isnan(c) && isnan(p));
     assert_true(isnan(pt.sc_ft[0]) && !isnan(pt.sc_fn[0]));
-    jam_point_free(&pt);
-    jam_cs_free(&s0);
-    jam_cs_free(&s1);
+    jam_point_stats_free(&pt);
+    jam_contact_stats_free(&s0);
+    jam_contact_stats_free(&s1);
 }
 
 static void expect_refused(int n, const char **pv, jam_status want, const char *needle1,
                            const char *needle2)
 {
-    jam_ps_params par = jam_ps_defaults();
-    jam_point pt;
-    jam_status s = jam_ps_aggregate(n, pv, &par, &pt);
+    jam_point_stats_params par = jam_point_stats_defaults();
+    jam_point_stats pt;
+    jam_status s = jam_point_stats_aggregate(n, pv, &par, &pt);
     if (s != want)
         fail_msg("got status %d (%s), want %d", s, jam_last_error(), want);
     if (needle1 && !strstr(jam_last_error(), needle1))
@@ -363,12 +363,12 @@ static void test_aggregate_errors(void **state)
 
     snprintf(p, sizeof p, "%s/othermu.h5", dir);
     jam_contact_stats s = stats_file("othermu.h5", 7, 0, 3, 1, 0.1, P_TARGET);
-    jam_cs_free(&s);
+    jam_contact_stats_free(&s);
     expect_refused(3, pv, JAM_ERR_INPUT, p, "mu");
 
     snprintf(p, sizeof p, "%s/otherp.h5", dir);
     s = stats_file("otherp.h5", 7, 0, 3, 1, MU, 5e-5);
-    jam_cs_free(&s);
+    jam_contact_stats_free(&s);
     expect_refused(3, pv, JAM_ERR_INPUT, p, "p_target");
 
     /* the same realization twice */
@@ -484,8 +484,8 @@ static void test_aggregate_cli(void **state)
     unlink(po2);
     unlink(cm2);
 
-    jam_table t;
-    assert_int_equal(jam_table_read(po, &t), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(po, &t), JAM_OK);
     assert_int_equal(t.nrows, 1);
     assert_int_equal(t.ncols, 28);
     const char *want[] = {"mu", "p_target", "n_real", "n_dropped", "z", "z_se", "z_lo",
@@ -493,41 +493,41 @@ static void test_aggregate_cli(void **state)
     for (size_t k = 0; k < sizeof want / sizeof *want; k++)
         assert_string_equal(t.name[k], want[k]);
     assert_string_equal(t.name[27], "pressure_hi");
-    assert_true(jam_table_get(&t, 0, 2) == NREAL && jam_table_get(&t, 0, 3) == 1);
+    assert_true(jam_tsv_table_get(&t, 0, 2) == NREAL && jam_tsv_table_get(&t, 0, 3) == 1);
     double nm = 0;
     for (int r = 0; r < NREAL; r++)
         nm += ref[r].n_m;
-    assert_close(jam_table_get(&t, 0, 8), nm / NREAL, 1e-9);
+    assert_close(jam_tsv_table_get(&t, 0, 8), nm / NREAL, 1e-9);
     int dropped_line = 0, seed_line = 0;
     for (int k = 0; k < t.ncomments; k++) {
         dropped_line |= strstr(t.comment[k], "dropped: ") == t.comment[k];
         seed_line |= strstr(t.comment[k], "seed 2007") != NULL;
     }
     assert_true(dropped_line && seed_line);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 
-    assert_int_equal(jam_table_read(cm, &t), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(cm, &t), JAM_OK);
     assert_int_equal(t.nrows, 201);
     assert_string_equal(t.name[0], "m");
     assert_string_equal(t.name[1], "C");
     assert_string_equal(t.name[2], "P");
-    assert_true(jam_table_get(&t, 200, 0) == 1.0 && jam_table_get(&t, 200, 1) == 1.0);
-    assert_close(jam_table_get(&t, 199, 0), 1 - 1e-6, 1e-12);
-    jam_table_free(&t);
+    assert_true(jam_tsv_table_get(&t, 200, 0) == 1.0 && jam_tsv_table_get(&t, 200, 1) == 1.0);
+    assert_close(jam_tsv_table_get(&t, 199, 0), 1 - 1e-6, 1e-12);
+    jam_tsv_table_free(&t);
 
-    assert_int_equal(jam_table_read(sc, &t), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(sc, &t), JAM_OK);
     long nc = 0;
     for (int r = 0; r < NREAL; r++)
         nc += ref[r].n_c;
     assert_int_equal(t.nrows, nc);
-    assert_close(jam_table_get(&t, 0, 0), ref[0].fn_norm[0], 1e-9);
-    jam_table_free(&t);
+    assert_close(jam_tsv_table_get(&t, 0, 0), ref[0].fn_norm[0], 1e-9);
+    jam_tsv_table_free(&t);
 
     /* mismatched input: exit 3 naming the file, and no outputs at all */
     for (int k = 0; k < 3; k++)
         unlink(k == 0 ? po : k == 1 ? cm : sc);
     jam_contact_stats s = stats_file("othermu.h5", 9, 0, 3, 1, 0.1, P_TARGET);
-    jam_cs_free(&s);
+    jam_contact_stats_free(&s);
     int before = count_entries();
     snprintf(args, sizeof args, "-o %s --cm %s --scatter %s %s %s/othermu.h5", po, cm,
              sc, pathv[0], dir);

@@ -1,4 +1,4 @@
-/* test_relpath.c — jam_path_relative: an input named from its output's
+/* test_relpath.c — jam_relpath: an input named from its output's
  * folder, for folders next to, below, above and beside each other, through
  * a symlink and "..", from relative paths (the working directory), at the
  * root, and the fallbacks (a folder that does not exist, a buffer too
@@ -59,13 +59,13 @@ static int teardown(void **state)
     return nftw(root, remove_one, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-/* jam_path_relative(ROOT/in, ROOT/out) must be WANT */
+/* jam_relpath(ROOT/in, ROOT/out) must be WANT */
 static void expect_rel(const char *in, const char *out, const char *want)
 {
     char a[PATH_MAX + 64], b[PATH_MAX + 64], got[PATH_MAX];
     snprintf(a, sizeof a, "%s/%s", root, in);
     snprintf(b, sizeof b, "%s/%s", root, out);
-    jam_path_relative(a, b, got, sizeof got);
+    jam_relpath(a, b, got, sizeof got);
     if (strcmp(got, want) != 0)
         fail_msg("input %s, output %s: got '%s', want '%s'", in, out, got, want);
 }
@@ -101,14 +101,14 @@ static void test_same_bytes_under_two_roots(void **state)
     char got1[PATH_MAX], got2[PATH_MAX], a[PATH_MAX + 64], b[PATH_MAX + 64];
     snprintf(a, sizeof a, "%s/data/tiny/points/mu_0.1/p_1e-3/point.tsv", root);
     snprintf(b, sizeof b, "%s/data/tiny/points.tsv", root);
-    jam_path_relative(a, b, got1, sizeof got1);
+    jam_relpath(a, b, got1, sizeof got1);
     assert_int_equal(mkdir(strcat(strcpy(a, root), "/data2/tiny"), 0755), 0);
     assert_int_equal(mkdir(strcat(a, "/points"), 0755), 0);
     assert_int_equal(mkdir(strcat(a, "/mu_0.1"), 0755), 0);
     assert_int_equal(mkdir(strcat(a, "/p_1e-3"), 0755), 0);
     strcat(a, "/point.tsv");
     snprintf(b, sizeof b, "%s/data2/tiny/points.tsv", root);
-    jam_path_relative(a, b, got2, sizeof got2);
+    jam_relpath(a, b, got2, sizeof got2);
     assert_string_equal(got1, got2);
     assert_null(strstr(got1, root));
 }
@@ -122,19 +122,19 @@ static void test_working_directory_and_root(void **state)
     snprintf(pt, sizeof pt, "%s/data/tiny", root);
     assert_int_equal(chdir(pt), 0);
     /* bare names: both in the working directory */
-    assert_string_equal(jam_path_relative("r00.h5", "r00.stats.h5", got, sizeof got), "r00.h5");
-    assert_string_equal(jam_path_relative("points/mu_0.1/p_1e-3/point.tsv", "points.tsv", got,
+    assert_string_equal(jam_relpath("r00.h5", "r00.stats.h5", got, sizeof got), "r00.h5");
+    assert_string_equal(jam_relpath("points/mu_0.1/p_1e-3/point.tsv", "points.tsv", got,
                                           sizeof got),
                         "points/mu_0.1/p_1e-3/point.tsv");
-    assert_string_equal(jam_path_relative("./points/../points.tsv", "other/t.tsv", got, sizeof got),
+    assert_string_equal(jam_relpath("./points/../points.tsv", "other/t.tsv", got, sizeof got),
                         "../points.tsv");
     assert_int_equal(chdir(cwd), 0);
     /* the root folder on either side */
     char in[PATH_MAX + 64];
     snprintf(in, sizeof in, "%s/data/x.h5", root);
-    jam_path_relative(in, "/out.tsv", got, sizeof got);
+    jam_relpath(in, "/out.tsv", got, sizeof got);
     assert_true(got[0] != '/' && strstr(got, "data/x.h5") != NULL);
-    jam_path_relative("/in.h5", in, got, sizeof got);
+    jam_relpath("/in.h5", in, got, sizeof got);
     assert_true(strncmp(got, "../", 3) == 0 && strstr(got, "/in.h5") != NULL);
 }
 
@@ -145,15 +145,15 @@ static void test_fallbacks(void **state)
     /* a folder that does not exist: the input as given */
     snprintf(in, sizeof in, "%s/no/such/r00.h5", root);
     snprintf(out, sizeof out, "%s/data/s.h5", root);
-    assert_string_equal(jam_path_relative(in, out, got, sizeof got), in);
+    assert_string_equal(jam_relpath(in, out, got, sizeof got), in);
     snprintf(in, sizeof in, "%s/data/r00.h5", root);
     snprintf(out, sizeof out, "%s/no/such/s.h5", root);
-    assert_string_equal(jam_path_relative(in, out, got, sizeof got), in);
+    assert_string_equal(jam_relpath(in, out, got, sizeof got), in);
     /* a buffer too small for the relative name: the input, cut to fit */
     char small[4];
     snprintf(in, sizeof in, "%s/data/tiny/points/mu_0.1/p_1e-3/point.tsv", root);
     snprintf(out, sizeof out, "%s/data/tiny/points.tsv", root);
-    jam_path_relative(in, out, small, sizeof small);
+    jam_relpath(in, out, small, sizeof small);
     assert_int_equal(strncmp(small, in, 3), 0);
     assert_int_equal(small[3], '\0');
 }

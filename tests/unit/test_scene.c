@@ -332,14 +332,14 @@ static void test_meta_and_help(void **state)
     scene_file("meta.scene", "n = 64\nomega0 = 0.0617\nmu_list = 0.01 1\n");
     jam_scene s;
     assert_ok(jam_scene_load(path, &s, "0.01", "2.385e-4"));
-    jam_meta m = {0};
+    jam_packing_meta m = {0};
     assert_ok(jam_scene_to_meta(&s, &m));
-    assert_string_equal(jam_meta_get(&m, "scene"), "meta");
-    assert_string_equal(jam_meta_get(&m, "n"), "64");
-    assert_true(strtod(jam_meta_get(&m, "omega0"), NULL) == 0.0617);
-    assert_true(strtod(jam_meta_get(&m, "p_target"), NULL) == 2.385e-4);
-    assert_string_equal(jam_meta_get(&m, "normal_law"), "hertz");
-    assert_string_equal(jam_meta_get(&m, "mu_list"), "0.01 1");
+    assert_string_equal(jam_packing_meta_get(&m, "scene"), "meta");
+    assert_string_equal(jam_packing_meta_get(&m, "n"), "64");
+    assert_true(strtod(jam_packing_meta_get(&m, "omega0"), NULL) == 0.0617);
+    assert_true(strtod(jam_packing_meta_get(&m, "p_target"), NULL) == 2.385e-4);
+    assert_string_equal(jam_packing_meta_get(&m, "normal_law"), "hertz");
+    assert_string_equal(jam_packing_meta_get(&m, "mu_list"), "0.01 1");
     char *help = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&help, &len);
@@ -358,7 +358,7 @@ static void test_meta_and_help(void **state)
     }
     assert_true(m.n > 25);
     free(help);
-    jam_meta_free(&m);
+    jam_packing_meta_free(&m);
 }
 
 /* Command-line values checked as the table checks them: the ends of each

@@ -64,16 +64,16 @@ static void test_round_trip(void **state)
     assert_null(strstr(text, "-nan"));
     assert_non_null(strstr(text, "0.002385\t3.975123457\t0.8395\n"));
 
-    jam_table t;
-    assert_int_equal(jam_table_read(path, &t), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_OK);
     assert_int_equal(t.ncols, 3);
     assert_int_equal(t.nrows, 3);
-    assert_int_equal(jam_table_col(&t, "phi_pR"), 2);
-    assert_int_equal(jam_table_col(&t, "nope"), -1);
+    assert_int_equal(jam_tsv_table_col(&t, "phi_pR"), 2);
+    assert_int_equal(jam_tsv_table_col(&t, "nope"), -1);
     int col;
-    assert_int_equal(jam_table_require_col(&t, path, "z", &col), JAM_OK);
+    assert_int_equal(jam_tsv_table_require_col(&t, path, "z", &col), JAM_OK);
     assert_int_equal(col, 1);
-    assert_int_equal(jam_table_require_col(&t, path, "nope", &col),
+    assert_int_equal(jam_tsv_table_require_col(&t, path, "nope", &col),
                      JAM_ERR_INPUT);
     assert_non_null(strstr(jam_last_error(), "nope"));
     assert_string_equal(t.comment[0], "tool: test_tsv");
@@ -81,14 +81,14 @@ static void test_round_trip(void **state)
     assert_string_equal(t.comment[2], "b.tsv");
     assert_string_equal(t.comment[3], "col mu: 1, friction coefficient");
     assert_int_equal(t.ncomments, 5);
-    assert_float_equal(jam_table_get(&t, 0, 0), 2.385e-3, 0);
+    assert_float_equal(jam_tsv_table_get(&t, 0, 0), 2.385e-3, 0);
     /* %.10g keeps 10 significant digits */
-    assert_float_equal(jam_table_get(&t, 0, 1), 3.975123457, 0);
-    assert_true(isnan(jam_table_get(&t, 1, 0)));
-    assert_true(isinf(jam_table_get(&t, 1, 1)) && jam_table_get(&t, 1, 1) > 0);
-    assert_true(isinf(jam_table_get(&t, 1, 2)) && jam_table_get(&t, 1, 2) < 0);
-    assert_float_equal(jam_table_get(&t, 2, 0), 1e300, 0);
-    jam_table_free(&t);
+    assert_float_equal(jam_tsv_table_get(&t, 0, 1), 3.975123457, 0);
+    assert_true(isnan(jam_tsv_table_get(&t, 1, 0)));
+    assert_true(isinf(jam_tsv_table_get(&t, 1, 1)) && jam_tsv_table_get(&t, 1, 1) > 0);
+    assert_true(isinf(jam_tsv_table_get(&t, 1, 2)) && jam_tsv_table_get(&t, 1, 2) < 0);
+    assert_float_equal(jam_tsv_table_get(&t, 2, 0), 1e300, 0);
+    jam_tsv_table_free(&t);
     assert_null(t.v);
 }
 
@@ -100,20 +100,20 @@ static void test_reader_tolerances(void **state)
     /* CRLF, a bare "#comment", blank lines, NaN spelled differently, and a
      * header-only table (zero rows is a valid table). */
     write_file(path, "#bare\r\n\r\na\tb\r\n1.5\tNaN\r\n\r\n-2\tInf\r\n");
-    jam_table t;
-    assert_int_equal(jam_table_read(path, &t), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_OK);
     assert_int_equal(t.nrows, 2);
     assert_string_equal(t.comment[0], "bare");
     assert_string_equal(t.name[1], "b");
-    assert_true(isnan(jam_table_get(&t, 0, 1)));
-    assert_float_equal(jam_table_get(&t, 1, 0), -2.0, 0);
-    jam_table_free(&t);
+    assert_true(isnan(jam_tsv_table_get(&t, 0, 1)));
+    assert_float_equal(jam_tsv_table_get(&t, 1, 0), -2.0, 0);
+    jam_tsv_table_free(&t);
 
     write_file(path, "# only header\nx\ty\tz\n");
-    assert_int_equal(jam_table_read(path, &t), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_OK);
     assert_int_equal(t.nrows, 0);
     assert_int_equal(t.ncols, 3);
-    jam_table_free(&t);
+    jam_tsv_table_free(&t);
 }
 
 /* Each bad file must give JAM_ERR_INPUT with a message naming the file, the
@@ -124,9 +124,9 @@ static void expect_input_error(const char *text, const char *line_tag,
     char path[512];
     snprintf(path, sizeof path, "%s/bad.tsv", dir);
     write_file(path, text);
-    jam_table t;
+    jam_tsv_table t;
     jam_clear_error();
-    assert_int_equal(jam_table_read(path, &t), JAM_ERR_INPUT);
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_ERR_INPUT);
     const char *msg = jam_last_error();
     assert_non_null(strstr(msg, path));
     if (line_tag) assert_non_null(strstr(msg, line_tag));
@@ -148,10 +148,10 @@ static void test_reader_errors(void **state)
     expect_input_error("mu\tz\tmu\n", ":1:", "duplicate column");
     expect_input_error("mu\t\tz\n", ":1:", "empty name");
 
-    jam_table t;
+    jam_tsv_table t;
     char path[512];
     snprintf(path, sizeof path, "%s/does-not-exist.tsv", dir);
-    assert_int_equal(jam_table_read(path, &t), JAM_ERR_IO);
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_ERR_IO);
     assert_non_null(strstr(jam_last_error(), "does-not-exist"));
 }
 
