@@ -1,0 +1,277 @@
+/* test_extrapolate.c — the zero-pressure table (src/lib/extrapolate.h):
+ * grouping of the realizations by point (sorted by p, unconverged ones
+ * left out, p_max), data on the law recovered exactly (X0, amp, the free
+ * exponent, dml = z - 3 - n_m, the exponents of each law), the bootstrap
+ * streams, the whole table, and every refusal of inconsistent tables. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <string.h>
+
+#define TEST_TMPDIR_NAME "test_extrapolate"
+#define TEST_TMPDIR_OWN_SETUP
+#include "test_tmpdir.h"
+
+#include "extrapolate.h"
+#include "p0fit.h"
+
+static char points[512], reals[512];
+
+static const char point_head[] =
+    "mu\tp_target\tn_real\tz\tz_se\tn_m\tn_m_se\tphi_pR\tphi_pR_se\tphi_mR\tphi_mR_se\n";
+static const char real_head[] = "mu\tp_target\tconverged\tz\tn_m\tphi_pR\tphi_mR\n";
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+/* The law of every quantity in the synthetic scene: X(p) = X0 + amp p^beta
+ * with the Hertz exponents (z, n_m, phi_mR 1/3, phi_pR 2/3). */
+static const double X0[4] = {4.0, 0.5, 0.84, 0.80}, AMP[4] = {30.0, 2.0, 5.0, 3.0};
+static const double BETA[4] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3};
+static double law(int x, double p) { return X0[x] + AMP[x] * pow(p, BETA[x]); }
+
+/* NP pressures at each of two mu (0.1 and 1), two converged realizations
+ * at law +- d each, and one unconverged realization far off the law. */
+static void write_scene(int np, const double *p)
+{
+    char pt[4096] = "", rt[8192] = "", line[512];
+    strcat(pt, point_head);
+    strcat(rt, real_head);
+    const double mus[2] = {1.0, 0.1};   /* not sorted: the tool sorts */
+    for (int m = 0; m < 2; m++)
+        for (int j = np - 1; j >= 0; j--) {
+            snprintf(line, sizeof line, "%g\t%g\t2\t%g\t0.1\t%g\t0.1\t%g\t0.1\t%g\t0.1\n",
+                     mus[m], p[j], law(0, p[j]), law(1, p[j]), law(2, p[j]), law(3, p[j]));
+            strcat(pt, line);
+            for (int r = 0; r < 3; r++) {
+                double d = r == 0 ? 0.01 : r == 1 ? -0.01 : 5.0;
+                snprintf(line, sizeof line, "%g\t%g\t%d\t%.17g\t%.17g\t%.17g\t%.17g\n", mus[m],
+                         p[j], r < 2, law(0, p[j]) + d, law(1, p[j]) + d,
+                         law(2, p[j]) + d / 100, law(3, p[j]) + d / 100);
+                strcat(rt, line);
+            }
+        }
+    write_text(points, pt);
+    write_text(reals, rt);
+}
+
+static int setup_files(void **state)
+{
+    (void)state;
+    if (tmpdir_make()) return -1;
+    snprintf(points, sizeof points, "%s/points.tsv", dir);
+    snprintf(reals, sizeof reals, "%s/realizations.tsv", dir);
+    return 0;
+}
+
+static int teardown_files(void **state)
+{
+    (void)state;
+    tmpdir_remove();
+    return 0;
+}
+
+static const double P4[4] = {5e-6, 2e-5, 5e-5, 2e-4};
+
+static void test_grouping(void **state)
+{
+    (void)state;
+    write_scene(4, P4);
+    jam_extrapolate_input in;
+    assert_int_equal(jam_extrapolate_input_read(points, reals, &in), JAM_OK);
+    double *mus;
+    int nmu;
+    assert_int_equal(jam_extrapolate_mus(&in, &mus, &nmu), JAM_OK);
+    assert_int_equal(nmu, 2);
+    assert_close(mus[0], 0.1, 0);
+    assert_close(mus[1], 1.0, 0);
+    free(mus);
+    jam_extrapolate_group g;
+    assert_int_equal(jam_extrapolate_group_build(&in, INFINITY, 0.1, &g), JAM_OK);
+    assert_int_equal(g.np, 4);
+    for (int j = 0; j < 4; j++) {
+        assert_close(g.p[j], P4[j], 0);   /* ascending, whatever the row order */
+        assert_int_equal(g.nr[j], 2);     /* the unconverged one left out */
+        for (int k = 0; k < 2; k++) {
+            int r = g.rrow[j][k];
+            assert_close(jam_tsv_table_get(&in.rt, r, in.r_mu), 0.1, 0);
+            assert_close(jam_tsv_table_get(&in.rt, r, in.r_p), P4[j], 0);
+            assert_true(jam_tsv_table_get(&in.rt, r, in.r_conv) != 0);
+        }
+        assert_close(jam_tsv_table_get(&in.pt, g.prow[j], in.p_p), P4[j], 0);
+    }
+    jam_extrapolate_group_free(&g);
+    assert_int_equal(jam_extrapolate_group_build(&in, 5e-5, 1.0, &g), JAM_OK);
+    assert_int_equal(g.np, 3);
+    assert_close(g.p[2], 5e-5, 0);
+    jam_extrapolate_group_free(&g);
+    jam_extrapolate_input_free(&in);
+}
+
+/* Means exactly on the law: the fit returns it to rounding. */
+static void test_exact_law(void **state)
+{
+    (void)state;
+    write_scene(4, P4);
+    jam_extrapolate_input in;
+    assert_int_equal(jam_extrapolate_input_read(points, reals, &in), JAM_OK);
+    jam_extrapolate_params par = jam_extrapolate_defaults();
+    par.all_pressures = 1;
+    par.boot = 50;
+    double row[JAM_EXTRAPOLATE_NCOL];
+    jam_tsv_writer none = {0};   /* not opened: the reasons are not written */
+    assert_int_equal(jam_extrapolate_mu(&in, &par, 0.1, &none, row), JAM_OK);
+    assert_close(row[0], 0.1, 0);
+    assert_close(row[1], 4, 0);
+    for (int x = 0; x < 4; x++) {
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_X0)], X0[x], 1e-9);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_AMP)], AMP[x], 1e-6 * AMP[x]);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_BETA)], BETA[x], 0);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_NP)], 4, 0);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_DOF)], 6, 0);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_FIT)], JAM_P0_OK, 0);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_PHI)], 2e-4, 0);
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_BFREE)], BETA[x], 1e-5);
+        assert_true(row[jam_extrapolate_col(x, JAM_EX_S_SE)] > 0);
+    }
+    /* dml = z - 3 - n_m per packing: its own law, limit 4 - 3 - 0.5 */
+    assert_close(row[jam_extrapolate_col(JAM_EX_DML, JAM_EX_S_X0)], 0.5, 1e-9);
+    assert_close(row[jam_extrapolate_col(JAM_EX_DML, JAM_EX_S_AMP)], 28.0, 1e-5);
+    /* the linear law: every exponent 1/2, written as such */
+    par.linear = 1;
+    assert_int_equal(jam_extrapolate_mu(&in, &par, 1.0, &none, row), JAM_OK);
+    for (int x = 0; x < JAM_EXTRAPOLATE_NX; x++)
+        assert_close(row[jam_extrapolate_col(x, JAM_EX_S_BETA)], 0.5, 0);
+    jam_extrapolate_input_free(&in);
+}
+
+/* Too few pressures for the rule: the row says so, it is no error. */
+static void test_no_data_row(void **state)
+{
+    (void)state;
+    write_scene(1, P4);
+    jam_extrapolate_input in;
+    assert_int_equal(jam_extrapolate_input_read(points, reals, &in), JAM_OK);
+    jam_extrapolate_params par = jam_extrapolate_defaults();
+    double row[JAM_EXTRAPOLATE_NCOL];
+    jam_tsv_writer none = {0};
+    assert_int_equal(jam_extrapolate_mu(&in, &par, 0.1, &none, row), JAM_OK);
+    assert_close(row[jam_extrapolate_col(JAM_EX_Z, JAM_EX_S_FIT)], JAM_P0_NO_DATA, 0);
+    assert_true(isnan(row[jam_extrapolate_col(JAM_EX_Z, JAM_EX_S_X0)]));
+    jam_extrapolate_input_free(&in);
+}
+
+static void test_seed_streams(void **state)
+{
+    (void)state;
+    unsigned long a = jam_extrapolate_mu_seed(20070101UL, 0.1);
+    assert_true(a <= 0xffffffffUL);
+    assert_int_equal(a, jam_extrapolate_mu_seed(20070101UL, 0.1));
+    assert_true(a != jam_extrapolate_mu_seed(20070101UL, 0.316));
+    assert_true(a != jam_extrapolate_mu_seed(20070102UL, 0.1));
+    /* mu = 0 and -0 are other bit patterns: other streams */
+    assert_true(jam_extrapolate_mu_seed(1, 0.0) != jam_extrapolate_mu_seed(1, -0.0));
+}
+
+static void test_whole_table(void **state)
+{
+    (void)state;
+    write_scene(4, P4);
+    char out[512];
+    snprintf(out, sizeof out, "%s/zero.tsv", dir);
+    jam_extrapolate_params par = jam_extrapolate_defaults();
+    par.boot = 20;
+    assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
+    assert_int_equal(t.ncols, JAM_EXTRAPOLATE_NCOL);
+    assert_int_equal(t.nrows, 2);
+    assert_int_equal(jam_tsv_table_col(&t, "dml_beta_free_se"), JAM_EXTRAPOLATE_NCOL - 1);
+    int c = jam_tsv_table_col(&t, "z0");
+    assert_close(jam_tsv_table_get(&t, 1, c), X0[0], 1e-8);
+    int reasons = 0;
+    for (int k = 0; k < t.ncomments; k++)
+        reasons += strncmp(t.comment[k], "dml_fit mu=", 11) == 0;
+    assert_int_equal(reasons, 2);
+    jam_tsv_table_free(&t);
+    unlink(out);
+    /* an input that cannot be read: nothing written */
+    int before = count_entries();
+    snprintf(reals, sizeof reals, "%s/none.tsv", dir);
+    assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_ERR_IO);
+    assert_int_equal(count_entries(), before);
+    snprintf(reals, sizeof reals, "%s/realizations.tsv", dir);
+}
+
+/* Tables that cannot be from one run, refused with a message. */
+static void refused_group(const char *pt, const char *rt, double mu, const char *want)
+{
+    write_text(points, pt);
+    write_text(reals, rt);
+    jam_extrapolate_input in;
+    assert_int_equal(jam_extrapolate_input_read(points, reals, &in), JAM_OK);
+    jam_extrapolate_group g;
+    assert_int_equal(jam_extrapolate_group_build(&in, INFINITY, mu, &g), JAM_ERR_INPUT);
+    if (!strstr(jam_last_error(), want))
+        fail_msg("message '%s' lacks '%s'", jam_last_error(), want);
+    jam_extrapolate_group_free(&g);
+    jam_extrapolate_input_free(&in);
+}
+
+static void refused_input(const char *pt, const char *rt, const char *want)
+{
+    write_text(points, pt);
+    write_text(reals, rt);
+    jam_extrapolate_input in;
+    assert_int_equal(jam_extrapolate_input_read(points, reals, &in), JAM_ERR_INPUT);
+    if (!strstr(jam_last_error(), want))
+        fail_msg("message '%s' lacks '%s'", jam_last_error(), want);
+}
+
+static void test_refused(void **state)
+{
+    (void)state;
+    char pt[1024], rt[1024];
+    const char *prow = "0.1\t1e-5\t1\t4\t0\t1\t0\t0.8\t0\t0.8\t0\n";
+    const char *rrow = "0.1\t1e-5\t1\t4\t1\t0.8\t0.8\n";
+    snprintf(pt, sizeof pt, "%s%s%s", point_head, prow, prow);
+    snprintf(rt, sizeof rt, "%s%s", real_head, rrow);
+    refused_group(pt, rt, 0.1, "two rows for mu = 0.1, p_target = 1e-05");
+    snprintf(pt, sizeof pt, "%s0.1\t0\t1\t4\t0\t1\t0\t0.8\t0\t0.8\t0\n", point_head);
+    refused_group(pt, rt, 0.1, "p_target = 0 (must be > 0)");
+    snprintf(pt, sizeof pt, "%s0.1\t1e-5\t2\t4\t0\t1\t0\t0.8\t0\t0.8\t0\n", point_head);
+    refused_group(pt, rt, 0.1, "n_real = 2 but");
+    snprintf(pt, sizeof pt, "%s%s", point_head, prow);
+    snprintf(rt, sizeof rt, "%s0.1\t1e-5\t0\t4\t1\t0.8\t0.8\n", real_head);
+    refused_group(pt, rt, 0.1, "no converged realization for mu = 0.1");
+    snprintf(rt, sizeof rt, "%s0.1\t1e-5\t1\t4\tnan\t0.8\t0.8\n", real_head);
+    refused_group(pt, rt, 0.1, "n_m is nan");
+    snprintf(rt, sizeof rt, "%s%s", real_head, rrow);
+    refused_input(point_head, rt, "no points");
+    snprintf(pt, sizeof pt, "%s-1\t1e-5\t1\t4\t0\t1\t0\t0.8\t0\t0.8\t0\n", point_head);
+    refused_input(pt, rt, "data row 1: mu = -1");
+    refused_input("mu\tp_target\tn_real\n0.1\t1e-5\t1\n", rt, "'z'");
+    snprintf(pt, sizeof pt, "%s%s", point_head, prow);
+    refused_input(pt, "mu\tp_target\n0.1\t1e-5\n", "'converged'");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_grouping),
+        cmocka_unit_test(test_exact_law),
+        cmocka_unit_test(test_no_data_row),
+        cmocka_unit_test(test_seed_streams),
+        cmocka_unit_test(test_whole_table),
+        cmocka_unit_test(test_refused),
+    };
+    return cmocka_run_group_tests(tests, setup_files, teardown_files);
+}
