@@ -20,6 +20,7 @@ BUILD ?= build
 include pipeline/build.mk
 include pipeline/tests.mk
 -include pipeline/scene.mk
+-include pipeline/results.mk
 -include pipeline/cost.mk
 -include pipeline/hardening.mk
 -include pipeline/bench.mk

@@ -70,6 +70,7 @@ endif
 ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
                   src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.* src/lib/jsonl.*)
 ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolate.*)
+ANALYSIS_SRC += $(wildcard src/lib/packing_content.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch]))) src/tools/jam_simulate.c
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
@@ -175,11 +176,12 @@ tables: $(TABLES)
 
 # The verdict table (paper_targets/README.md), also as $(OUT)/verify.tsv;
 # VERIFY_STRICT=1 fails on UNRESOLVED and NOT CHECKED too.
-verify: $(TABLES) $(BIN)/jam_verify
-	$(BIN)/jam_verify --targets paper_targets/targets.tsv --points $(OUT)/points.tsv \
+# (pipeline/results.mk keeps it as files for publishing.)
+VERIFY_CMD = $(BIN)/jam_verify --targets paper_targets/targets.tsv --points $(OUT)/points.tsv \
 	  --zero $(OUT)/zero.tsv --muscale $(OUT)/muscale.tsv \
-	  $(foreach v,$(ZERO_VARIANTS),--alt $(patsubst _%,%,$(v))=$(OUT)/zero$(v).tsv,$(OUT)/muscale$(v).tsv) \
-	  --tsv $(OUT)/verify.tsv $(if $(filter 1,$(VERIFY_STRICT)),--strict)
+	  $(foreach v,$(ZERO_VARIANTS),--alt $(patsubst _%,%,$(v))=$(OUT)/zero$(v).tsv,$(OUT)/muscale$(v).tsv)
+verify: $(TABLES) $(BIN)/jam_verify
+	$(VERIFY_CMD) --tsv $(OUT)/verify.tsv $(if $(filter 1,$(VERIFY_STRICT)),--strict)
 
 # make point MU=.. P=..: rerun that point's packings and what depends on them.
 point:

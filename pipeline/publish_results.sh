@@ -1,0 +1,26 @@
+#!/bin/bash
+# publish_results.sh DEST OUT FILE... — copy a scene's results FILE (paths
+# relative to OUT) into DEST (results/<scene>/ of the repository), keeping
+# their relative paths.  DEST is built beside itself and then swapped in, so
+# an interrupted publish leaves the old results whole.  A file PROVENANCE
+# names the commit and the code version of the tables.
+set -euo pipefail
+[ $# -ge 3 ] || { echo "usage: publish_results.sh DEST OUT FILE..." >&2; exit 2; }
+dest=$1 out=$2
+shift 2
+new="$dest.new.$$" old="$dest.old.$$"
+trap 'rm -rf "$new" "$old"' EXIT
+mkdir -p "$new"
+for rel in "$@"; do
+  mkdir -p "$new/$(dirname "$rel")"
+  cp -p "$out/$rel" "$new/$rel"
+done
+{
+  echo "scene: $(basename "$out")"
+  echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')"
+  echo "tables: $(grep -m1 '^# code_version:' "$out/points.tsv" | cut -d' ' -f3-)"
+  echo "packings: $(grep -v '^#' "$out/packings.sha256" | wc -l), code versions: $(grep -v '^#' "$out/packings.sha256" | cut -f3 | sort -u | tr '\n' ' ')"
+} > "$new/PROVENANCE"
+if [ -e "$dest" ]; then mv "$dest" "$old"; fi
+mv "$new" "$dest"
+echo "publish: $# files of $out in $dest"

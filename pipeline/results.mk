@@ -1,0 +1,51 @@
+# results.mk — a scene's results published in the repository, and a rerun
+# checked against them:
+#   make publish SCENE=x        copy the scene's tables, Figs. 1-4, verdict
+#                               table, run cost and a checksum list of every
+#                               packing into results/x/ (RESULTS_DIR=...)
+#   make check-results SCENE=x  make the scene's packings (what is missing is
+#                               simulated) and compare them with the list:
+#                               names the first packing that differs, exit 1
+#                               CHECK_ONLY=<regex>: only the packings whose
+#                               path matches (e.g. 'mu_0.1/p_5e-6/r0[0-2]')
+# A packing is checked by its content (pipeline/packing_sums.sh: the sha256
+# of jam_packing_content's canonical text, which leaves out the code version
+# and kernel name a file also carries) and, where the code version is the
+# published one, by the bytes of its file too.
+RESULTS_DIR ?= results/$(SCENE)
+PACKINGS    := $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.h5))
+SUMS        := $(OUT)/packings.sha256
+
+$(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
+	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) $(PACKINGS:$(OUT)/%=%) > $@.tmp
+	mv $@.tmp $@
+
+# The verdict table as files (the `verify` goal prints it and may fail).
+$(OUT)/verify.txt: $(TABLES) $(BIN)/jam_verify paper_targets/targets.tsv
+	$(VERIFY_CMD) --tsv $(OUT)/verify.tsv.part > $@.tmp || [ $$? -eq 1 ]
+	mv $(OUT)/verify.tsv.part $(OUT)/verify.tsv && mv $@.tmp $@
+$(OUT)/verify.tsv: | $(OUT)/verify.txt
+	test -f $@ || { echo "$@ missing: remove $(OUT)/verify.txt and rerun" >&2; exit 1; }
+
+# What the run cost, point by point, next to what `make plan` predicts from
+# the logs of the other scenes.
+$(OUT)/cost.tsv: $(PACKINGS) $(BIN)/jam_plan
+	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl))) \
+	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > /dev/null
+
+PUBLISHED := $(TABLES) $(FIGURES) $(OUT)/verify.txt $(OUT)/verify.tsv $(SUMS)
+.PHONY: publish check-results
+publish: $(PUBLISHED)
+	pipeline/publish_results.sh $(RESULTS_DIR) $(OUT) $(PUBLISHED:$(OUT)/%=%)
+
+ifneq ($(filter check-results,$(MAKECMDGOALS)),)
+  ifeq ($(wildcard $(RESULTS_DIR)/packings.sha256),)
+    $(error check-results: no $(RESULTS_DIR)/packings.sha256 (publish the scene first, or set RESULTS_DIR))
+  endif
+  CHECKED := $(shell grep -v '^\#' $(RESULTS_DIR)/packings.sha256 | cut -f4 | grep -E -e '$(or $(CHECK_ONLY),.)')
+  ifeq ($(CHECKED),)
+    $(error check-results: no packing of $(RESULTS_DIR)/packings.sha256 matches CHECK_ONLY='$(CHECK_ONLY)')
+  endif
+endif
+check-results: $(addprefix $(OUT)/,$(CHECKED)) $(BIN)/jam_packing_content
+	pipeline/check_results.sh $(BIN)/jam_packing_content $(RESULTS_DIR)/packings.sha256 $(OUT) $(CHECKED)

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# results.sh — publishing a scene's results and checking a rerun against
+# them (pipeline/results.mk), on the tiny scene:
+#  - `make publish` puts the tables, Figs. 1-4, the verdict table and the
+#    checksum list into RESULTS_DIR, with a PROVENANCE naming the code;
+#  - the list's content checksum is that of jam_packing_content's text, and
+#    that text holds every field of the packing and not its code version;
+#  - `make check-results` passes on the run that was published; a deleted
+#    packing is simulated again and is the same, bit for bit; with one
+#    published checksum altered it fails (exit non-zero), naming that packing;
+#  - CHECK_ONLY restricts it to the packings that match, and one that
+#    matches none is refused with a message.
+set -u
+BUILD=${BUILD:-build}
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+fails=0
+check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" RESULTS_DIR="$root/res" "$@"; }
+res=$root/res sums=$root/res/packings.sha256
+
+mk -j2 publish > "$root/publish.log" 2>&1
+check "make publish on the tiny scene succeeds" '[ $? -eq 0 ] || { tail -20 "$root/publish.log"; false; }'
+for f in points.tsv realizations.tsv zero.tsv muscale.tsv verify.tsv verify.txt PROVENANCE \
+         figures/fig1.png figures/fig2.pdf figures/fig3.png figures/fig4.pdf; do
+  check "published: $f" '[ -s "$res/$f" ]'
+done
+check "the list has one row per packing (6 mu x 2 p x 2 realizations)" \
+  '[ "$(grep -vc "^#" "$sums")" -eq 24 ]'
+check "verify.txt is the verdict table (its last line counts the verdicts)" \
+  'tail -1 "$res/verify.txt" | grep -q "^verify: [0-9]* passed"'
+check "no temporary left in the results" '! ls -a "$root" | grep -q "res\.\(new\|old\)"'
+
+# The content text is blind to provenance.
+pk=$root/w/tiny/points/mu_0.1/p_1e-3/r00.h5
+"$BUILD/bin/jam_packing_content" "$pk" > "$root/a.txt"
+check "the content text names its format and holds every field" \
+  'head -1 "$root/a.txt" | grep -qx "jam-packing-content 1" && grep -c "^\(x\|y\|r\|fn\|ft\|ci\|cj\) " "$root/a.txt" | grep -qx 7'
+check "the content text has no code version in it" \
+  '! grep -q "$("$BUILD/bin/jam_packing_content" --meta code_version "$pk")" "$root/a.txt"'
+"$BUILD/bin/jam_packing_content" --meta no_such_key "$pk" > /dev/null 2> "$root/meta.err"; rc=$?
+check "--meta of a missing parameter: exit 3, naming it (exit $rc)" '[ $rc -eq 3 ] && grep -q no_such_key "$root/meta.err"'
+
+mk check-results > "$root/check1.log" 2>&1; rc=$?
+check "check-results on the published run passes (exit $rc)" \
+  '[ $rc -eq 0 ] && grep -q "24 the same (24 byte for byte" "$root/check1.log"'
+
+rm -f "$root/w/tiny/points/mu_0.1/p_1e-4/r01.h5"
+mk CHECK_ONLY='mu_0\.1/' check-results > "$root/check2.log" 2>&1; rc=$?
+check "a deleted packing is simulated again and is the same (exit $rc)" \
+  '[ $rc -eq 0 ] && grep -q "simulate mu=0.1 p=1e-4 r01" "$root/check2.log" && grep -q "4 packings .*4 the same" "$root/check2.log"'
+
+awk -F'\t' 'BEGIN { OFS = "\t" } $4 == "points/mu_1/p_1e-3/r00.h5" { $1 = "0" substr($1, 2) } { print }' \
+  "$sums" > "$sums.x" && mv "$sums.x" "$sums"
+mk check-results > "$root/check3.log" 2>&1; rc=$?
+check "an altered checksum fails check-results (exit $rc)" '[ $rc -ne 0 ]'
+check "...naming the packing that differs" \
+  'grep -q "first packing that differs: points/mu_1/p_1e-3/r00.h5 (content)" "$root/check3.log"'
+check "...and counting the others as the same" 'grep -q "23 the same" "$root/check3.log"'
+
+mk CHECK_ONLY='mu_7/' check-results > "$root/check4.log" 2>&1; rc=$?
+check "CHECK_ONLY matching no packing is refused (exit $rc)" \
+  '[ $rc -ne 0 ] && grep -q "no packing of .* matches CHECK_ONLY" "$root/check4.log"'
+RESULTS_DIR_MISSING=$root/none
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory BUILD="$BUILD" SCENE=tiny \
+  DATA="$root/w" RESULTS_DIR="$RESULTS_DIR_MISSING" check-results > "$root/check5.log" 2>&1; rc=$?
+check "check-results without published results is refused (exit $rc)" \
+  '[ $rc -ne 0 ] && grep -q "no .*none/packings.sha256" "$root/check5.log"'
+
+[ $fails -eq 0 ] && echo "results.sh: all passed" || { echo "results.sh: $fails failed"; exit 1; }
