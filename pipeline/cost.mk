@@ -21,6 +21,17 @@ COST_SCENES := cost_loose cost_default cost_tight cost_dt04 cost_dt01
 # The first damping scene is the reference the others are compared with.
 DAMP_SCENES := damping_default damping_weak damping_strong damping_late damping_d3 damping_x3
 
+# Every study variant with the scene it is compared with, VARIANT:REFERENCE
+# (a reference's row against itself left out).  `make study-pairs` prints
+# them for tests/e2e/study_scenes.sh, which fails where a variant's physics
+# equals its reference's (the row would measure the reference twice).
+level_pair  = $(word 2,$(subst :, ,$(1))):$(word 3,$(subst :, ,$(1)))
+STUDY_PAIRS := $(foreach l,$(COST_SERIES),$(if $(filter-out $(word 2,$(subst :, ,$(l))),$(word 3,$(subst :, ,$(l)))),$(call level_pair,$(l)))) \
+               $(addsuffix :$(firstword $(DAMP_SCENES)),$(wordlist 2,$(words $(DAMP_SCENES)),$(DAMP_SCENES)))
+.PHONY: study-pairs
+study-pairs:
+	echo $(STUDY_PAIRS)
+
 # Scene outputs live under $(DATA) (pipeline/scene.mk; default $(BUILD)).
 DATA     ?= $(BUILD)
 COST_DIR := $(DATA)/cost
