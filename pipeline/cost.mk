@@ -9,7 +9,8 @@
 #                  x3, /3) at mu = 0.01 .. 1e3, p = 2e-5, N = 500, 3 realizations
 #                  -> $(DATA)/damping/damping.tsv, damping.pdf, damping.png
 # Scenes: pipeline/scenes/cost_*.scene, pipeline/scenes/damping_*.scene.
-# Columns of the tables: pipeline/cost_table.sh, pipeline/damping_table.sh.
+# Columns of the tables: jam_study_table cost | damping (src/tools/jam_study_table.c,
+# over src/lib/study.c; jam_study_table --help).
 
 # SERIES:SCENE:REFERENCE — each level of a series and the level it is
 # compared with (the most expensive one of that series).  All cost scenes
@@ -69,16 +70,16 @@ endif
 $(COST_DIR) $(DAMP_DIR):
 	mkdir -p $@
 
-$(COST_DIR)/cost.tsv: pipeline/cost_table.sh $(call srtsv,$(COST_SCENES)) | $(COST_DIR)
-	pipeline/run_step.sh $(COST_DIR)/events.jsonl cost_table $@ -- \
-	  pipeline/cost_table.sh -b $(DATA) -o $@ $(COST_SERIES)
+$(COST_DIR)/cost.tsv: $(BIN)/jam_study_table $(call srtsv,$(COST_SCENES)) | $(COST_DIR)
+	pipeline/run_step.sh $(COST_DIR)/events.jsonl study_table $@ -- \
+	  $(BIN)/jam_study_table cost -b $(DATA) -o $@ $(COST_SERIES)
 $(COST_DIR)/cost.pdf $(COST_DIR)/cost.png &: figures/cost.gp figures/common.gp $(COST_DIR)/cost.tsv
 	pipeline/run_step.sh $(COST_DIR)/events.jsonl gnuplot $(COST_DIR)/cost.pdf -- \
 	  gnuplot -c $< $(COST_DIR)/cost $(COST_DIR)/cost.tsv
 
-$(DAMP_DIR)/damping.tsv: pipeline/damping_table.sh $(call srtsv,$(DAMP_SCENES)) | $(DAMP_DIR)
-	pipeline/run_step.sh $(DAMP_DIR)/events.jsonl damping_table $@ -- \
-	  pipeline/damping_table.sh -b $(DATA) -o $@ $(DAMP_SCENES)
+$(DAMP_DIR)/damping.tsv: $(BIN)/jam_study_table $(call srtsv,$(DAMP_SCENES)) | $(DAMP_DIR)
+	pipeline/run_step.sh $(DAMP_DIR)/events.jsonl study_table $@ -- \
+	  $(BIN)/jam_study_table damping -b $(DATA) -o $@ $(DAMP_SCENES)
 $(DAMP_DIR)/damping.pdf $(DAMP_DIR)/damping.png &: figures/damping.gp figures/common.gp $(DAMP_DIR)/damping.tsv
 	pipeline/run_step.sh $(DAMP_DIR)/events.jsonl gnuplot $(DAMP_DIR)/damping.pdf -- \
 	  gnuplot -c $< $(DAMP_DIR)/damping $(DAMP_DIR)/damping.tsv

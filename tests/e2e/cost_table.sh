@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# cost_table.sh — pipeline/cost_table.sh and pipeline/damping_table.sh on a
-# tiny synthetic build tree (two scenes, one of them a reference): means and
+# cost_table.sh — jam_study_table cost and jam_study_table damping (the
+# tables of make cost / make damping, pipeline/cost.mk) on a tiny synthetic
+# build tree (two scenes, one of them a reference): means and
 # standard errors over converged realizations only, paired deviations, CPU
 # from the last jam_simulate finish event of each packing (not run_step.sh's
 # own line, not an earlier run), parameters from the point stamps, the
@@ -8,6 +9,7 @@
 # the error paths (usage 2, bad input 3, no partial output).  Then
 # figures/cost.gp and figures/damping.gp on the tables.  Set KEEP=DIR to keep.
 set -u
+BUILD=${BUILD:-build}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 tmp=$(mktemp -d)
@@ -17,8 +19,10 @@ mkdir -p "$out"
 fails=0
 ok() { echo "ok   $*"; }
 bad() { echo "FAIL $*"; fails=$((fails + 1)); }
-CT=$root/pipeline/cost_table.sh
-DT=$root/pipeline/damping_table.sh
+ST=$root/$BUILD/bin/jam_study_table
+[ -x "$ST" ] || { echo "cost_table.sh: $ST missing (make BUILD=$BUILD tools)"; exit 1; }
+CT() { "$ST" cost "$@"; }
+DT() { "$ST" damping "$@"; }
 
 # scene NAME TOL_FORCE DT_FRACTION DAMP_FINAL: writes the points' stamps
 stamp() {   # stamp DIR MU P TOL_FORCE DT DAMP_FINAL
@@ -84,8 +88,8 @@ check() {   # check LABEL FILE FCOL FVAL MU COL WANT
 
 # ---- cost_table.sh ------------------------------------------------------
 C=$out/cost.tsv
-if "$CT" -b "$B" -o "$C" tol:lvl:ref tol:ref:ref 2>"$tmp/err"; then ok "cost_table.sh runs"
-else bad "cost_table.sh failed:"; cat "$tmp/err"; fi
+if CT -b "$B" -o "$C" tol:lvl:ref tol:ref:ref 2>"$tmp/err"; then ok "jam_study_table cost runs"
+else bad "jam_study_table cost failed:"; cat "$tmp/err"; fi
 nrows=$(grep -vc '^#' "$C" || true)
 [ "$nrows" = 5 ] && ok "cost: header + 4 rows (2 levels x 2 points)" || bad "cost: $nrows lines, want 5"
 # lvl, mu 0.1: converged r0..r2: z 3.8 3.9 4.0 -> 3.9 +- 0.1/sqrt(3); r3 (9.9) dropped
@@ -118,13 +122,13 @@ order=$(awk -F'\t' '/^#/ { next } !h { h = 1; next } { printf "%s/%s ", $4, $2 }
 [ "$order" = "0.001/lvl 0.001/ref 0.1/lvl 0.1/ref " ] && ok "cost: rows by point (ascending mu), then level" \
     || bad "cost: row order '$order'"
 grep -q '^# scene lvl: code_version: src-aaaa' "$C" && ok "cost: provenance line" || bad "cost: no provenance line for lvl"
-"$CT" -b "$B" -o "$tmp/c2.tsv" tol:lvl:ref tol:ref:ref && cmp -s "$C" "$tmp/c2.tsv" \
+CT -b "$B" -o "$tmp/c2.tsv" tol:lvl:ref tol:ref:ref && cmp -s "$C" "$tmp/c2.tsv" \
     && ok "cost: same bytes twice" || bad "cost: output differs between two runs"
 
 # ---- damping_table.sh ---------------------------------------------------
 D=$out/damping.tsv
-if "$DT" -b "$B" -o "$D" ref lvl 2>"$tmp/err"; then ok "damping_table.sh runs"
-else bad "damping_table.sh failed:"; cat "$tmp/err"; fi
+if DT -b "$B" -o "$D" ref lvl 2>"$tmp/err"; then ok "jam_study_table damping runs"
+else bad "jam_study_table damping failed:"; cat "$tmp/err"; fi
 # lvl mu 0.1: f_m = N_m_1e-6 / N_c = 250/900, 200/900, 9/900
 check "damping: f_m mean" "$D" variant lvl 0.1 f_m 0.17
 check "damping: iso = z - 3 - n_m" "$D" variant lvl 0.1 iso 0.6
@@ -143,23 +147,49 @@ check "damping: cpu_s" "$D" variant ref 0.001 cpu_s 32
 check "damping: z_se of two" "$D" variant lvl 0.001 z_se 0.1
 
 # ---- error paths -----------------------------------------------------------
-"$CT" -o "$tmp/x.tsv" >/dev/null 2>&1; rc=$?
+CT -o "$tmp/x.tsv" >/dev/null 2>&1; rc=$?
 [ $rc = 2 ] && ok "cost: no levels -> exit 2" || bad "cost: no levels -> exit $rc, want 2"
-"$CT" -b "$B" -o "$tmp/x.tsv" tol:lvl >/dev/null 2>&1; rc=$?
+CT -b "$B" -o "$tmp/x.tsv" tol:lvl >/dev/null 2>&1; rc=$?
 [ $rc = 3 ] && ok "cost: malformed level -> exit 3" || bad "cost: malformed level -> exit $rc"
-"$CT" -b "$B" -o "$tmp/x.tsv" tol:lvl:nosuch 2>"$tmp/err"; rc=$?
+CT -b "$B" -o "$tmp/x.tsv" tol:lvl:nosuch 2>"$tmp/err"; rc=$?
 { [ $rc = 3 ] && grep -q 'nosuch/realizations.tsv' "$tmp/err" && [ ! -e "$tmp/x.tsv" ]; } \
     && ok "cost: missing scene -> exit 3, names the file, no output" || bad "cost: missing scene -> exit $rc"
 mkdir -p "$B/broken/points/mu_1/p_1"; cp "$B/ref/points/mu_0.1/p_2e-5/stamp.txt" "$B/broken/points/mu_1/p_1/"
 cp "$B/ref/events.jsonl" "$B/broken/"
 cut -f1-8 "$B/ref/realizations.tsv" > "$B/broken/realizations.tsv"      # no z column
-"$CT" -b "$B" -o "$tmp/x.tsv" tol:ref:ref tol:broken:broken 2>"$tmp/err"; rc=$?
-{ [ $rc = 3 ] && grep -q 'no column' "$tmp/err" && [ -z "$(ls "$tmp"/x.tsv* 2>/dev/null)" ]; } \
+CT -b "$B" -o "$tmp/x.tsv" tol:ref:ref tol:broken:broken 2>"$tmp/err"; rc=$?
+{ [ $rc = 3 ] && grep -q "column 'z' is missing" "$tmp/err" && [ -z "$(ls "$tmp"/x.tsv* 2>/dev/null)" ]; } \
     && ok "cost: missing column -> exit 3, no partial output" || bad "cost: missing column -> exit $rc"
-"$DT" -b "$B" -o "$tmp/x.tsv" ref broken 2>"$tmp/err"; rc=$?
+DT -b "$B" -o "$tmp/x.tsv" ref broken 2>"$tmp/err"; rc=$?
 [ $rc = 3 ] && ok "damping: missing column -> exit 3" || bad "damping: missing column -> exit $rc"
-"$DT" -o "$tmp/x.tsv" >/dev/null 2>&1; rc=$?
+DT -o "$tmp/x.tsv" >/dev/null 2>&1; rc=$?
 [ $rc = 2 ] && ok "damping: no scenes -> exit 2" || bad "damping: no scenes -> exit $rc"
+
+# a reference without one of the level's points: named, exit 3, no output
+mkdir -p "$B/half"; cp -r "$B/ref/points" "$B/ref/events.jsonl" "$B/half/"
+grep -v '^0\.001' "$B/ref/realizations.tsv" > "$B/half/realizations.tsv"
+CT -b "$B" -o "$tmp/x.tsv" tol:lvl:half 2>"$tmp/err"; rc=$?
+{ [ $rc = 3 ] && grep -q 'reference half has no point mu|p = 0.001|2e-05 of lvl' "$tmp/err" \
+  && [ -z "$(ls "$tmp"/x.tsv* 2>/dev/null)" ]; } \
+    && ok "cost: reference lacking a point -> exit 3, named, no output" || bad "cost: reference lacking a point -> exit $rc: $(cat "$tmp/err")"
+# a realization listed twice at one point is bad input, not counted twice
+mkdir -p "$B/dup"; cp -r "$B/ref/points" "$B/ref/events.jsonl" "$B/dup/"
+{ cat "$B/ref/realizations.tsv"; grep '^0\.1' "$B/ref/realizations.tsv" | head -1; } > "$B/dup/realizations.tsv"
+DT -b "$B" -o "$tmp/x.tsv" dup 2>"$tmp/err"; rc=$?
+{ [ $rc = 3 ] && grep -q 'dup/realizations.tsv: realization 0 listed twice at mu = 0.1' "$tmp/err"; } \
+    && ok "damping: a realization listed twice -> exit 3, named" || bad "damping: duplicate realization -> exit $rc: $(cat "$tmp/err")"
+# the damping_ prefix leaves the variant's name; provenance names each argument
+mkdir -p "$B/damping_x"; cp -r "$B/lvl/"* "$B/damping_x/"
+DT -b "$B" -o "$tmp/dx.tsv" ref damping_x 2>"$tmp/err" \
+    && [ "$(get "$tmp/dx.tsv" variant x mu 0.1 n_real)" = 3 ] && grep -q '^# scene damping_x: code_version: src-aaaa' "$tmp/dx.tsv" \
+    && ok "damping: variant damping_x is row 'x', with its provenance" || bad "damping: damping_x row or provenance"
+# cost names each scene once in its provenance, level then reference
+[ "$(grep -c '^# scene ' "$C")" = 2 ] && [ "$(grep '^# scene ' "$C" | cut -d: -f1 | tr '\n' ' ')" = "# scene lvl # scene ref " ] \
+    && ok "cost: one provenance line per scene" || bad "cost: provenance lines: $(grep '^# scene ' "$C" | tr '\n' ';')"
+ST_help=$("$ST" --help); rc=$?
+[ $rc = 0 ] && grep -q '^usage: jam_study_table cost' <<< "$ST_help" && ok "--help: usage on stdout, exit 0" || bad "--help -> exit $rc"
+"$ST" table -o "$tmp/x.tsv" a >/dev/null 2>&1; rc=$?
+[ $rc = 2 ] && ok "unknown table kind -> exit 2" || bad "unknown table kind -> exit $rc"
 
 # ---- figures ---------------------------------------------------------------
 is_fig() { [ -s "$1.pdf" ] && [ "$(head -c 4 "$1.pdf")" = "%PDF" ] && [ -s "$1.png" ] && [ "$(head -c 4 "$1.png" | tail -c 3)" = "PNG" ]; }
