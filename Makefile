@@ -22,6 +22,7 @@ include pipeline/tests.mk
 -include pipeline/scene.mk
 -include pipeline/results.mk
 -include pipeline/cost.mk
+-include pipeline/protocol.mk
 -include pipeline/hardening.mk
 -include pipeline/bench.mk
 

@@ -1,0 +1,542 @@
+/* jam_protocol_table — the tables of the protocol study (`make protocol`,
+ * pipeline/protocol.mk, docs/STUDIES.md "Protocol study"): the distance to
+ * the marginal line d = z - 3 - n_m, z, n_m and phi_+R of each study scene
+ * at each of its (mu, p) points, and their differences from a reference
+ * scene (the default protocol) at the same point.
+ *
+ * Each scene is given as its data folder (DATA/<scene>): realizations.tsv
+ * (pipeline/FORMATS.md §4) for the values, points/<pt>/stamp.txt for the
+ * protocol parameters (N, omega0, drag: the same at every point of a scene),
+ * events.jsonl for the CPU per packing (the last jam_simulate finish event
+ * of each packing; nan without one).
+ *
+ * Differences.  Paired (the default): the study scenes share their seeds,
+ * so realization r of a variant starts from the same dilute state as
+ * realization r of the reference; the difference is the mean over the
+ * realizations converged in both, its error the standard error of those
+ * per-realization differences.  --unpaired (scenes of different N, whose
+ * packings have nothing in common): difference of the means, errors in
+ * quadrature.
+ *
+ * --zero OUT: also one row per scene and mu from DATA/<scene>/zero.tsv (the
+ * p -> 0 extrapolation of jam_extrapolate, FORMATS.md §5), with the
+ * differences from the reference (in quadrature: the fits have their own
+ * errors).
+ *
+ * Means and standard deviations: GSL (gsl_stats_mean, gsl_stats_sd). */
+#include <errno.h>
+#include <getopt.h>
+#include <glob.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_statistics_double.h>
+
+#include "jsonl.h"
+#include "parse_num.h"
+#include "status.h"
+#include "tsv.h"
+#include "version.h"
+
+static const char *usage_text =
+    "usage: jam_protocol_table -o OUT.tsv [--unpaired] [--zero ZERO_OUT.tsv]\n"
+    "                          [--d-se-target E] REF_DIR [DIR...]\n"
+    "One row per scene (data folder DATA/<scene>, REF_DIR first) and (mu, p):\n"
+    "means and standard errors over converged realizations of d = z - 3 - n_m,\n"
+    "z, n_m, phi_pR, and their differences from REF_DIR at the same point:\n"
+    "paired by realization index (scenes with the same seeds), or with\n"
+    "--unpaired as differences of means, errors in quadrature.\n"
+    "  -o, --output OUT      the table (written atomically)\n"
+    "      --unpaired        differences of means (scenes of different N)\n"
+    "      --zero OUT        also the p -> 0 values of each DIR/zero.tsv per mu\n"
+    "      --d-se-target E   n_real_needed: realizations for s.e.(d) <= E\n"
+    "                        (default 0.03)\n"
+    "Reads DIR/realizations.tsv, DIR/points/*/*/stamp.txt, DIR/events.jsonl\n"
+    "(optional: CPU), DIR/zero.tsv (with --zero).\n"
+    "exit: 0 ok, 2 usage, 3 bad input (names the file and the problem),\n"
+    "      4 I/O error, 8 out of memory; nothing is written on error\n";
+
+#define NQ 4   /* the quantities of a packing, d first */
+static const char *const qname[NQ] = {"d", "z", "n_m", "phi_pR"};
+static const char *const qdoc[NQ] = {
+    "1, distance to the marginal line z - 3 - n_m (per packing)",
+    "1, contact number of the rattler-free network",
+    "1, fully mobilised contacts per non-rattler (N_m/N_i)",
+    "1, packing fraction, rattlers included"};
+/* the same quantities in zero.tsv (jam_extrapolate), d there is "dml" */
+static const char *const qzero[NQ] = {"dml", "z", "n_m", "phi_pR"};
+
+typedef struct {
+    double mu, p, r, conv, q[NQ], cpu;
+} packing;
+
+typedef struct {
+    const char *dir;
+    double n, omega0, damp_initial, damp_final;
+    packing *pk;
+    int npk;
+} scene;
+
+static int same(double a, double b) { return a == b || fabs(a - b) <= 1e-9 * fmax(fabs(a), fabs(b)); }
+
+/* The protocol parameters of one point's stamp ("key = value" lines). */
+static jam_status read_stamp(const char *path, double par[4])
+{
+    static const char *const key[4] = {"n", "omega0", "damp_initial", "damp_final"};
+    FILE *f = fopen(path, "r");
+    if (!f) return JAM_FAIL(JAM_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
+    for (int k = 0; k < 4; k++) par[k] = NAN;
+    char line[512];
+    while (fgets(line, sizeof line, f)) {
+        char name[64], value[128];
+        if (sscanf(line, "%63s = %127s", name, value) != 2) continue;
+        for (int k = 0; k < 4; k++)
+            if (strcmp(name, key[k]) == 0 && !jam_parse_double(value, &par[k])) {
+                fclose(f);
+                return JAM_FAIL(JAM_ERR_INPUT, "%s: %s = '%s' is not a number", path, name, value);
+            }
+    }
+    fclose(f);
+    for (int k = 0; k < 4; k++)
+        if (isnan(par[k])) return JAM_FAIL(JAM_ERR_INPUT, "%s: no line '%s = ...'", path, key[k]);
+    return JAM_OK;
+}
+
+static jam_status read_params(scene *s)
+{
+    char pattern[4096];
+    snprintf(pattern, sizeof pattern, "%s/points/*/*/stamp.txt", s->dir);
+    glob_t g;
+    int rc = glob(pattern, 0, NULL, &g);
+    if (rc == GLOB_NOSPACE) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    if (rc != 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: no stamp.txt (no protocol parameters)", pattern);
+    jam_status st = JAM_OK;
+    double first[4];
+    for (size_t i = 0; i < g.gl_pathc && !st; i++) {
+        double par[4];
+        if ((st = read_stamp(g.gl_pathv[i], par))) break;
+        if (i == 0) memcpy(first, par, sizeof first);
+        for (int k = 0; k < 4 && !st; k++)
+            if (!same(par[k], first[k]))
+                st = JAM_FAIL(JAM_ERR_INPUT, "%s: protocol differs from %s (one scene, one protocol)",
+                              g.gl_pathv[i], g.gl_pathv[0]);
+    }
+    if (!st) {
+        s->n = first[0];
+        s->omega0 = first[1];
+        s->damp_initial = first[2];
+        s->damp_final = first[3];
+    }
+    globfree(&g);
+    return st;
+}
+
+static packing *find(const scene *s, double mu, double p, double r)
+{
+    for (int i = 0; i < s->npk; i++)
+        if (same(s->pk[i].mu, mu) && same(s->pk[i].p, p) && s->pk[i].r == r) return &s->pk[i];
+    return NULL;
+}
+
+static jam_status read_realizations(scene *s)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/realizations.tsv", s->dir);
+    jam_tsv_table t;
+    jam_status st = jam_tsv_table_read(path, &t);
+    if (st) return st;
+    static const char *const need[] = {"mu", "p_target", "realization", "converged",
+                                       "z", "n_m", "phi_pR"};
+    int col[7];
+    for (int k = 0; k < 7 && !st; k++) st = jam_tsv_table_require_col(&t, path, need[k], &col[k]);
+    if (!st && t.nrows == 0) st = JAM_FAIL(JAM_ERR_INPUT, "%s: no rows", path);
+    if (!st && !(s->pk = calloc((size_t)t.nrows, sizeof *s->pk)))
+        st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    for (int i = 0; i < t.nrows && !st; i++) {
+        packing x;
+        x.mu = jam_tsv_table_get(&t, i, col[0]);
+        x.p = jam_tsv_table_get(&t, i, col[1]);
+        x.r = jam_tsv_table_get(&t, i, col[2]);
+        x.conv = jam_tsv_table_get(&t, i, col[3]);
+        x.q[1] = jam_tsv_table_get(&t, i, col[4]);
+        x.q[2] = jam_tsv_table_get(&t, i, col[5]);
+        x.q[3] = jam_tsv_table_get(&t, i, col[6]);
+        x.q[0] = x.q[1] - 3 - x.q[2];
+        x.cpu = NAN;
+        if (find(s, x.mu, x.p, x.r))
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s: mu %g p %g realization %g appears twice", path,
+                          x.mu, x.p, x.r);
+        else
+            s->pk[s->npk++] = x;
+    }
+    jam_tsv_table_free(&t);
+    return st;
+}
+
+/* CPU of each packing: its last jam_simulate finish event (the simulator's
+ * own, which has steps; run_step.sh's line for the same target has none). */
+static jam_status read_cpu(scene *s)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/events.jsonl", s->dir);
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        if (errno == ENOENT) return JAM_OK;   /* no log: CPU unknown */
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
+    }
+    char line[16384], ev[32], tool[64];
+    while (fgets(line, sizeof line, f)) {
+        double mu, p, r, steps, cpu;
+        if (!jam_jsonl_field(line, "event", ev, sizeof ev) || strcmp(ev, "finish") ||
+            !jam_jsonl_field(line, "tool", tool, sizeof tool) || strcmp(tool, "jam_simulate") ||
+            !jam_jsonl_number(line, "steps", &steps) || !jam_jsonl_number(line, "mu", &mu) ||
+            !jam_jsonl_number(line, "p", &p) || !jam_jsonl_number(line, "realization", &r) ||
+            !jam_jsonl_number(line, "cpu_s", &cpu))
+            continue;
+        packing *x = find(s, mu, p, r);
+        if (x) x->cpu = cpu;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    return bad ? JAM_FAIL(JAM_ERR_IO, "%s: read error", path) : JAM_OK;
+}
+
+/* Mean and standard error of v[0..n-1] (nan where undefined). */
+static void mean_se(const double *v, int n, double *mean, double *se)
+{
+    *mean = n > 0 ? gsl_stats_mean(v, 1, (size_t)n) : NAN;
+    *se = n > 1 ? gsl_stats_sd(v, 1, (size_t)n) / sqrt(n) : NAN;
+}
+
+/* The points of a scene in ascending (mu, p), each once. */
+static int cmp_point(const void *a, const void *b)
+{
+    const packing *x = a, *y = b;
+    if (x->mu != y->mu) return (x->mu > y->mu) - (x->mu < y->mu);
+    if (x->p != y->p) return (x->p > y->p) - (x->p < y->p);
+    return (x->r > y->r) - (x->r < y->r);
+}
+
+/* Rows of one curve (mu, p) together, along the series (N, omega0, drag):
+ * ascending mu, p, N, omega0, damp_final, damp_initial. */
+static int cmp_rows(const void *a, const void *b);
+
+enum { C_N, C_INV_N, C_OMEGA0, C_DAMP_I, C_DAMP_F, C_MU, C_P, C_NREAL, C_NDROP };
+#define NFIX 9
+#define NCOLS (NFIX + 2 * NQ + 1 + 2 * NQ + 2)
+
+static int cmp_rows(const void *a, const void *b)
+{
+    static const int key[] = {C_MU, C_P, C_N, C_OMEGA0, C_DAMP_F, C_DAMP_I};
+    const double *x = a, *y = b;
+    for (size_t k = 0; k < sizeof key / sizeof *key; k++)
+        if (x[key[k]] != y[key[k]]) return (x[key[k]] > y[key[k]]) - (x[key[k]] < y[key[k]]);
+    return 0;
+}
+
+static void fixed_columns(const char **names, const char **docs)
+{
+    static const char *const n[NFIX] = {"N", "inv_N", "omega0", "damp_initial", "damp_final",
+                                        "mu", "p_target", "n_real", "n_dropped"};
+    static const char *const d[NFIX] = {
+        "1, number of grains", "1, 1/N", "1/t0, inflation rate of the radius controller",
+        "1/t_c, global drag gamma*t_c while the packing forms",
+        "1/t_c, global drag gamma*t_c in the quench stage (the drag of the drag series)",
+        "1, Coulomb friction coefficient", "E<d>, target pressure",
+        "1, converged realizations (in the means)", "1, realizations not converged (left out)"};
+    for (int k = 0; k < NFIX; k++) {
+        names[k] = n[k];
+        docs[k] = d[k];
+    }
+}
+
+static void fixed_values(const scene *s, double *row)
+{
+    row[C_N] = s->n;
+    row[C_INV_N] = 1 / s->n;
+    row[C_OMEGA0] = s->omega0;
+    row[C_DAMP_I] = s->damp_initial;
+    row[C_DAMP_F] = s->damp_final;
+}
+
+/* One row of the main table: scene s at point (mu, p) against ref. */
+static void point_row(const scene *s, const scene *ref, double mu, double p, int unpaired,
+                      double target, double *v, double *dv, double *row)
+{
+    fixed_values(s, row);
+    row[C_MU] = mu;
+    row[C_P] = p;
+    int nc = 0, nd = 0, ncpu = 0;
+    for (int q = 0; q < NQ; q++) {
+        nc = 0;
+        for (int i = 0; i < s->npk; i++) {
+            const packing *x = &s->pk[i];
+            if (!same(x->mu, mu) || !same(x->p, p)) continue;
+            if (x->conv) v[nc++] = x->q[q];
+            else if (q == 0) nd++;
+        }
+        mean_se(v, nc, &row[NFIX + 2 * q], &row[NFIX + 2 * q + 1]);
+    }
+    row[C_NREAL] = nc;
+    row[C_NDROP] = nd;
+    /* differences from the reference at the same point */
+    double *diff = row + NFIX + 2 * NQ;
+    int npairs = 0;
+    for (int q = 0; q < NQ; q++) {
+        double *dq = diff + 1 + 2 * q;
+        if (unpaired) {
+            int nr = 0;
+            for (int i = 0; i < ref->npk; i++) {
+                const packing *x = &ref->pk[i];
+                if (x->conv && same(x->mu, mu) && same(x->p, p)) dv[nr++] = x->q[q];
+            }
+            double mr, ser;
+            mean_se(dv, nr, &mr, &ser);
+            dq[0] = row[NFIX + 2 * q] - mr;
+            dq[1] = hypot(row[NFIX + 2 * q + 1], ser);
+            npairs = 0;
+        } else {
+            npairs = 0;
+            for (int i = 0; i < s->npk; i++) {
+                const packing *x = &s->pk[i];
+                if (!x->conv || !same(x->mu, mu) || !same(x->p, p)) continue;
+                const packing *y = find(ref, mu, p, x->r);
+                if (y && y->conv) dv[npairs++] = x->q[q] - y->q[q];
+            }
+            mean_se(dv, npairs, &dq[0], &dq[1]);
+        }
+    }
+    diff[0] = unpaired ? 0 : npairs;
+    /* realizations for s.e.(d) <= target, at the scatter measured here */
+    double se_d = row[NFIX + 1];
+    double *tail = diff + 1 + 2 * NQ;
+    tail[0] = isnan(se_d) ? NAN : fmax(nc, ceil(nc * (se_d / target) * (se_d / target)));
+    for (int i = 0; i < s->npk; i++) {
+        const packing *x = &s->pk[i];
+        if (same(x->mu, mu) && same(x->p, p) && !isnan(x->cpu)) v[ncpu++] = x->cpu;
+    }
+    tail[1] = ncpu > 0 ? gsl_stats_mean(v, 1, (size_t)ncpu) : NAN;
+}
+
+static jam_status main_table(const char *out, scene *sc, int ns, int unpaired, double target)
+{
+    const char *names[NCOLS], *docs[NCOLS];
+    char nbuf[2 * NQ + 2 * NQ][32], dbuf[2 * NQ + 2 * NQ][160];
+    fixed_columns(names, docs);
+    int k = NFIX, b = 0;
+    for (int q = 0; q < NQ; q++, b += 2) {
+        snprintf(nbuf[b], sizeof nbuf[b], "%s", qname[q]);
+        snprintf(dbuf[b], sizeof dbuf[b], "%s, mean over converged realizations", qdoc[q]);
+        snprintf(nbuf[b + 1], sizeof nbuf[b + 1], "%s_se", qname[q]);
+        snprintf(dbuf[b + 1], sizeof dbuf[b + 1], "1, standard error of %s", qname[q]);
+        names[k] = nbuf[b]; docs[k++] = dbuf[b];
+        names[k] = nbuf[b + 1]; docs[k++] = dbuf[b + 1];
+    }
+    names[k] = "n_pairs";
+    docs[k++] = unpaired ? "1, 0: differences of means (--unpaired)"
+                         : "1, realizations converged in both this scene and the reference";
+    for (int q = 0; q < NQ; q++, b += 2) {
+        snprintf(nbuf[b], sizeof nbuf[b], "d%s", qname[q]);
+        snprintf(dbuf[b], sizeof dbuf[b], "1, %s minus the reference's at the same (mu, p): %s",
+                 qname[q], unpaired ? "difference of the means" : "mean of the paired differences");
+        snprintf(nbuf[b + 1], sizeof nbuf[b + 1], "d%s_se", qname[q]);
+        snprintf(dbuf[b + 1], sizeof dbuf[b + 1], "1, its standard error (%s)",
+                 unpaired ? "quadrature" : "of the paired differences");
+        names[k] = nbuf[b]; docs[k++] = dbuf[b];
+        names[k] = nbuf[b + 1]; docs[k++] = dbuf[b + 1];
+    }
+    names[k] = "n_real_needed";
+    docs[k++] = "1, realizations for s.e.(d) <= d_se_target at this scatter (at least n_real)";
+    names[k] = "cpu_s";
+    docs[k++] = "s, mean CPU per packing (last jam_simulate finish event; nan: none)";
+
+    int maxpk = 0;
+    for (int i = 0; i < ns; i++) maxpk = sc[i].npk > maxpk ? sc[i].npk : maxpk;
+    double *v = malloc((size_t)maxpk * sizeof *v), *dv = malloc((size_t)maxpk * sizeof *dv);
+    packing *pts = malloc((size_t)maxpk * sizeof *pts);
+    int maxrows = 0;   /* at most one row per packing */
+    for (int i = 0; i < ns; i++) maxrows += sc[i].npk;
+    double *rows = malloc((size_t)maxrows * NCOLS * sizeof *rows);
+    jam_tsv_writer w = {0};
+    jam_status st = (!v || !dv || !pts || !rows) ? JAM_FAIL(JAM_ERR_NOMEM, "out of memory") : JAM_OK;
+    if (!st) st = jam_tsv_open(&w, out);
+    if (!st) {
+        jam_tsv_comment(&w, "tool: jam_protocol_table");
+        jam_tsv_comment(&w, "code_version: %s", jam_code_version());
+        for (int i = 0; i < ns; i++) jam_tsv_input(&w, i ? "inputs" : "reference", sc[i].dir, "/realizations.tsv");
+        jam_tsv_comment(&w, "differences: %s", unpaired ? "unpaired" : "paired by realization");
+        jam_tsv_comment(&w, "d_se_target: %.10g", target);
+        jam_tsv_columns(&w, NCOLS, names, docs);
+        int nrows = 0;
+        for (int i = 0; i < ns; i++) {
+            memcpy(pts, sc[i].pk, (size_t)sc[i].npk * sizeof *pts);
+            qsort(pts, (size_t)sc[i].npk, sizeof *pts, cmp_point);
+            for (int j = 0; j < sc[i].npk; j++) {
+                if (j && pts[j].mu == pts[j - 1].mu && pts[j].p == pts[j - 1].p) continue;
+                point_row(&sc[i], &sc[0], pts[j].mu, pts[j].p, unpaired, target, v, dv,
+                          rows + (size_t)nrows++ * NCOLS);
+            }
+        }
+        qsort(rows, (size_t)nrows, NCOLS * sizeof *rows, cmp_rows);
+        for (int r = 0; r < nrows; r++) jam_tsv_row(&w, rows + (size_t)r * NCOLS);
+        st = jam_tsv_commit(&w);
+    }
+    free(v);
+    free(dv);
+    free(pts);
+    free(rows);
+    return st;
+}
+
+/* zero table rows: ascending mu, then N */
+static int cmp_zero_rows(const void *a, const void *b)
+{
+    const double *x = a, *y = b;
+    if (x[2] != y[2]) return (x[2] > y[2]) - (x[2] < y[2]);
+    return (x[0] > y[0]) - (x[0] < y[0]);
+}
+
+/* --zero: the p -> 0 values of every scene's zero.tsv, one row per mu. */
+#define NZF 4
+#define NZCOLS (NZF + 4 * NQ + 2)
+static jam_status zero_table(const char *out, scene *sc, int ns)
+{
+    jam_tsv_table *t = calloc((size_t)ns, sizeof *t);
+    if (!t) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    int nread = 0, col[64][2 * NQ + 2];
+    char path[64][4096];
+    jam_status st = ns > 64 ? JAM_FAIL(JAM_ERR_USAGE, "--zero: at most 64 scenes") : JAM_OK;
+    for (int i = 0; i < ns && !st; i++) {
+        snprintf(path[i], sizeof path[i], "%s/zero.tsv", sc[i].dir);
+        if ((st = jam_tsv_table_read(path[i], &t[i]))) break;
+        nread++;
+        st = jam_tsv_table_require_col(&t[i], path[i], "mu", &col[i][0]);
+        for (int q = 0; q < NQ && !st; q++) {
+            char name[64];
+            snprintf(name, sizeof name, "%s0", qzero[q]);
+            st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][1 + 2 * q]);
+            snprintf(name, sizeof name, "%s0_se", qzero[q]);
+            if (!st) st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][2 + 2 * q]);
+        }
+        if (!st) st = jam_tsv_table_require_col(&t[i], path[i], "dml_fit", &col[i][1 + 2 * NQ]);
+    }
+    const char *names[NZCOLS], *docs[NZCOLS];
+    static const char *const zf[NZF] = {"N", "inv_N", "mu", "d_fit"};
+    static const char *const zfd[NZF] = {"1, number of grains", "1, 1/N", "1, Coulomb friction coefficient",
+                                         "1, dml_fit of zero.tsv: 1 ok, 2 law rejected, 3 untested, 0 no data"};
+    char nbuf[4 * NQ][32], dbuf[4 * NQ][160];
+    for (int k = 0; k < NZF; k++) {
+        names[k] = zf[k];
+        docs[k] = zfd[k];
+    }
+    int k = NZF;
+    for (int q = 0; q < NQ; q++) {
+        const char *fmt_n[4] = {"%s0", "%s0_se", "d%s0", "d%s0_se"};
+        const char *fmt_d[4] = {"1, p -> 0 limit of %s (zero.tsv, jam_extrapolate)",
+                                "1, its error (zero.tsv's %s0_se)",
+                                "1, %s0 minus the reference's at the same mu",
+                                "1, its error (quadrature of the %s0_se)"};
+        for (int m = 0; m < 4; m++, k++) {
+            int b = 4 * q + m;
+            snprintf(nbuf[b], sizeof nbuf[b], fmt_n[m], qname[q]);
+            snprintf(dbuf[b], sizeof dbuf[b], fmt_d[m], qname[q]);
+            names[k] = nbuf[b];
+            docs[k] = dbuf[b];
+        }
+    }
+    names[k] = "omega0"; docs[k++] = "1/t0, inflation rate of the radius controller";
+    names[k] = "damp_final"; docs[k++] = "1/t_c, global drag in the quench stage";
+    jam_tsv_writer w = {0};
+    int maxrows = 0;
+    for (int i = 0; i < nread; i++) maxrows += t[i].nrows;
+    double *rows = st ? NULL : malloc((size_t)(maxrows ? maxrows : 1) * NZCOLS * sizeof *rows);
+    if (!st && !rows) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    if (!st) st = jam_tsv_open(&w, out);
+    if (!st) {
+        jam_tsv_comment(&w, "tool: jam_protocol_table");
+        jam_tsv_comment(&w, "code_version: %s", jam_code_version());
+        for (int i = 0; i < ns; i++) jam_tsv_input(&w, i ? "inputs" : "reference", path[i], "");
+        jam_tsv_columns(&w, NZCOLS, names, docs);
+        int nrows = 0;
+        for (int i = 0; i < ns; i++)
+            for (int r = 0; r < t[i].nrows; r++) {
+                double mu = jam_tsv_table_get(&t[i], r, col[i][0]), *row = rows + (size_t)nrows++ * NZCOLS;
+                int rr = -1;
+                for (int x = 0; x < t[0].nrows; x++)
+                    if (same(jam_tsv_table_get(&t[0], x, col[0][0]), mu)) rr = x;
+                row[0] = sc[i].n;
+                row[1] = 1 / sc[i].n;
+                row[2] = mu;
+                row[3] = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * NQ]);
+                for (int q = 0; q < NQ; q++) {
+                    double x0 = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * q]);
+                    double se = jam_tsv_table_get(&t[i], r, col[i][2 + 2 * q]);
+                    double *o = row + NZF + 4 * q;
+                    o[0] = x0;
+                    o[1] = se;
+                    o[2] = rr < 0 ? NAN : x0 - jam_tsv_table_get(&t[0], rr, col[0][1 + 2 * q]);
+                    o[3] = rr < 0 ? NAN : hypot(se, jam_tsv_table_get(&t[0], rr, col[0][2 + 2 * q]));
+                }
+                row[NZCOLS - 2] = sc[i].omega0;
+                row[NZCOLS - 1] = sc[i].damp_final;
+            }
+        qsort(rows, (size_t)nrows, NZCOLS * sizeof *rows, cmp_zero_rows);
+        for (int r = 0; r < nrows; r++) jam_tsv_row(&w, rows + (size_t)r * NZCOLS);
+        st = jam_tsv_commit(&w);
+    }
+    for (int i = 0; i < nread; i++) jam_tsv_table_free(&t[i]);
+    free(t);
+    free(rows);
+    return st;
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"output", required_argument, NULL, 'o'}, {"unpaired", no_argument, NULL, 'u'},
+        {"zero", required_argument, NULL, 'z'},   {"d-se-target", required_argument, NULL, 't'},
+        {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0},
+    };
+    const char *out = NULL, *zero = NULL;
+    int unpaired = 0, c;
+    double target = 0.03;
+    jam_status st = JAM_OK;
+    while (!st && (c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 'u': unpaired = 1; break;
+        case 'z': zero = optarg; break;
+        case 't': st = jam_parse_option_double("--d-se-target", optarg, 1e-9, 1e9, &target); break;
+        case 'h': fputs(usage_text, stdout); return 0;
+        default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
+        }
+    }
+    if (!st && (!out || optind >= argc)) {
+        fprintf(stderr, "jam_protocol_table: error: %s\n", !out ? "missing -o OUT" : "no scene folders");
+        fputs(usage_text, stderr);
+        return jam_exit_code(JAM_ERR_USAGE);
+    }
+    int ns = argc - optind;
+    scene *sc = st ? NULL : calloc((size_t)ns, sizeof *sc);
+    if (!st && !sc) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    for (int i = 0; i < ns && !st; i++) {
+        sc[i].dir = argv[optind + i];
+        if (!(st = read_params(&sc[i])) && !(st = read_realizations(&sc[i]))) st = read_cpu(&sc[i]);
+    }
+    /* both tables or neither: the zero table (more inputs) first */
+    if (!st && zero) st = zero_table(zero, sc, ns);
+    if (!st) {
+        st = main_table(out, sc, ns, unpaired, target);
+        if (st && zero) remove(zero);
+    }
+    for (int i = 0; sc && i < ns; i++) free(sc[i].pk);
+    free(sc);
+    if (st) {
+        fprintf(stderr, "jam_protocol_table: error (%s): %s\n", jam_status_name(st), jam_last_error());
+        return jam_exit_code(st);
+    }
+    return 0;
+}
