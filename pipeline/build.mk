@@ -22,7 +22,9 @@ endif
 
 # The code version written into every output: a hash of the C sources, so it
 # changes exactly when the code does.
-CODE_VERSION := src-$(shell cat $(sort $(wildcard src/lib/*.[ch] src/tools/*.c)) | sha256sum | cut -c1-12)
+# LIB_HDR: every library header, those of sub-folders (src/lib/contact/) too.
+LIB_HDR  := $(sort $(wildcard src/lib/*.h src/lib/*/*.h))
+CODE_VERSION := src-$(shell cat $(sort $(wildcard src/lib/*.[ch] src/tools/*.c) $(LIB_HDR)) | sha256sum | cut -c1-12)
 
 LIB_SRC  := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ  := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
@@ -39,14 +41,14 @@ $(BUILD)/obj/lib $(BUILD)/obj/tools $(BUILD)/bin $(BUILD)/lib:
 # version.c alone sees the version, so a version change recompiles one file.
 $(BUILD)/obj/lib/version.o: CFLAGS_EXTRA = -DJAM_CODE_VERSION='"$(CODE_VERSION)"'
 # Each compile and link says so in one short line (V=1: the full commands).
-$(BUILD)/obj/lib/%.o: src/lib/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/lib
+$(BUILD)/obj/lib/%.o: src/lib/%.c $(LIB_HDR) | $(BUILD)/obj/lib
 	@echo "compile $<"
 	$(CC) $(CFLAGS_BASE) $(CFLAGS_EXTRA) -MMD -c $< -o $@
 
 $(LIBJAM): $(LIB_OBJ) | $(BUILD)/lib
 	rm -f $@ && ar rcsD $@ $^
 
-$(BUILD)/obj/tools/%.o: src/tools/%.c $(wildcard src/lib/*.h) | $(BUILD)/obj/tools
+$(BUILD)/obj/tools/%.o: src/tools/%.c $(LIB_HDR) | $(BUILD)/obj/tools
 	@echo "compile $<"
 	$(CC) $(CFLAGS_BASE) -c $< -o $@
 

@@ -13,6 +13,7 @@
 #include "neighbor.h"
 #include "packing.h"
 #include "scene.h"
+#include "sim_contact.h"
 #include "status.h"
 
 typedef struct jam_sim jam_sim;
@@ -33,6 +34,8 @@ struct jam_sim {
     double rs_limit;             /* rs at which contacts reach L/2 (checked)  */
     int controller;              /* 1: rs follows the pressure controller     */
     int friction;                /* mu > 0: tangential forces and rotation    */
+    jam_sim_contact contact;     /* the contact model's pieces (sim_contact.h) */
+    int spin;                    /* its kernels have a spin pass (tangential piece) */
     double dt, time;
     long step;
     /* from the last force evaluation */
@@ -55,7 +58,7 @@ struct jam_sim {
     jam_force_fn forces;         /* specialised force loop, chosen once       */
     jam_drift_fn drift;          /* the step's two passes over the grains,    */
     jam_kick_fn kick;            /* ... at the same vector width              */
-    const char *force_kernel;    /* its name                                  */
+    char force_kernel[JAM_CONTACT_NAME_MAX];   /* the contact model's name */
     jam_neighbor_list nl;
     /* internal: cached constants of the force loop */
     double mass_fac;             /* largest omega^2 per unit stiffness at rs = 1 */
@@ -85,11 +88,5 @@ jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk);
 void jam_sim_update_mass_scale(jam_sim *s);
 /* Total kinetic energy (translation + rotation). */
 double jam_sim_kinetic(const jam_sim *s);
-
-/* Checkpoint: full state, bit-exact resume. */
-jam_status jam_sim_checkpoint_write(const jam_sim *s, const char *path,
-                                    const char *stamp);
-jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc,
-                                   const char *path, const char *stamp);
 
 #endif

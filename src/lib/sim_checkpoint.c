@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "h5util.h"
-#include "sim.h"
+#include "sim_checkpoint.h"
 
 #define CKPT_FORMAT "jam-checkpoint"
 #define CKPT_VERSION 3   /* 2: a_prev stored with F_t; 3: the controller's p slope */

@@ -9,6 +9,7 @@
  *  - mu = 0 never spins a grain and writes F_t = 0; mu > 0 does spin them;
  *  - same seed => identical state; checkpoint + resume => identical state. */
 #include "sim_fixtures.h"
+#include "sim_checkpoint.h"
 
 #include <sys/stat.h>
 

@@ -1,0 +1,221 @@
+/* contact/pairs.h — the force loop, for one combination of contact pieces
+ * (sim_contact.h).  The pieces are compile-time constants in each kernel
+ * below, so a piece that is `none` costs nothing: with tangential none no
+ * tangential history, torque or spin is touched.
+ *
+ * Pass 1 runs over every listed pair, W pairs at a time (SSE2/AVX2/AVX-512
+ * lanes, or W = 1), without compaction: it gathers both grains' state,
+ * evaluates the contact law, updates the in-contact flags, the history and
+ * the change count, and writes the pair's action on each grain into its two
+ * force slots — exact zeros (a select, not a product) where the pair does
+ * not touch.  Pass 2 adds up each grain's slots in pair order.  Every lane
+ * does exactly the scalar operations (sim_lanes.h), and every sum runs in
+ * pair order (the virial lane by lane), so the results are the same to the
+ * last bit for every vector width.  Adding an exact zero leaves a sum
+ * unchanged (sums start at +0 and never become -0), so pairs beyond contact
+ * — which pairs are listed, i.e. when the list was rebuilt — change nothing.
+ *
+ * Included once per vector width by sim_width.h (no include guard), after
+ * the pieces' headers: V, VI, VM, W, FN, INLINE, VSQRT, VMIN, VMAX, VGATHER,
+ * VNEAR(base, off) = base[off] for an index vector 0 <= off < W (base[0 .. W)
+ * readable: the grain arrays are padded) and VFLAGS(mask) = the lanes as
+ * bytes 0/1 of a little-endian word (lane l in byte l) come from there. */
+
+#ifndef JAM_PAIRS_BLOCK
+#define JAM_PAIRS_BLOCK 64      /* pairs per block of the force loop */
+#endif
+
+INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const int DAMPING)
+{
+    const int HERTZ = NORMAL == JAM_NORMAL_HERTZ;
+    const int FRIC = TANGENTIAL == JAM_TANGENTIAL_MINDLIN_COULOMB;
+    const int DASH = DAMPING == JAM_DAMPING_DASHPOT;
+    enum { BLK = JAM_PAIRS_BLOCK };
+    jam_neighbor_list *nl = &s->nl;
+    const int np = nl->npairs, jslot = nl->jslot;
+    const double L = s->L, hL = 0.5 * L, rs = s->rs;
+    const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;
+    const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, inv_mscale = 1.0 / s->m_scale;
+    const double *restrict x = s->x, *restrict y = s->y;
+    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    const double *restrict pr0i = s->pair_r0i, *restrict pr0j = s->pair_r0j;
+    const double *restrict prs = s->pair_rstar0, *restrict pms = s->pair_mstar0;
+    const int *restrict pi = nl->pi, *restrict pj = nl->pj;
+    double *restrict hist = nl->ft, *restrict aprev = nl->ap;
+    unsigned char *restrict touch = nl->touch;
+    double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
+    double *restrict stq = nl->slot_tq;
+    /* the rescale follows a contact radius that changes: Hertz only */
+    const int rescale = HERTZ && FRIC && s->sc.mindlin_rescale;
+    const int sums = s->sums_due;
+    const V zero = (V){0};
+    VM lane;
+    for (int l = 0; l < W; l++)
+        lane[l] = l;
+    const int ctrl = s->controller;
+    double virial = 0, dvirial = 0, fn_sum = 0, delta_sum = 0;
+    V kmax = zero;
+    long changes = 0;
+    int ncon = 0;
+    /* Two stages per block of BLK pairs: geometry and the normal law, then
+     * (with friction or dashpots) the velocity-dependent part from a small
+     * buffer; the frictionless kernels stop after the first.  (On Zen 4 the
+     * split costs nothing measurable either way for the full kernel.) */
+    long tb[BLK];
+    double nxb[BLK], nyb[BLK], fnb[BLK], kb[BLK], rib[BLK], rjb[BLK];
+    for (int p0 = 0; p0 < np; p0 += BLK) {
+        const int nb = np - p0 < BLK ? np - p0 : BLK;
+        for (int b = 0; b < nb; b += W) {
+            const int p = p0 + b;
+            /* The list is sorted by i and rows are short, so the i side is nearly
+             * always a window of W grains: one load and a lane permutation. */
+            const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;
+            const VI o = VLOAD(VI, pi + p) - i0;
+            const V xi = near ? VNEAR(x + i0, o) : VGATHER(x, pi + p);
+            const V yi = near ? VNEAR(y + i0, o) : VGATHER(y, pi + p);
+            V dx = VGATHER(x, pj + p) - xi, dy = VGATHER(y, pj + p) - yi;
+            dx = VSEL(dx > hL, dx - L, VSEL(dx < -hL, dx + L, dx));   /* wrap_diff */
+            dy = VSEL(dy > hL, dy - L, VSEL(dy < -hL, dy + L, dy));
+            const V Ri = rs * VLOAD(V, pr0i + p), Rj = rs * VLOAD(V, pr0j + p);
+            const V sum = Ri + Rj;
+            const V d2 = dx * dx + dy * dy;
+            const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));
+            {   /* flags as W bytes of 0/1 (padding: 0, 0) */
+                uint64_t was = 0, now = VFLAGS(t);
+                memcpy(&was, touch + p, W);
+                memcpy(touch + p, &now, W);
+                changes += __builtin_popcountll(was ^ now);
+                ncon += __builtin_popcountll(now);
+            }
+            const V d = VSQRT(d2), delta = sum - d, invd = 1.0 / d;
+            const V nx = dx * invd, ny = dy * invd;
+            V fn, k;
+            if (HERTZ)
+                FN(normal_hertz)(delta, VLOAD(V, prs + p), rs, &fn, &k);
+            else
+                FN(normal_linear)(delta, kn_lin, &fn, &k);
+            const V kf = FRIC ? FN(tangential_mindlin_coulomb_stiffest)(k, kt_ratio) : k;
+            kmax = VMAX(VSEL(t, kf, zero), kmax);
+            const V vir = VSEL(t, d * fn, zero);
+            for (int l = 0; l < W; l++)     /* in pair order */
+                virial += vir[l];
+            if (ctrl) {                     /* d(virial)/d rs, times rs */
+                const V dvir = VSEL(t, d * k * sum, zero);
+                for (int l = 0; l < W; l++)
+                    dvirial += dvir[l];
+            }
+            if (sums) {                     /* for the stopping rule only */
+                const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);
+                for (int l = 0; l < W; l++) {
+                    fn_sum += fnm[l];
+                    delta_sum += dlm[l];
+                }
+            }
+            if (FRIC || DASH) {
+                VSTORE(tb + b, t);
+                VSTORE(nxb + b, nx); VSTORE(nyb + b, ny);
+                VSTORE(fnb + b, fn); VSTORE(kb + b, k);
+                VSTORE(rib + b, Ri - 0.5 * delta);   /* lever arms */
+                VSTORE(rjb + b, Rj - 0.5 * delta);
+            } else {
+                /* on i: -F_n n; on j the opposite */
+                const V gx = VSEL(t, -fn * nx, zero), gy = VSEL(t, -fn * ny, zero);
+                VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);
+                VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);
+            }
+        }
+        for (int b = 0; (FRIC || DASH) && b < nb; b += W) {
+            const int p = p0 + b;
+            const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;   /* as above */
+            const VI o = VLOAD(VI, pi + p) - i0;
+            const V vxi = near ? VNEAR(vx + i0, o) : VGATHER(vx, pi + p);
+            const V vyi = near ? VNEAR(vy + i0, o) : VGATHER(vy, pi + p);
+            const V wi = !FRIC ? zero : near ? VNEAR(w + i0, o) : VGATHER(w, pi + p);
+            const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);
+            const VM t = VLOAD(VM, tb + b);
+            const V nx = VLOAD(V, nxb + b), ny = VLOAD(V, nyb + b);
+            const V fn = VLOAD(V, fnb + b), k = VLOAD(V, kb + b);
+            V fnt = fn, ftt = zero, eta = zero;
+            if (DASH) {
+                const V mstar = VLOAD(V, pms + p) * inv_mscale;
+                eta = FN(damping_dashpot_eta)(mstar, k, zeta2);
+                const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;
+                fnt = FN(damping_dashpot_normal)(fnt, eta, vn);
+            }
+            if (FRIC) {
+                const V ri = VLOAD(V, rib + b), rj = VLOAD(V, rjb + b);
+                const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +
+                             wi * ri + VGATHER(w, pj + p) * rj;
+                const V cap = mu * fn;   /* the Coulomb cut uses the elastic F_n */
+                ftt = FN(tangential_mindlin_coulomb)(hist + p, aprev + p, t, k, vt, cap,
+                                                     kt_ratio, dt, rescale);
+                if (DASH)
+                    ftt = FN(damping_dashpot_tangential)(ftt, eta, vt, cap);
+                VSTORE(stq + p, VSEL(t, ri * ftt, zero));
+                VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));
+            }
+            /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */
+            const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);
+            const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);
+            VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);
+            VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);
+        }
+    }
+    double km = 0;
+    for (int l = 0; l < W; l++)
+        km = kmax[l] > km ? kmax[l] : km;
+    const double p_virial = virial / (2.0 * L * L);
+    s->p_hat = HERTZ ? FN(normal_hertz_pressure)(p_virial, rs)
+                     : FN(normal_linear_pressure)(p_virial, kn_lin);
+    if (ctrl) {   /* rs d(p_hat)/d rs at fixed centres: the controller's stiffness */
+        const double dp = dvirial / (2.0 * L * L);
+        s->p_slope = HERTZ ? FN(normal_hertz_pressure_slope)(dp, s->p_hat, rs)
+                           : FN(normal_linear_pressure_slope)(dp, kn_lin);
+    }
+    s->kmax = km;
+    s->ncontacts = ncon;
+    if (sums) {
+        s->fn_sum = fn_sum;
+        s->delta_sum = delta_sum;
+    }
+    s->changes += changes;
+}
+
+/* Pass 2: each grain's force (and, with a tangential piece, torque) is the
+ * sum of its slots in pair order, starting from +0. */
+INLINE void FN(sum_slots)(jam_sim *s, const int TORQUE)
+{
+    const jam_neighbor_list *nl = &s->nl;
+    const int *restrict start = nl->adj_start, *restrict adj = nl->adj;
+    const double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
+    const double *restrict stq = nl->slot_tq;
+    double *restrict fx = s->fx, *restrict fy = s->fy, *restrict tq = s->tq;
+    for (int m = 0; m < s->n; m++) {
+        double ax = 0.0, ay = 0.0, at = 0.0;
+        for (int e = start[m]; e < start[m + 1]; e++) {
+            const int q = adj[e];
+            ax += sfx[q];
+            ay += sfy[q];
+            if (TORQUE)
+                at += stq[q];
+        }
+        fx[m] = ax;
+        fy[m] = ay;
+        if (TORQUE)
+            tq[m] = at;
+    }
+}
+
+/* One kernel per row of JAM_CONTACT_MODELS, and the table of them in the
+ * registry's order. */
+#define JAM_PAIRS_KERNEL(N, T, D)                                                      \
+    static ATTR void FN(forces_##N##_##T##_##D)(jam_sim *s)                            \
+    {                                                                                  \
+        FN(pairs)(s, JAM_NORMAL_##N, JAM_TANGENTIAL_##T, JAM_DAMPING_##D);             \
+        FN(sum_slots)(s, JAM_TANGENTIAL_##T != JAM_TANGENTIAL_NONE);                   \
+    }
+JAM_CONTACT_MODELS(JAM_PAIRS_KERNEL)
+#undef JAM_PAIRS_KERNEL
+#define JAM_PAIRS_ENTRY(N, T, D) FN(forces_##N##_##T##_##D),
+static const jam_force_fn FN(force_kernels)[] = {JAM_CONTACT_MODELS(JAM_PAIRS_ENTRY)};
+#undef JAM_PAIRS_ENTRY
