@@ -8,7 +8,7 @@
  * (pipeline/FORMATS.md §4) for the values, points/<pt>/stamp.txt for the
  * protocol parameters (N, omega0, drag: the same at every point of a scene),
  * events.jsonl for the CPU per packing (the last jam_simulate finish event
- * of each packing; nan without one).
+ * of each packing), all three through src/lib/study.h.
  *
  * Differences.  Paired (the default): the study scenes share their seeds,
  * so realization r of a variant starts from the same dilute state as
@@ -23,10 +23,9 @@
  * differences from the reference (in quadrature: the fits have their own
  * errors).
  *
- * Means and standard deviations: GSL (gsl_stats_mean, gsl_stats_sd). */
-#include <errno.h>
+ * The inputs are read through src/lib/study.h (as jam_study_table's);
+ * means and standard errors: jam_study_mean_se (GSL). */
 #include <getopt.h>
-#include <glob.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,9 +33,9 @@
 
 #include <gsl/gsl_statistics_double.h>
 
-#include "jsonl.h"
 #include "parse_num.h"
 #include "status.h"
+#include "study.h"
 #include "tsv.h"
 #include "version.h"
 
@@ -54,7 +53,7 @@ static const char *usage_text =
     "      --d-se-target E   n_real_needed: realizations for s.e.(d) <= E\n"
     "                        (default 0.03)\n"
     "Reads DIR/realizations.tsv, DIR/points/*/*/stamp.txt, DIR/events.jsonl\n"
-    "(optional: CPU), DIR/zero.tsv (with --zero).\n"
+    "(CPU; through src/lib/study.h), DIR/zero.tsv (with --zero).\n"
     "exit: 0 ok, 2 usage, 3 bad input (names the file and the problem),\n"
     "      4 I/O error, 8 out of memory; nothing is written on error\n";
 
@@ -68,166 +67,61 @@ static const char *const qdoc[NQ] = {
 /* the same quantities in zero.tsv (jam_extrapolate), d there is "dml" */
 static const char *const qzero[NQ] = {"dml", "z", "n_m", "phi_pR"};
 
-typedef struct {
-    double mu, p, r, conv, q[NQ], cpu;
-} packing;
+/* the realizations.tsv columns a packing's quantities come from (d: z - 3 - n_m) */
+static const char *const qcols[] = {"z", "n_m", "phi_pR"};
+#define NQCOLS 3
 
 typedef struct {
-    const char *dir;
+    const char *dir;                   /* DATA/<scene>, as given             */
+    jam_study_scene st;                /* its points (src/lib/study.h)       */
     double n, omega0, damp_initial, damp_final;
-    packing *pk;
-    int npk;
 } scene;
+
+/* quantity q of a realization (q = 0: d) */
+static double qval(const jam_study_realization *x, int q)
+{
+    return q == 0 ? x->v[0] - 3 - x->v[1] : x->v[q - 1];
+}
 
 static int same(double a, double b) { return a == b || fabs(a - b) <= 1e-9 * fmax(fabs(a), fabs(b)); }
 
-/* The protocol parameters of one point's stamp ("key = value" lines). */
-static jam_status read_stamp(const char *path, double par[4])
+/* DIR = DATA/NAME: the scene through study.h, its protocol from the stamps
+ * (one protocol per scene: every point's stamp must agree) */
+static jam_status read_scene(const char *dir, scene *s)
 {
-    static const char *const key[4] = {"n", "omega0", "damp_initial", "damp_final"};
-    FILE *f = fopen(path, "r");
-    if (!f) return JAM_FAIL(JAM_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
-    for (int k = 0; k < 4; k++) par[k] = NAN;
-    char line[512];
-    while (fgets(line, sizeof line, f)) {
-        char name[64], value[128];
-        if (sscanf(line, "%63s = %127s", name, value) != 2) continue;
-        for (int k = 0; k < 4; k++)
-            if (strcmp(name, key[k]) == 0 && !jam_parse_double(value, &par[k])) {
-                fclose(f);
-                return JAM_FAIL(JAM_ERR_INPUT, "%s: %s = '%s' is not a number", path, name, value);
-            }
-    }
-    fclose(f);
-    for (int k = 0; k < 4; k++)
-        if (isnan(par[k])) return JAM_FAIL(JAM_ERR_INPUT, "%s: no line '%s = ...'", path, key[k]);
-    return JAM_OK;
-}
-
-static jam_status read_params(scene *s)
-{
-    char pattern[4096];
-    snprintf(pattern, sizeof pattern, "%s/points/*/*/stamp.txt", s->dir);
-    glob_t g;
-    int rc = glob(pattern, 0, NULL, &g);
-    if (rc == GLOB_NOSPACE) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-    if (rc != 0)
-        return JAM_FAIL(JAM_ERR_INPUT, "%s: no stamp.txt (no protocol parameters)", pattern);
-    jam_status st = JAM_OK;
-    double first[4];
-    for (size_t i = 0; i < g.gl_pathc && !st; i++) {
-        double par[4];
-        if ((st = read_stamp(g.gl_pathv[i], par))) break;
-        if (i == 0) memcpy(first, par, sizeof first);
-        for (int k = 0; k < 4 && !st; k++)
-            if (!same(par[k], first[k]))
-                st = JAM_FAIL(JAM_ERR_INPUT, "%s: protocol differs from %s (one scene, one protocol)",
-                              g.gl_pathv[i], g.gl_pathv[0]);
-    }
-    if (!st) {
-        s->n = first[0];
-        s->omega0 = first[1];
-        s->damp_initial = first[2];
-        s->damp_final = first[3];
-    }
-    globfree(&g);
-    return st;
-}
-
-static packing *find(const scene *s, double mu, double p, double r)
-{
-    for (int i = 0; i < s->npk; i++)
-        if (same(s->pk[i].mu, mu) && same(s->pk[i].p, p) && s->pk[i].r == r) return &s->pk[i];
-    return NULL;
-}
-
-static jam_status read_realizations(scene *s)
-{
-    char path[4096];
-    snprintf(path, sizeof path, "%s/realizations.tsv", s->dir);
-    jam_tsv_table t;
-    jam_status st = jam_tsv_table_read(path, &t);
+    s->dir = dir;
+    char data[4096], name[256];
+    const char *slash = strrchr(dir, '/');
+    if (!slash || !slash[1] || (size_t)(slash - dir) >= sizeof data || strlen(slash + 1) >= sizeof name)
+        return JAM_FAIL(JAM_ERR_USAGE, "'%s': not a scene data folder DATA/<scene>", dir);
+    snprintf(data, sizeof data, "%.*s", (int)(slash - dir), dir);
+    snprintf(name, sizeof name, "%s", slash + 1);
+    jam_status st = jam_study_scene_read(data, name, NQCOLS, qcols, &s->st);
     if (st) return st;
-    static const char *const need[] = {"mu", "p_target", "realization", "converged",
-                                       "z", "n_m", "phi_pR"};
-    int col[7];
-    for (int k = 0; k < 7 && !st; k++) st = jam_tsv_table_require_col(&t, path, need[k], &col[k]);
-    if (!st && t.nrows == 0) st = JAM_FAIL(JAM_ERR_INPUT, "%s: no rows", path);
-    if (!st && !(s->pk = calloc((size_t)t.nrows, sizeof *s->pk)))
-        st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-    for (int i = 0; i < t.nrows && !st; i++) {
-        packing x;
-        x.mu = jam_tsv_table_get(&t, i, col[0]);
-        x.p = jam_tsv_table_get(&t, i, col[1]);
-        x.r = jam_tsv_table_get(&t, i, col[2]);
-        x.conv = jam_tsv_table_get(&t, i, col[3]);
-        x.q[1] = jam_tsv_table_get(&t, i, col[4]);
-        x.q[2] = jam_tsv_table_get(&t, i, col[5]);
-        x.q[3] = jam_tsv_table_get(&t, i, col[6]);
-        x.q[0] = x.q[1] - 3 - x.q[2];
-        x.cpu = NAN;
-        if (find(s, x.mu, x.p, x.r))
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s: mu %g p %g realization %g appears twice", path,
-                          x.mu, x.p, x.r);
-        else
-            s->pk[s->npk++] = x;
+    static const char *const key[4] = {"n", "omega0", "damp_initial", "damp_final"};
+    double *par[4] = {&s->n, &s->omega0, &s->damp_initial, &s->damp_final};
+    for (int k = 0; k < 4 && !st; k++) {
+        *par[k] = s->st.npoints ? jam_study_param(&s->st.point[0], key[k]) : NAN;
+        for (int i = 0; i < s->st.npoints && !st; i++) {
+            double v = jam_study_param(&s->st.point[i], key[k]);
+            if (isnan(v))
+                st = JAM_FAIL(JAM_ERR_INPUT, "%s/points: point mu %g p %g: no %s in its stamp.txt",
+                              dir, s->st.point[i].mu, s->st.point[i].p_target, key[k]);
+            else if (!same(v, *par[k]))
+                st = JAM_FAIL(JAM_ERR_INPUT, "%s/points: %s differs between points (one scene, one protocol)",
+                              dir, key[k]);
+        }
     }
-    jam_tsv_table_free(&t);
+    if (st) jam_study_scene_free(&s->st);
     return st;
 }
-
-/* CPU of each packing: its last jam_simulate finish event (the simulator's
- * own, which has steps; run_step.sh's line for the same target has none). */
-static jam_status read_cpu(scene *s)
-{
-    char path[4096];
-    snprintf(path, sizeof path, "%s/events.jsonl", s->dir);
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        if (errno == ENOENT) return JAM_OK;   /* no log: CPU unknown */
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
-    }
-    char line[16384], ev[32], tool[64];
-    while (fgets(line, sizeof line, f)) {
-        double mu, p, r, steps, cpu;
-        if (!jam_jsonl_field(line, "event", ev, sizeof ev) || strcmp(ev, "finish") ||
-            !jam_jsonl_field(line, "tool", tool, sizeof tool) || strcmp(tool, "jam_simulate") ||
-            !jam_jsonl_number(line, "steps", &steps) || !jam_jsonl_number(line, "mu", &mu) ||
-            !jam_jsonl_number(line, "p", &p) || !jam_jsonl_number(line, "realization", &r) ||
-            !jam_jsonl_number(line, "cpu_s", &cpu))
-            continue;
-        packing *x = find(s, mu, p, r);
-        if (x) x->cpu = cpu;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    return bad ? JAM_FAIL(JAM_ERR_IO, "%s: read error", path) : JAM_OK;
-}
-
-/* Mean and standard error of v[0..n-1] (nan where undefined). */
-static void mean_se(const double *v, int n, double *mean, double *se)
-{
-    *mean = n > 0 ? gsl_stats_mean(v, 1, (size_t)n) : NAN;
-    *se = n > 1 ? gsl_stats_sd(v, 1, (size_t)n) / sqrt(n) : NAN;
-}
-
-/* The points of a scene in ascending (mu, p), each once. */
-static int cmp_point(const void *a, const void *b)
-{
-    const packing *x = a, *y = b;
-    if (x->mu != y->mu) return (x->mu > y->mu) - (x->mu < y->mu);
-    if (x->p != y->p) return (x->p > y->p) - (x->p < y->p);
-    return (x->r > y->r) - (x->r < y->r);
-}
-
-/* Rows of one curve (mu, p) together, along the series (N, omega0, drag):
- * ascending mu, p, N, omega0, damp_final, damp_initial. */
-static int cmp_rows(const void *a, const void *b);
 
 enum { C_N, C_INV_N, C_OMEGA0, C_DAMP_I, C_DAMP_F, C_MU, C_P, C_NREAL, C_NDROP };
 #define NFIX 9
 #define NCOLS (NFIX + 2 * NQ + 1 + 2 * NQ + 2)
 
+/* Rows of one curve (mu, p) together, along the series (N, omega0, drag):
+ * ascending mu, p, N, omega0, damp_final, damp_initial. */
 static int cmp_rows(const void *a, const void *b)
 {
     static const int key[] = {C_MU, C_P, C_N, C_OMEGA0, C_DAMP_F, C_DAMP_I};
@@ -262,62 +156,55 @@ static void fixed_values(const scene *s, double *row)
     row[C_DAMP_F] = s->damp_final;
 }
 
-/* One row of the main table: scene s at point (mu, p) against ref. */
-static void point_row(const scene *s, const scene *ref, double mu, double p, int unpaired,
-                      double target, double *v, double *dv, double *row)
+/* One row of the main table: point pt of scene s against the reference's
+ * point of the same key (NULL: none; differences NaN).  v, dv: scratch of
+ * at least the larger realization count. */
+static void point_row(const scene *s, const jam_study_point *pt, const jam_study_point *rp,
+                      int unpaired, double target, double *v, double *dv, double *row)
 {
     fixed_values(s, row);
-    row[C_MU] = mu;
-    row[C_P] = p;
-    int nc = 0, nd = 0, ncpu = 0;
+    row[C_MU] = pt->mu;
+    row[C_P] = pt->p_target;
+    int nc = 0, ncpu = 0;
     for (int q = 0; q < NQ; q++) {
         nc = 0;
-        for (int i = 0; i < s->npk; i++) {
-            const packing *x = &s->pk[i];
-            if (!same(x->mu, mu) || !same(x->p, p)) continue;
-            if (x->conv) v[nc++] = x->q[q];
-            else if (q == 0) nd++;
-        }
-        mean_se(v, nc, &row[NFIX + 2 * q], &row[NFIX + 2 * q + 1]);
+        for (int i = 0; i < pt->n; i++)
+            if (pt->real[i].converged) v[nc++] = qval(&pt->real[i], q);
+        jam_study_mean_se(v, nc, &row[NFIX + 2 * q], &row[NFIX + 2 * q + 1]);
     }
     row[C_NREAL] = nc;
-    row[C_NDROP] = nd;
+    row[C_NDROP] = pt->n - nc;
     /* differences from the reference at the same point */
     double *diff = row + NFIX + 2 * NQ;
     int npairs = 0;
     for (int q = 0; q < NQ; q++) {
         double *dq = diff + 1 + 2 * q;
-        if (unpaired) {
-            int nr = 0;
-            for (int i = 0; i < ref->npk; i++) {
-                const packing *x = &ref->pk[i];
-                if (x->conv && same(x->mu, mu) && same(x->p, p)) dv[nr++] = x->q[q];
-            }
+        int nr = 0;
+        if (unpaired && rp) {
+            for (int i = 0; i < rp->n; i++)
+                if (rp->real[i].converged) dv[nr++] = qval(&rp->real[i], q);
             double mr, ser;
-            mean_se(dv, nr, &mr, &ser);
+            jam_study_mean_se(dv, nr, &mr, &ser);
             dq[0] = row[NFIX + 2 * q] - mr;
             dq[1] = hypot(row[NFIX + 2 * q + 1], ser);
-            npairs = 0;
-        } else {
-            npairs = 0;
-            for (int i = 0; i < s->npk; i++) {
-                const packing *x = &s->pk[i];
-                if (!x->conv || !same(x->mu, mu) || !same(x->p, p)) continue;
-                const packing *y = find(ref, mu, p, x->r);
-                if (y && y->conv) dv[npairs++] = x->q[q] - y->q[q];
+        } else if (rp) {
+            for (int i = 0; i < pt->n; i++) {
+                const jam_study_realization *x = &pt->real[i], *y;
+                if (x->converged && (y = jam_study_realization_find(rp, x->r)) && y->converged)
+                    dv[nr++] = qval(x, q) - qval(y, q);
             }
-            mean_se(dv, npairs, &dq[0], &dq[1]);
-        }
+            jam_study_mean_se(dv, nr, &dq[0], &dq[1]);
+            npairs = nr;
+        } else
+            dq[0] = dq[1] = NAN;
     }
-    diff[0] = unpaired ? 0 : npairs;
+    diff[0] = npairs;
     /* realizations for s.e.(d) <= target, at the scatter measured here */
     double se_d = row[NFIX + 1];
     double *tail = diff + 1 + 2 * NQ;
     tail[0] = isnan(se_d) ? NAN : fmax(nc, ceil(nc * (se_d / target) * (se_d / target)));
-    for (int i = 0; i < s->npk; i++) {
-        const packing *x = &s->pk[i];
-        if (same(x->mu, mu) && same(x->p, p) && !isnan(x->cpu)) v[ncpu++] = x->cpu;
-    }
+    for (int i = 0; i < pt->n; i++)
+        if (pt->real[i].has_cost) v[ncpu++] = pt->real[i].cpu_s;
     tail[1] = ncpu > 0 ? gsl_stats_mean(v, 1, (size_t)ncpu) : NAN;
 }
 
@@ -353,15 +240,14 @@ static jam_status main_table(const char *out, scene *sc, int ns, int unpaired, d
     names[k] = "cpu_s";
     docs[k++] = "s, mean CPU per packing (last jam_simulate finish event; nan: none)";
 
-    int maxpk = 0;
-    for (int i = 0; i < ns; i++) maxpk = sc[i].npk > maxpk ? sc[i].npk : maxpk;
-    double *v = malloc((size_t)maxpk * sizeof *v), *dv = malloc((size_t)maxpk * sizeof *dv);
-    packing *pts = malloc((size_t)maxpk * sizeof *pts);
-    int maxrows = 0;   /* at most one row per packing */
-    for (int i = 0; i < ns; i++) maxrows += sc[i].npk;
-    double *rows = malloc((size_t)maxrows * NCOLS * sizeof *rows);
+    int maxreal = 1, maxrows = 0;   /* one row per point */
+    for (int i = 0; i < ns; i++)
+        for (int j = 0; j < sc[i].st.npoints; j++, maxrows++)
+            maxreal = sc[i].st.point[j].n > maxreal ? sc[i].st.point[j].n : maxreal;
+    double *v = malloc((size_t)maxreal * sizeof *v), *dv = malloc((size_t)maxreal * sizeof *dv);
+    double *rows = malloc((size_t)(maxrows ? maxrows : 1) * NCOLS * sizeof *rows);
     jam_tsv_writer w = {0};
-    jam_status st = (!v || !dv || !pts || !rows) ? JAM_FAIL(JAM_ERR_NOMEM, "out of memory") : JAM_OK;
+    jam_status st = (!v || !dv || !rows) ? JAM_FAIL(JAM_ERR_NOMEM, "out of memory") : JAM_OK;
     if (!st) st = jam_tsv_open(&w, out);
     if (!st) {
         jam_tsv_comment(&w, "tool: jam_protocol_table");
@@ -371,22 +257,18 @@ static jam_status main_table(const char *out, scene *sc, int ns, int unpaired, d
         jam_tsv_comment(&w, "d_se_target: %.10g", target);
         jam_tsv_columns(&w, NCOLS, names, docs);
         int nrows = 0;
-        for (int i = 0; i < ns; i++) {
-            memcpy(pts, sc[i].pk, (size_t)sc[i].npk * sizeof *pts);
-            qsort(pts, (size_t)sc[i].npk, sizeof *pts, cmp_point);
-            for (int j = 0; j < sc[i].npk; j++) {
-                if (j && pts[j].mu == pts[j - 1].mu && pts[j].p == pts[j - 1].p) continue;
-                point_row(&sc[i], &sc[0], pts[j].mu, pts[j].p, unpaired, target, v, dv,
-                          rows + (size_t)nrows++ * NCOLS);
+        for (int i = 0; i < ns; i++)
+            for (int j = 0; j < sc[i].st.npoints; j++) {
+                const jam_study_point *pt = &sc[i].st.point[j];
+                point_row(&sc[i], pt, jam_study_point_find(&sc[0].st, pt->key), unpaired, target, v,
+                          dv, rows + (size_t)nrows++ * NCOLS);
             }
-        }
         qsort(rows, (size_t)nrows, NCOLS * sizeof *rows, cmp_rows);
         for (int r = 0; r < nrows; r++) jam_tsv_row(&w, rows + (size_t)r * NCOLS);
         st = jam_tsv_commit(&w);
     }
     free(v);
     free(dv);
-    free(pts);
     free(rows);
     return st;
 }
@@ -522,17 +404,16 @@ int main(int argc, char **argv)
     int ns = argc - optind;
     scene *sc = st ? NULL : calloc((size_t)ns, sizeof *sc);
     if (!st && !sc) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-    for (int i = 0; i < ns && !st; i++) {
-        sc[i].dir = argv[optind + i];
-        if (!(st = read_params(&sc[i])) && !(st = read_realizations(&sc[i]))) st = read_cpu(&sc[i]);
-    }
+    int nread = 0;
+    for (int i = 0; i < ns && !st; i++)
+        if (!(st = read_scene(argv[optind + i], &sc[i]))) nread = i + 1;
     /* both tables or neither: the zero table (more inputs) first */
     if (!st && zero) st = zero_table(zero, sc, ns);
     if (!st) {
         st = main_table(out, sc, ns, unpaired, target);
         if (st && zero) remove(zero);
     }
-    for (int i = 0; sc && i < ns; i++) free(sc[i].pk);
+    for (int i = 0; sc && i < nread; i++) jam_study_scene_free(&sc[i].st);
     free(sc);
     if (st) {
         fprintf(stderr, "jam_protocol_table: error (%s): %s\n", jam_status_name(st), jam_last_error());
