@@ -3,7 +3,8 @@
 # relative to OUT) into DEST (results/<scene>/ of the repository), keeping
 # their relative paths.  DEST is built beside itself and then swapped in, so
 # an interrupted publish leaves the old results whole.  A file PROVENANCE
-# names the commit and the code version of the tables.
+# names the commit, the code version of the tables and packings, and the
+# event logs the cost prediction came from ($PLAN_LOGS, relative to DATA).
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: publish_results.sh DEST OUT FILE..." >&2; exit 2; }
 dest=$1 out=$2
@@ -19,6 +20,7 @@ done
   echo "scene: $(basename "$out")"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')"
   echo "tables: $(grep -m1 '^# code_version:' "$out/points.tsv" | cut -d' ' -f3-)"
+  echo "cost predicted from: ${PLAN_LOGS:-unknown}"
   echo "packings: $(grep -v '^#' "$out/packings.sha256" | wc -l), code versions: $(grep -v '^#' "$out/packings.sha256" | cut -f3 | sort -u | tr '\n' ' ')"
 } > "$new/PROVENANCE"
 if [ -e "$dest" ]; then mv "$dest" "$old"; fi

@@ -28,15 +28,19 @@ $(OUT)/verify.tsv: | $(OUT)/verify.txt
 	test -f $@ || { echo "$@ missing: remove $(OUT)/verify.txt and rerun" >&2; exit 1; }
 
 # What the run cost, point by point, next to what `make plan` predicts from
-# the logs of the other scenes.
+# the logs of the other scenes under DATA (the prediction it gave before the
+# run); with no other scene there, from the scene's own log, after the fact
+# (PROVENANCE says which).
+PLAN_LOGS := $(or $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)),$(EVENTS))
 $(OUT)/cost.tsv: $(PACKINGS) $(BIN)/jam_plan
-	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl))) \
-	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > /dev/null
+	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
+	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(OUT)/cost.txt
 
-PUBLISHED := $(TABLES) $(FIGURES) $(OUT)/verify.txt $(OUT)/verify.tsv $(SUMS)
+PUBLISHED := $(TABLES) $(FIGURES) $(OUT)/verify.txt $(OUT)/verify.tsv $(OUT)/cost.tsv $(SUMS)
 .PHONY: publish check-results
 publish: $(PUBLISHED)
-	pipeline/publish_results.sh $(RESULTS_DIR) $(OUT) $(PUBLISHED:$(OUT)/%=%)
+	PLAN_LOGS='$(PLAN_LOGS:$(DATA)/%=%)' pipeline/publish_results.sh $(RESULTS_DIR) $(OUT) \
+	  $(PUBLISHED:$(OUT)/%=%) cost.txt
 
 ifneq ($(filter check-results,$(MAKECMDGOALS)),)
   ifeq ($(wildcard $(RESULTS_DIR)/packings.sha256),)

@@ -13,7 +13,7 @@
 
 static const char *usage_text =
     "usage: jam_plan --scene SCENE --events LOG [--events LOG ...] [-j JOBS]\n"
-    "                [--tsv OUT.tsv]\n"
+    "                [--tsv OUT.tsv] [--actual LOG]\n"
     "Predict the CPU and wall time of every packing of SCENE from the finished\n"
     "jam_simulate runs of the event logs (any scenes): measured means where the\n"
     "logs hold the same (mu, p, N), else a least-squares model of log10(steps)\n"
@@ -23,6 +23,11 @@ static const char *usage_text =
     "  --events LOG     an events.jsonl (repeatable; missing files are skipped)\n"
     "  -j, --jobs J     packings run at once (default 1)\n"
     "  --tsv FILE       the per-point table as TSV too\n"
+    "  --actual LOG     the scene's own event log: what its finished packings\n"
+    "                   cost, point by point, next to the prediction (the\n"
+    "                   --tsv table is then that comparison); pass the other\n"
+    "                   scenes' logs as --events, so the prediction is the one\n"
+    "                   made before the run\n"
     "exit: 0 ok, 2 usage, 3 bad input or no finished packing in the logs,\n"
     "      4 a log cannot be read, 8 out of memory\n";
 
@@ -33,20 +38,23 @@ int main(int argc, char **argv)
         {"events", required_argument, NULL, 'e'},
         {"jobs", required_argument, NULL, 'j'},
         {"tsv", required_argument, NULL, 'o'},
+        {"actual", required_argument, NULL, 'a'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
     const char *scene = NULL, *tsv = NULL;
     long jobs = 1;
-    jam_plan_runs rs = {0};
+    jam_plan_runs rs = {0}, actual = {0};
+    int with_actual = 0;
     int nlogs = 0, c;
     jam_status st = JAM_OK;
-    while (!st && (c = getopt_long(argc, argv, "s:e:j:o:h", opts, NULL)) != -1) {
+    while (!st && (c = getopt_long(argc, argv, "s:e:j:o:a:h", opts, NULL)) != -1) {
         switch (c) {
         case 's': scene = optarg; break;
         case 'e': nlogs++; st = jam_plan_read_log(optarg, &rs); break;
         case 'j': st = jam_parse_option_long("--jobs", optarg, 1, 100000, &jobs); break;
         case 'o': tsv = optarg; break;
+        case 'a': with_actual = 1; st = jam_plan_read_log(optarg, &actual); break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
@@ -56,10 +64,12 @@ int main(int argc, char **argv)
                 optind < argc ? "unexpected argument" : "--scene and --events are required");
         fputs(usage_text, stderr);
         jam_plan_runs_free(&rs);
+        jam_plan_runs_free(&actual);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    if (!st) st = jam_plan_report(stdout, scene, &rs, jobs, tsv);
+    if (!st) st = jam_plan_report(stdout, scene, &rs, jobs, tsv, with_actual ? &actual : NULL);
     jam_plan_runs_free(&rs);
+    jam_plan_runs_free(&actual);
     if (st) {
         fprintf(stderr, "jam_plan: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

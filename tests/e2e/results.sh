@@ -2,7 +2,10 @@
 # results.sh — publishing a scene's results and checking a rerun against
 # them (pipeline/results.mk), on the tiny scene:
 #  - `make publish` puts the tables, Figs. 1-4, the verdict table and the
-#    checksum list into RESULTS_DIR, with a PROVENANCE naming the code;
+#    checksum list into RESULTS_DIR, with a PROVENANCE naming the code, and
+#    the run's cost per point next to the plan's prediction (cost.tsv: every
+#    packing counted once; with no other scene under DATA the prediction is
+#    from the scene's own log, and PROVENANCE says so);
 #  - the list's content checksum is that of jam_packing_content's text, and
 #    that text holds every field of the packing and not its code version;
 #  - `make check-results` passes on the run that was published; a deleted
@@ -22,7 +25,7 @@ res=$root/res sums=$root/res/packings.sha256
 
 mk -j2 publish > "$root/publish.log" 2>&1
 check "make publish on the tiny scene succeeds" '[ $? -eq 0 ] || { tail -20 "$root/publish.log"; false; }'
-for f in points.tsv realizations.tsv zero.tsv muscale.tsv verify.tsv verify.txt PROVENANCE \
+for f in points.tsv realizations.tsv zero.tsv muscale.tsv verify.tsv verify.txt PROVENANCE cost.tsv cost.txt \
          figures/fig1.png figures/fig2.pdf figures/fig3.png figures/fig4.pdf; do
   check "published: $f" '[ -s "$res/$f" ]'
 done
@@ -30,6 +33,12 @@ check "the list has one row per packing (6 mu x 2 p x 2 realizations)" \
   '[ "$(grep -vc "^#" "$sums")" -eq 24 ]'
 check "verify.txt is the verdict table (its last line counts the verdicts)" \
   'tail -1 "$res/verify.txt" | grep -q "^verify: [0-9]* passed"'
+col_sum() { awk -F'\t' -v c="$2" '!/^#/ && !h { for (i = 1; i <= NF; i++) k[$i] = i; h = 1; next }
+                                    !/^#/ { s += $k[c]; n++ } END { print n, s }' "$1"; }
+check "cost.tsv: 12 points, 24 packings done" '[ "$(col_sum "$res/cost.tsv" done)" = "12 24" ]'
+check "cost.txt: the actual line counts them" 'grep -q "^actual: 24 of 24 packings finished" "$res/cost.txt"'
+check "PROVENANCE: the prediction's logs (the scene's own here)" \
+  'grep -qx "cost predicted from: tiny/events.jsonl" "$res/PROVENANCE"'
 check "no temporary left in the results" '! ls -a "$root" | grep -q "res\.\(new\|old\)"'
 
 # The content text is blind to provenance.
