@@ -294,7 +294,8 @@ static void test_table(void **state)
     assert_non_null(fgets(line, sizeof line, f));
     assert_non_null(strstr(line, "  range all: 1.5 ± 0.3 UNRESOLVED  (shown, not counted)"));
     assert_non_null(fgets(line, sizeof line, f));
-    assert_non_null(strstr(line, "second ") && strstr(line, " FAIL ") && strstr(line, "hint: look"));
+    assert_non_null(strstr(line, "second ") && strstr(line, " FAIL ") &&
+                    strstr(line, "hint: look"));
     assert_null(fgets(line, sizeof line, f));           /* points target: no range line */
     fclose(f);
     unlink(path);
