@@ -70,7 +70,8 @@ endif
 ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
                   src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.* src/lib/jsonl.*)
 ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolate.* src/lib/muscale.* \
-                  src/lib/event_summary.* src/lib/plan.* src/lib/progress.*)
+                  src/lib/event_summary.* src/lib/plan.* src/lib/run_cost.* src/lib/progress.* \
+                  src/lib/aggregate.*)
 ANALYSIS_SRC += $(wildcard src/lib/packing_content.*)
 ANALYSIS_SRC += $(wildcard src/lib/study.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch] src/lib/*/*.h))) src/tools/jam_simulate.c
