@@ -15,7 +15,7 @@
 #
 # usage:  gnuplot -c figures/cost.gp OUTBASE COST.tsv
 #   OUTBASE   writes OUTBASE.pdf and OUTBASE.png
-#   COST.tsv  build/cost/cost.tsv (pipeline/cost_table.sh): columns series
+#   COST.tsv  build/cost/cost.tsv (jam_study_table cost): columns series
 #             level reference mu cpu_s X X_se dX dX_se for X in z n_m phi_pR;
 #             the rows of one (series, mu) curve are consecutive
 # Needs figures/common.gp and figures/distinct.gp next to this script.
@@ -72,7 +72,11 @@ lower(y, e, q) = (y - e > YLO[q] ? y - e : YLO[q])
 do for [pass = 1:2] {
     eval (pass == 1 ? term_pdf(7.5, 5.0) : term_png(7.5, 5.0))
     set multiplot
-    PW = 0.215; PX0 = 0.095; PG = 0.10
+    # The y labels sit at a fixed distance YLX left of each panel, beyond the
+    # widest tick label ("0.845", "10^{-10}" at font 8: about 0.06 of the
+    # width): gnuplot's own placement under fixed margins put them over the
+    # tick labels of (c) and (f).
+    PW = 0.195; PX0 = 0.105; PG = 0.125; YLX = 0.087
     do for [q = 1:3] {
         _c = word(QN, q)
         # (a-c) values against cost
@@ -81,7 +85,7 @@ do for [pass = 1:2] {
         set bmargin at screen 0.56; set tmargin at screen 0.89
         set logscale x; set xrange [XLO:XHI]; set mxtics 10
         set format x ""; set ytics font ",8"
-        set ylabel qlab(q) offset (q == 1 ? 1.2 : q == 2 ? 0.6 : -0.6), 0 font ",9"
+        set label 2 qlab(q) at screen PX0 + (q - 1) * (PW + PG) - YLX, 0.725 center rotate by 90 font ",9"
         set errorbars small
         set label 1 "(".word("a b c", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
@@ -96,7 +100,7 @@ do for [pass = 1:2] {
         set logscale xy; set xrange [XLO:XHI]; set yrange [YLO[q]:YHI[q]]
         set mxtics 10; set format y "10^{%T}"; set xtics font ",8"; set ytics font ",8"
         set xlabel "CPU s per packing" offset 0, 0.5 font ",9"
-        set ylabel "|Δ".qlab(q)."|, s.e." offset 0.6, 0 font ",9"
+        set label 2 "|Δ".qlab(q)."|, s.e." at screen PX0 + (q - 1) * (PW + PG) - YLX, 0.31 center rotate by 90 font ",9"
         set errorbars small
         set label 1 "(".word("d e f", q).")" at graph 0.04, 0.92 font ",9" front
         set key off

@@ -13,7 +13,7 @@
 #
 # usage:  gnuplot -c figures/damping.gp OUTBASE DAMPING.tsv
 #   OUTBASE      writes OUTBASE.pdf and OUTBASE.png
-#   DAMPING.tsv  build/damping/damping.tsv (pipeline/damping_table.sh):
+#   DAMPING.tsv  build/damping/damping.tsv (jam_study_table damping):
 #                columns variant mu z z_se n_m n_m_se f_m f_m_se phi_pR
 #                phi_pR_se cpu_s cpu_s_se; one variant's rows consecutive
 # Needs figures/common.gp and figures/distinct.gp next to this script.

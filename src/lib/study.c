@@ -8,8 +8,6 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include <gsl/gsl_statistics_double.h>
-
 #include "jsonl.h"
 #include "parse_num.h"
 #include "tsv.h"
@@ -50,10 +48,17 @@ double jam_study_param(const jam_study_point *pt, const char *name)
     return NAN;
 }
 
+/* Summed in order and divided, not GSL's running mean (gsl_stats_mean):
+ * the arithmetic of the awk scripts these tables replaced, so that the same
+ * inputs keep giving the same bytes (the running mean moves the 10th digit of
+ * a few values of the cost table). */
 void jam_study_mean_se(const double *v, int n, double *mean, double *se)
 {
-    *mean = n >= 1 ? gsl_stats_mean(v, 1, (size_t)n) : NAN;
-    *se = n >= 2 ? gsl_stats_sd_m(v, 1, (size_t)n, *mean) / sqrt((double)n) : NAN;
+    double s = 0, q = 0;
+    for (int i = 0; i < n; i++) s += v[i];
+    *mean = n >= 1 ? s / n : NAN;
+    for (int i = 0; i < n; i++) q += (v[i] - *mean) * (v[i] - *mean);
+    *se = n >= 2 ? sqrt(q / (n - 1) / n) : NAN;
 }
 
 static jam_status nomem(const char *what)

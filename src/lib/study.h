@@ -63,7 +63,7 @@ double jam_study_param(const jam_study_point *pt, const char *name);
 /* Order of two keys as points of a table: ascending mu, then p. */
 int jam_study_key_cmp(const char *a, const char *b);
 
-/* Mean and standard error (sample sd / sqrt(n)) of v[0..n-1]: NaN mean if
+/* Mean and standard error (sample sd / sqrt(n)) of v[0..n-1], summed in order: NaN mean if
  * n < 1, NaN s.e. if n < 2. */
 void jam_study_mean_se(const double *v, int n, double *mean, double *se);
 
