@@ -61,7 +61,8 @@ chain() {
       step log_status_slurm "$bin/jam_log" status --events events.jsonl --expect 100 \
           --slurm --jobs jobs.txt --queue-source test
       step plan "$bin/jam_plan" --scene "$scene_file" --events events.jsonl -j 2 --tsv plan.tsv
-      for t in $(grep -o '"target":"[^"]*r00.h5"' events.jsonl | sort -u | head -5 | cut -d'"' -f4); do
+      for t in $(grep -o '"target":"[^"]*r00.h5"' events.jsonl | sort -u | head -5 |
+                 cut -d'"' -f4); do
           step "progress_$(echo "$t" | md5sum | cut -c1-8)" "$bin/jam_progress" \
               --events events.jsonl --target "$t" --run some-run
       done
@@ -69,8 +70,8 @@ chain() {
       # of the log, tagged with a run, after one "planned" event per target
       grep -v '"kernel"' events.jsonl | grep -v '"status"' | grep '"tool":"jam_simulate"' |
           head -40 | sed 's/}$/,"run":"R1"}/' > run.tmp
-      { grep -o '"target":"[^"]*"' run.tmp | sort -u | sed \
-            's/^/{"time":"2026-12-15T18:30:00.000Z","event":"planned","tool":"jam_simulate","run":"R1",/; s/$/}/'
+      planned='{"time":"2026-12-15T18:30:00.000Z","event":"planned","tool":"jam_simulate"'
+      { grep -o '"target":"[^"]*"' run.tmp | sort -u | sed "s/^/$planned,\"run\":\"R1\",/; s/\$/}/"
         cat run.tmp; } > planned.jsonl
       for t in $(grep '"exit"' run.tmp | grep -o '"target":"[^"]*"' | cut -d'"' -f4 | head -4); do
           step "progress_run_$(echo "$t" | md5sum | cut -c1-8)" "$bin/jam_progress" \
@@ -92,7 +93,8 @@ chain "$before" "$work/before"
 chain "$after" "$work/after"
 n=$(find "$work/after" -type f | wc -l)
 if diff -r "$work/before" "$work/after"; then
-    echo "same bytes: $n outputs (files, stdout, stderr, exit codes) of $(wc -l < "$work/after/rc") commands"
+    echo "same bytes: $n outputs (files, stdout, stderr, exit codes)" \
+         "of $(wc -l < "$work/after/rc") commands"
     exit 0
 fi
 echo "DIFFERENT (above)"
