@@ -3,8 +3,8 @@
 # copies of the study scenes (each protocol_*.scene with n, mu, p,
 # realizations and the stopping rule of a test appended: the scene's own
 # protocol keys stay), one variant per series: the sub-makes, the tables,
-# the figures.  Checked against numbers computed here from the scenes'
-# realizations.tsv: a rate variant's paired difference is the mean (and
+# the figures, and a second run doing nothing.  Checked against numbers
+# computed here from the scenes' realizations.tsv: a rate variant's paired difference is the mean (and
 # standard error) of its realization-by-realization differences from
 # protocol_default, not from another scene; the reference's own difference
 # is 0; the size table's differences are differences of means; size_zero.tsv
@@ -43,6 +43,10 @@ start=$(date +%s)
 mk -j2 protocol > "$tmp/a.log" 2>&1
 rc=$?
 [ $rc -eq 0 ] && ok "make protocol on the small scenes ($(($(date +%s) - start)) s)" || { bad "make protocol: exit $rc"; tail -30 "$tmp/a.log"; }
+grep -q "jobserver unavailable" "$tmp/a.log" && bad "a sub-make lost the jobserver" || ok "the sub-makes share make's job slots"
+mk -j2 protocol > "$tmp/b.log" 2>&1
+grep -qE "simulate|protocol_table|gnuplot|extrapolate" "$tmp/b.log" && { bad "a second make protocol reran steps"; cat "$tmp/b.log"; } ||
+    ok "a second make protocol does nothing"
 P=$W/protocol
 for f in rate.tsv drag.tsv size.tsv size_zero.tsv protocol.pdf protocol.png protocol_size.pdf protocol_size.png; do
     [ -s "$P/$f" ] && ok "$f made" || bad "$f missing"
