@@ -42,8 +42,8 @@ pzero = $(foreach s,$(1),$(DATA)/$(s)/zero.tsv)
 # One scene's tables by a sub-make of that scene (as the studies of
 # pipeline/cost.mk; STUDY_SUB=1: the sub-make reads only scene.mk's rules),
 # the scenes one after another in PROTOCOL_SCENES order, each sub-make with
-# all job slots.  Only when `protocol` or `protocol-calibrate` is asked for:
-# other goals get no chain.
+# all job slots.  The chain only when `protocol` is asked for: other goals
+# (protocol-calibrate, one scene's own targets) get none.
 .PHONY: protocol protocol-plan protocol-calibrate protocol-always
 protocol_submake = +$(MAKE) --no-print-directory SCENE=$* SCENE_FILE=$(PROTOCOL_SCENE_DIR)/$*.scene \
   BUILD=$(BUILD) DATA=$(DATA) STUDY_SUB=1 $@
@@ -61,7 +61,7 @@ endif
 $(PROTOCOL_DIR):
 	mkdir -p $@
 
-# series_table NAME, REF SCENES, OPTIONS
+# protocol_series NAME, SCENES (the reference first), OPTIONS of jam_protocol_table
 define protocol_series
 $(PROTOCOL_DIR)/$(1).tsv: $(call pzero,$(2)) $(PROTOCOL_TABLE) | $(PROTOCOL_DIR)
 	pipeline/run_step.sh $(PROTOCOL_DIR)/events.jsonl protocol_table $$@ -- \
