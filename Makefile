@@ -1,6 +1,6 @@
 # Makefile — the one entry point.  See README.md for the targets.
 #   make figures | verify | test | bench | point MU=.. P=.. | packing MU=.. P=.. R=..
-#   make status | log | cost | clean          SCENE=<name> selects pipeline/scenes/<name>.scene
+#   make status | log | cost | docs | clean   SCENE=<name> selects pipeline/scenes/<name>.scene
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
 .DELETE_ON_ERROR:
@@ -22,6 +22,7 @@ include pipeline/tests.mk
 -include pipeline/scene.mk
 -include pipeline/results.mk
 -include pipeline/cost.mk
+-include pipeline/docs.mk
 -include pipeline/protocol.mk
 -include pipeline/hardening.mk
 -include pipeline/bench.mk

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# docs.sh — the docs' tables are what `make docs` renders from the committed
+# results (pipeline/docs.mk, pipeline/render_docs.sh).  First the renderer on
+# a synthetic page: a block is filled from its table, a hand-edited number is
+# named as stale (FILE:LINE, exit 1) and `make docs` restores it, an
+# unchanged page is not rewritten, and a bad page is refused (exit 3, named:
+# an unclosed block, a nested one, a command that is not a pipeline/*.sh
+# renderer, a renderer that fails).  Then the real check: `make docs-check`'s
+# command on README.md and docs/*.md passes, so no docs table differs from
+# results/<study>/.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+cd "$root" || exit 1
+R=pipeline/render_docs.sh
+
+# a study table as jam_study_table damping writes it (the columns study_docs.sh reads)
+T=$tmp/damping.tsv
+{ echo "# tool: jam_study_table damping"
+  printf '%s\t' variant mu p_target damp_initial damp_final damp_switch_ke n_real n_dropped z z_se n_m n_m_se \
+      f_m f_m_se phi_pR phi_pR_se iso iso_se; echo cpu_s
+  printf 'default\t0.01\t2e-05\t0.1\t0.1\t0.1\t3\t0\t4.1\t0.007\t0.855\t0.026\t0.417\t0.012\t0.8367\t0.0026\t0.245\t0.02\t7.4\n'
+  printf 'default\t1000\t2e-05\t0.1\t0.1\t0.1\t3\t0\t3.13\t0.006\t0\t0\t0\t0\t0.76\t0.0041\t0.13\t0.006\t7.4\n'
+  printf 'late\t0.01\t2e-05\t0.01\t0.1\t0.0001\t1\t2\t3.196\tnan\t0.028\tnan\t0.018\tnan\t0.7696\tnan\t0.167\tnan\t31.6\n'
+} > "$T"
+P=$tmp/page.md
+{ echo "# A page"; echo "text before"; echo "<!-- make docs: pipeline/study_docs.sh damping $T -->"
+  echo "| old | table |"; echo "<!-- end make docs -->"; echo "text after"; } > "$P"
+"$R" "$P" > "$tmp/out" 2>&1 && grep -q "1 blocks rendered, rewritten" "$tmp/out" \
+    && ok "render: the block is rewritten" || bad "render: $(cat "$tmp/out")"
+grep -q '^| default 0.1 | 0.01 | 4.100 ± 0.007 | 0.855 ± 0.026 | 0.417 ± 0.012 | 0.8367 ± 0.0026 | 0.245 ± 0.020 | 7.4 |$' "$P" \
+    && ok "render: the row holds the table's numbers" || bad "render: row: $(grep default "$P")"
+grep -q '^|  | 10³ | 3.130 ± 0.006 | 0 | 0 | 0.7600 ± 0.0041 | 0.130 ± 0.006 | 7.4 |$' "$P" \
+    && ok "render: 1000 as 10³, a zero as 0, the label once per variant" || bad "render: 10³ row"
+grep -q '^| late 0.01 → 0.1 once KE/N < 10⁻⁴p | 0.01 | 3.196 (1 of 3) | 0.028 |' "$P" \
+    && ok "render: a switch and a dropped realization said" || bad "render: late row: $(grep late "$P")"
+[ "$(head -2 "$P" | tail -1)" = "text before" ] && [ "$(tail -1 "$P")" = "text after" ] && ! grep -q 'old | table' "$P" \
+    && ok "render: the text around the block kept, the old table gone" || bad "render: text around the block"
+"$R" --check "$P" > "$tmp/out" 2>&1 && ok "check: a rendered page passes" || bad "check: $(cat "$tmp/out")"
+touch -d '2000-01-01' "$P"
+"$R" "$P" > /dev/null 2>&1 && [ "$(stat -c %Y "$P")" = "$(date -d 2000-01-01 +%s)" ] \
+    && ok "render: an unchanged page is not rewritten" || bad "render: an unchanged page was rewritten"
+sed -i 's/4.100 ± 0.007/4.101 ± 0.007/' "$P"
+"$R" --check "$P" > "$tmp/out" 2>&1; rc=$?
+{ [ $rc = 1 ] && grep -q "^$P:3: stale: pipeline/study_docs.sh damping" "$tmp/out" && grep -q '4.101' "$P"; } \
+    && ok "check: a hand-edited number -> exit 1, FILE:LINE named, nothing written" || bad "check: edited number -> exit $rc: $(cat "$tmp/out")"
+"$R" "$P" > /dev/null 2>&1 && "$R" --check "$P" > /dev/null 2>&1 && ok "render: restores the table" || bad "render: did not restore"
+refuse() {   # refuse LABEL MESSAGE PAGE-LINES...
+    local label=$1 msg=$2; shift 2
+    printf '%s\n' "$@" > "$tmp/bad.md"; cp "$tmp/bad.md" "$tmp/bad.orig"
+    "$R" "$tmp/bad.md" > "$tmp/out" 2>&1; local rc=$?
+    { [ $rc = 3 ] && grep -qF -- "$msg" "$tmp/out" && cmp -s "$tmp/bad.md" "$tmp/bad.orig"; } \
+        && ok "refused: $label (exit 3, named, untouched)" || bad "$label: exit $rc: $(cat "$tmp/out")"
+}
+refuse "an unclosed block" "bad.md:2: block not closed" "x" "<!-- make docs: pipeline/study_docs.sh damping $T -->" "| a |"
+refuse "a nested block" "bad.md:3: a block inside the block of line 2" "x" "<!-- make docs: pipeline/study_docs.sh damping $T -->" \
+    "<!-- make docs: pipeline/study_docs.sh damping $T -->" "<!-- end make docs -->"
+refuse "an end without a begin" "bad.md:1: '<!-- end make docs -->' without a block" "<!-- end make docs -->"
+refuse "a command that is not a renderer" "not an allowed renderer" "<!-- make docs: rm -rf $tmp/x -->" "<!-- end make docs -->"
+refuse "shell syntax in the arguments" "not an allowed renderer" "<!-- make docs: pipeline/study_docs.sh damping $T;touch $tmp/x -->" "<!-- end make docs -->"
+refuse "a renderer that fails" "bad.md:1: 'pipeline/study_docs.sh damping $tmp/none.tsv' failed" \
+    "<!-- make docs: pipeline/study_docs.sh damping $tmp/none.tsv -->" "<!-- end make docs -->"
+[ ! -e "$tmp/x" ] && ok "no command of a refused page ran" || bad "a refused page ran a command"
+
+# ---- the real docs -------------------------------------------------------------
+size=$(wc -c < README.md)
+[ "$size" -le 8000 ] && ok "README.md is $size bytes (<= 8000; detail goes to docs/)" || bad "README.md is $size bytes, over 8000"
+nblocks=$(cat README.md docs/*.md | grep -c '^<!-- make docs: ')
+[ "$nblocks" -ge 3 ] && ok "README.md and docs/*.md hold $nblocks generated blocks" || bad "only $nblocks generated blocks in the docs"
+# (the command of `make docs-check`, pipeline/docs.mk, without the make: the
+# includes of the Makefile would build the tools first)
+"$R" --check README.md docs/*.md > "$tmp/out" 2>&1 \
+    && ok "docs-check: every docs table is what make docs renders from results/" \
+    || { bad "docs-check:"; head -30 "$tmp/out"; }
+
+echo "docs.sh: $fails failed"
+[ $fails -eq 0 ]
