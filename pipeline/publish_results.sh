@@ -4,7 +4,9 @@
 # their relative paths.  DEST is built beside itself and then swapped in, so
 # an interrupted publish leaves the old results whole.  A file PROVENANCE
 # names the commit, the code version of the tables and packings, and the
-# event logs the cost prediction came from ($PLAN_LOGS, relative to DATA).
+# event logs the cost prediction came from ($PLAN_LOGS, relative to DATA);
+# $SCENE and $REALIZATIONS name the scene and how many of its realizations
+# the tables hold.
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: publish_results.sh DEST OUT FILE..." >&2; exit 2; }
 dest=$1 out=$2
@@ -17,7 +19,7 @@ for rel in "$@"; do
   cp -p "$out/$rel" "$new/$rel"
 done
 {
-  echo "scene: $(basename "$out")"
+  echo "scene: ${SCENE:-$(basename "$out")}, ${REALIZATIONS:-all} realizations per point"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')"
   echo "tables: $(grep -m1 '^# code_version:' "$out/points.tsv" | cut -d' ' -f3-)"
   echo "cost predicted from: ${PLAN_LOGS:-unknown}"

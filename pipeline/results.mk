@@ -2,7 +2,9 @@
 # checked against them:
 #   make publish SCENE=x        copy the scene's tables, Figs. 1-4, verdict
 #                               table, run cost and a checksum list of every
-#                               packing into results/x/ (RESULTS_DIR=...)
+#                               packing into results/x/ (RESULTS_DIR=...);
+#                               with REALIZATIONS=k (pipeline/scene.mk) those
+#                               of the first k realizations, results/x_first<k>/
 #   make check-results SCENE=x  make the scene's packings (what is missing is
 #                               simulated) and compare them with the list:
 #                               names the first packing that differs, exit 1
@@ -12,35 +14,35 @@
 # of jam_packing_content's canonical text, which leaves out the code version
 # and kernel name a file also carries) and, where the code version is the
 # published one, by the bytes of its file too.
-RESULTS_DIR ?= results/$(SCENE)
+RESULTS_DIR ?= results/$(SCENE)$(if $(REALIZATIONS),_first$(REALIZATIONS))
 PACKINGS    := $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.h5))
-SUMS        := $(OUT)/packings.sha256
+SUMS        := $(ANA)/packings.sha256
 
 $(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
 	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) $(PACKINGS:$(OUT)/%=%) > $@.tmp
 	mv $@.tmp $@
 
 # The verdict table as files (the `verify` goal prints it and may fail).
-$(OUT)/verify.txt: $(TABLES) $(BIN)/jam_verify paper_targets/targets.tsv
-	$(VERIFY_CMD) --tsv $(OUT)/verify.tsv.part > $@.tmp || [ $$? -eq 1 ]
-	mv $(OUT)/verify.tsv.part $(OUT)/verify.tsv && mv $@.tmp $@
-$(OUT)/verify.tsv: | $(OUT)/verify.txt
-	test -f $@ || { echo "$@ missing: remove $(OUT)/verify.txt and rerun" >&2; exit 1; }
+$(ANA)/verify.txt: $(TABLES) $(BIN)/jam_verify paper_targets/targets.tsv
+	$(VERIFY_CMD) --tsv $(ANA)/verify.tsv.part > $@.tmp || [ $$? -eq 1 ]
+	mv $(ANA)/verify.tsv.part $(ANA)/verify.tsv && mv $@.tmp $@
+$(ANA)/verify.tsv: | $(ANA)/verify.txt
+	test -f $@ || { echo "$@ missing: remove $(ANA)/verify.txt and rerun" >&2; exit 1; }
 
 # What the run cost, point by point, next to what `make plan` predicts from
 # the logs of the other scenes under DATA (the prediction it gave before the
 # run); with no other scene there, from the scene's own log, after the fact
 # (PROVENANCE says which).
 PLAN_LOGS := $(or $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)),$(EVENTS))
-$(OUT)/cost.tsv: $(PACKINGS) $(BIN)/jam_plan
+$(ANA)/cost.tsv: $(PACKINGS) $(BIN)/jam_plan
 	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
-	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(OUT)/cost.txt
+	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(ANA)/cost.txt
 
-PUBLISHED := $(TABLES) $(FIGURES) $(OUT)/verify.txt $(OUT)/verify.tsv $(OUT)/cost.tsv $(SUMS)
+PUBLISHED := $(TABLES) $(FIGURES) $(ANA)/verify.txt $(ANA)/verify.tsv $(ANA)/cost.tsv $(SUMS)
 .PHONY: publish check-results
 publish: $(PUBLISHED)
-	PLAN_LOGS='$(PLAN_LOGS:$(DATA)/%=%)' pipeline/publish_results.sh $(RESULTS_DIR) $(OUT) \
-	  $(PUBLISHED:$(OUT)/%=%) cost.txt
+	SCENE='$(SCENE)' REALIZATIONS='$(words $(SCENE_REALIZATIONS))' PLAN_LOGS='$(PLAN_LOGS:$(DATA)/%=%)' \
+	  pipeline/publish_results.sh $(RESULTS_DIR) $(ANA) $(PUBLISHED:$(ANA)/%=%) cost.txt
 
 ifneq ($(filter check-results,$(MAKECMDGOALS)),)
   ifeq ($(wildcard $(RESULTS_DIR)/packings.sha256),)

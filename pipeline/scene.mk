@@ -81,12 +81,31 @@ $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simul
 	mkdir -p $(@D)
 	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
 
-pt = $(OUT)/points/mu_$(1)/p_$(2)
-POINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call pt,$(m),$(p))))
+# REALIZATIONS=k: analyse the first k realizations only (a long run while it
+# runs): the packings are the scene's, in their folders; the per-point
+# aggregates, the scene tables, the figures and the verdicts go to
+# $(ANA) = $(OUT)/first<k>/ (pipeline/results.mk publishes them as
+# results/<scene>_first<k>/).
+ANA := $(OUT)
+ifdef REALIZATIONS
+  ifneq ($(SCENE_REALIZATIONS),)
+    ifeq ($(filter $(REALIZATIONS),$(shell seq 1 $(words $(SCENE_REALIZATIONS)))),)
+      $(error REALIZATIONS=$(REALIZATIONS): not a number of realizations from 1 to $(words $(SCENE_REALIZATIONS)) (scene $(SCENE)))
+    endif
+    SCENE_REALIZATIONS := $(wordlist 1,$(REALIZATIONS),$(SCENE_REALIZATIONS))
+  endif
+  ANA := $(OUT)/first$(REALIZATIONS)
+endif
 
-# One point: stamp, packings, per-packing stats, per-point aggregate.
-# The stamp is kept current by the grid.mk rule; this rule only replaces a
-# deleted one.
+pt  = $(OUT)/points/mu_$(1)/p_$(2)
+apt = $(ANA)/points/mu_$(1)/p_$(2)
+POINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call pt,$(m),$(p))))
+APOINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call apt,$(m),$(p))))
+
+# One point: stamp, packings, per-packing stats, per-point aggregate
+# ($(1): the packings' folder, $(4): the aggregate's, the same folder unless
+# REALIZATIONS is set).  The stamp is kept current by the grid.mk rule; this
+# rule only replaces a deleted one.
 define point_rules
 $(1)/stamp.txt: | $(BIN)/jam_scene
 	mkdir -p $(1)
@@ -107,19 +126,21 @@ $(SCENE_REALIZATIONS:%=$(1)/r%.stats.tsv): $(1)/r%.stats.tsv: | $(1)/r%.stats.h5
 # jam_aggregate writes cm.tsv and scatter.tsv with point.tsv, which stands
 # for the three (not a grouped target: a dry run, which plans the run, would
 # not see the group's dependents as out of date).
-$(1)/point.tsv: $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5) $(BIN)/jam_aggregate | $(PROGRESS)
-	$(STEP) jam_aggregate $(1)/point.tsv -- $(BIN)/jam_aggregate -o $(1)/point.tsv --cm $(1)/cm.tsv \
-	  --scatter $(1)/scatter.tsv $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5)
-$(1)/cm.tsv $(1)/scatter.tsv: | $(1)/point.tsv
-	test -f $$@ || { echo "$$@ missing: remove $(1)/point.tsv and rerun" >&2; exit 1; }
+$(4)/point.tsv: $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5) $(BIN)/jam_aggregate | $(PROGRESS)
+	mkdir -p $(4)
+	$(STEP) jam_aggregate $(4)/point.tsv -- $(BIN)/jam_aggregate -o $(4)/point.tsv --cm $(4)/cm.tsv \
+	  --scatter $(4)/scatter.tsv $(foreach r,$(SCENE_REALIZATIONS),$(1)/r$(r).stats.h5)
+$(4)/cm.tsv $(4)/scatter.tsv: | $(4)/point.tsv
+	test -f $$@ || { echo "$$@ missing: remove $(4)/point.tsv and rerun" >&2; exit 1; }
 endef
-$(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(eval $(call point_rules,$(call pt,$(m),$(p)),$(m),$(p)))))
+$(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(eval $(call point_rules,$(call pt,$(m),$(p)),$(m),$(p),$(call apt,$(m),$(p))))))
 
 # Scene tables.
-$(OUT)/points.tsv: $(POINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
-	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(POINT_DIRS:%=%/point.tsv)
-$(OUT)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
+$(ANA)/points.tsv: $(APOINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
+	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(APOINT_DIRS:%=%/point.tsv)
+$(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
                          $(BIN)/jam_tsvcat | $(PROGRESS)
+	mkdir -p $(@D)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
 # p -> 0 fits (src/lib/p0fit.h).  zero.tsv: the range rule, fixed in
 # advance for every scene (the longest run of lowest pressures, >= 3, that the
@@ -133,21 +154,21 @@ ZERO_ARGS__all  := --range all
 ZERO_ARGS__p5e-4 := --range all --p-max 5e-4
 ZERO_VARIANTS   := _all _p5e-4
 define zero_rules
-$(OUT)/zero$(1).tsv: $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/grid.mk $(BIN)/jam_extrapolate
-	$$(STEP) jam_extrapolate $$@ -- $(BIN)/jam_extrapolate --points $(OUT)/points.tsv \
-	  --realizations $(OUT)/realizations.tsv --law $(SCENE_LAW) $(ZERO_ARGS_$(1)) -o $$@
-$(OUT)/muscale$(1).tsv: $(OUT)/zero$(1).tsv $(BIN)/jam_muscale
+$(ANA)/zero$(1).tsv: $(ANA)/points.tsv $(ANA)/realizations.tsv $(OUT)/grid.mk $(BIN)/jam_extrapolate
+	$$(STEP) jam_extrapolate $$@ -- $(BIN)/jam_extrapolate --points $(ANA)/points.tsv \
+	  --realizations $(ANA)/realizations.tsv --law $(SCENE_LAW) $(ZERO_ARGS_$(1)) -o $$@
+$(ANA)/muscale$(1).tsv: $(ANA)/zero$(1).tsv $(BIN)/jam_muscale
 	$$(STEP) jam_muscale $$@ -- $(BIN)/jam_muscale --zero $$< -o $$@
 endef
 $(eval $(call zero_rules,))
 $(foreach v,$(ZERO_VARIANTS),$(eval $(call zero_rules,$(v))))
-ALT_TABLES := $(foreach v,$(ZERO_VARIANTS),$(OUT)/zero$(v).tsv $(OUT)/muscale$(v).tsv)
+ALT_TABLES := $(foreach v,$(ZERO_VARIANTS),$(ANA)/zero$(v).tsv $(ANA)/muscale$(v).tsv)
 
-TABLES := $(OUT)/points.tsv $(OUT)/realizations.tsv $(OUT)/zero.tsv $(OUT)/muscale.tsv $(ALT_TABLES)
+TABLES := $(ANA)/points.tsv $(ANA)/realizations.tsv $(ANA)/zero.tsv $(ANA)/muscale.tsv $(ALT_TABLES)
 
 # Figures: each script reads only tables.  Fig. 2 is drawn at the paper's
 # p = 2e-5 when the scene has it, else at the scene's lowest pressure.
-FIGDIR   := $(OUT)/figures
+FIGDIR   := $(ANA)/figures
 FIG_DEPS := figures/common.gp figures/distinct.gp figures/header.gp
 FIG2_P   := $(if $(filter 2e-5,$(SCENE_PS)),2e-5,$(lastword $(SCENE_PS)))
 FIG2_SC_MUS := $(filter 0.001 0.316 1,$(SCENE_MUS))
@@ -155,20 +176,20 @@ FIG2_SC_MUS := $(if $(FIG2_SC_MUS),$(FIG2_SC_MUS),$(wordlist 1,3,$(SCENE_MUS)))
 FIG2_CM_MUS := $(filter 1 0.316 0.1 0.0316 0.01 0.00316 0.001,$(SCENE_MUS))
 FIG2_CM_MUS := $(if $(FIG2_CM_MUS),$(FIG2_CM_MUS),$(SCENE_MUS))
 # (point.tsv for time: cm.tsv and scatter.tsv are made with it)
-FIG2_IN  := $(foreach m,$(sort $(FIG2_SC_MUS) $(FIG2_CM_MUS)),$(addprefix $(call pt,$(m),$(FIG2_P))/,scatter.tsv cm.tsv point.tsv))
+FIG2_IN  := $(foreach m,$(sort $(FIG2_SC_MUS) $(FIG2_CM_MUS)),$(addprefix $(call apt,$(m),$(FIG2_P))/,scatter.tsv cm.tsv point.tsv))
 
 $(FIGDIR):
 	mkdir -p $@
-$(FIGDIR)/fig1.pdf $(FIGDIR)/fig1.png &: figures/fig1.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR) $(PROGRESS)
-	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig1 $(OUT)/points.tsv $(OUT)/zero.tsv 3e-4
+$(FIGDIR)/fig1.pdf $(FIGDIR)/fig1.png &: figures/fig1.gp $(FIG_DEPS) $(ANA)/points.tsv $(ANA)/zero.tsv | $(FIGDIR) $(PROGRESS)
+	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig1 $(ANA)/points.tsv $(ANA)/zero.tsv 3e-4
 $(FIGDIR)/fig2.pdf $(FIGDIR)/fig2.png &: figures/fig2.gp $(FIG_DEPS) $(FIG2_IN) | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig2 \
-	  "$(foreach m,$(FIG2_SC_MUS),$(m):$(call pt,$(m),$(FIG2_P))/scatter.tsv)" \
-	  "$(foreach m,$(FIG2_CM_MUS),$(m):$(call pt,$(m),$(FIG2_P))/cm.tsv)" $(FIG2_P)
-$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: figures/fig3.gp $(FIG_DEPS) $(OUT)/points.tsv $(OUT)/zero.tsv | $(FIGDIR) $(PROGRESS)
-	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig3 $(OUT)/points.tsv $(OUT)/zero.tsv
-$(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(OUT)/zero.tsv $(OUT)/muscale.tsv | $(FIGDIR) $(PROGRESS)
-	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig4 $(OUT)/zero.tsv $(OUT)/muscale.tsv
+	  "$(foreach m,$(FIG2_SC_MUS),$(m):$(call apt,$(m),$(FIG2_P))/scatter.tsv)" \
+	  "$(foreach m,$(FIG2_CM_MUS),$(m):$(call apt,$(m),$(FIG2_P))/cm.tsv)" $(FIG2_P)
+$(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: figures/fig3.gp $(FIG_DEPS) $(ANA)/points.tsv $(ANA)/zero.tsv | $(FIGDIR) $(PROGRESS)
+	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig3 $(ANA)/points.tsv $(ANA)/zero.tsv
+$(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(ANA)/zero.tsv $(ANA)/muscale.tsv | $(FIGDIR) $(PROGRESS)
+	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig4 $(ANA)/zero.tsv $(ANA)/muscale.tsv
 
 FIGURES := $(foreach f,1 2 3 4,$(FIGDIR)/fig$(f).pdf $(FIGDIR)/fig$(f).png)
 
@@ -177,22 +198,22 @@ figures: $(FIGURES)
 fig1 fig2 fig3 fig4: fig%: $(FIGDIR)/fig%.pdf
 tables: $(TABLES)
 
-# The verdict table (paper_targets/README.md), also as $(OUT)/verify.tsv;
+# The verdict table (paper_targets/README.md), also as $(ANA)/verify.tsv;
 # VERIFY_STRICT=1 fails on UNRESOLVED and NOT CHECKED too.
 # (pipeline/results.mk keeps it as files for publishing.)
-VERIFY_CMD = $(BIN)/jam_verify --targets paper_targets/targets.tsv --points $(OUT)/points.tsv \
-	  --zero $(OUT)/zero.tsv --muscale $(OUT)/muscale.tsv \
-	  $(foreach v,$(ZERO_VARIANTS),--alt $(patsubst _%,%,$(v))=$(OUT)/zero$(v).tsv,$(OUT)/muscale$(v).tsv)
+VERIFY_CMD = $(BIN)/jam_verify --targets paper_targets/targets.tsv --points $(ANA)/points.tsv \
+	  --zero $(ANA)/zero.tsv --muscale $(ANA)/muscale.tsv \
+	  $(foreach v,$(ZERO_VARIANTS),--alt $(patsubst _%,%,$(v))=$(ANA)/zero$(v).tsv,$(ANA)/muscale$(v).tsv)
 verify: $(TABLES) $(BIN)/jam_verify
-	$(VERIFY_CMD) --tsv $(OUT)/verify.tsv $(if $(filter 1,$(VERIFY_STRICT)),--strict)
+	$(VERIFY_CMD) --tsv $(ANA)/verify.tsv $(if $(filter 1,$(VERIFY_STRICT)),--strict)
 
 # make point MU=.. P=..: rerun that point's packings and what depends on them.
 point:
 	@[ -n "$(MU)" ] && [ -n "$(P)" ] || { echo "usage: make point MU=<mu> P=<p> [SCENE=..]" >&2; exit 2; }
 	@$(BIN)/jam_scene stamp $(SCENE_FILE) $(MU) $(P) > /dev/null
 	echo "point mu=$(MU) p=$(P): removing its packings and statistics"
-	rm -f $(addprefix $(call pt,$(MU),$(P))/,r*.h5 r*.stats.* point.tsv cm.tsv scatter.tsv)
-	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call pt,$(MU),$(P))/point.tsv figures
+	rm -f $(addprefix $(call pt,$(MU),$(P))/,r*.h5 r*.stats.*) $(addprefix $(call apt,$(MU),$(P))/,point.tsv cm.tsv scatter.tsv)
+	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call apt,$(MU),$(P))/point.tsv figures
 
 # make packing MU=.. P=.. R=..: a picture of one packing.
 PK = $(call pt,$(MU),$(P))/r$(R)

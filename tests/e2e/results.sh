@@ -12,7 +12,10 @@
 #    packing is simulated again and is the same, bit for bit; with one
 #    published checksum altered it fails (exit non-zero), naming that packing;
 #  - CHECK_ONLY restricts it to the packings that match, and one that
-#    matches none is refused with a message.
+#    matches none is refused with a message;
+#  - REALIZATIONS=1 (the first realization of a long run) simulates only
+#    r00, and its tables, in first1/, hold one realization per point;
+#    REALIZATIONS beyond the scene's is refused.
 set -u
 BUILD=${BUILD:-build}
 root=$(mktemp -d)
@@ -21,7 +24,20 @@ fails=0
 check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
 mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
          make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" RESULTS_DIR="$root/res" "$@"; }
+col_sum() { awk -F'\t' -v c="$2" '!/^#/ && !h { for (i = 1; i <= NF; i++) k[$i] = i; h = 1; next }
+                                    !/^#/ { s += $k[c]; n++ } END { print n, s }' "$1"; }
 res=$root/res sums=$root/res/packings.sha256
+
+mk -j2 REALIZATIONS=1 RESULTS_DIR="$root/res1" publish > "$root/first1.log" 2>&1
+check "make publish REALIZATIONS=1 succeeds" '[ $? -eq 0 ] || { tail -20 "$root/first1.log"; false; }'
+check "...simulating r00 only" \
+  '[ -z "$(find "$root/w" -name "r01*")" ] && [ "$(find "$root/w" -name "r00.h5" | wc -l)" -eq 12 ]'
+check "...its tables in first1/, one realization per point" \
+  '[ -s "$root/w/tiny/first1/points.tsv" ] && [ "$(col_sum "$root/res1/points.tsv" n_real)" = "12 12" ]'
+check "...and PROVENANCE says so" 'grep -q "^scene: tiny, 1 realizations per point" "$root/res1/PROVENANCE"'
+mk REALIZATIONS=3 tables > "$root/first3.log" 2>&1; rc=$?
+check "REALIZATIONS=3 on a 2-realization scene is refused (exit $rc)" \
+  '[ $rc -ne 0 ] && grep -q "REALIZATIONS=3: not a number of realizations from 1 to 2" "$root/first3.log"'
 
 mk -j2 publish > "$root/publish.log" 2>&1
 check "make publish on the tiny scene succeeds" '[ $? -eq 0 ] || { tail -20 "$root/publish.log"; false; }'
@@ -33,8 +49,6 @@ check "the list has one row per packing (6 mu x 2 p x 2 realizations)" \
   '[ "$(grep -vc "^#" "$sums")" -eq 24 ]'
 check "verify.txt is the verdict table (its last line counts the verdicts)" \
   'tail -1 "$res/verify.txt" | grep -q "^verify: [0-9]* passed"'
-col_sum() { awk -F'\t' -v c="$2" '!/^#/ && !h { for (i = 1; i <= NF; i++) k[$i] = i; h = 1; next }
-                                    !/^#/ { s += $k[c]; n++ } END { print n, s }' "$1"; }
 check "cost.tsv: 12 points, 24 packings done" '[ "$(col_sum "$res/cost.tsv" done)" = "12 24" ]'
 check "cost.txt: the actual line counts them" 'grep -q "^actual: 24 of 24 packings finished" "$res/cost.txt"'
 check "PROVENANCE: the prediction's logs (the scene's own here)" \
