@@ -9,6 +9,7 @@
 
 #include "fits.h"
 #include "p0fit.h"
+#include "student_t.h"
 #include "version.h"
 
 #define NMEAS JAM_EXTRAPOLATE_NMEAS
@@ -25,7 +26,7 @@ static const char *const xmeaning[NX] = {
 static const double beta_hertz[NX] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 1.0 / 3};
 static const double beta_linear[NX] = {0.5, 0.5, 0.5, 0.5, 0.5};
 
-#define Z975 1.959963984540054
+#define Z975 JAM_STUDENT_T_Z975
 
 /* Per X, in the order of JAM_EX_S_*: the column suffix and its doc (the
  * doc names X once or twice; the meaning goes with X0). */
@@ -200,7 +201,7 @@ static void free_exponent(const jam_p0fit *f, const jam_extrapolate_group *g, do
     if (jam_fit_power_free(k, g->p, mean, se, JAM_EXTRAPOLATE_BETA_FREE_LO,
                            JAM_EXTRAPOLATE_BETA_FREE_HI, &ff) == JAM_OK) {
         *out_beta = ff.par[JAM_POW_BETA];
-        *out_se = jam_t975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
+        *out_se = jam_student_t_975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
     }
     free(mean);
 }

@@ -11,7 +11,9 @@
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_rng.h>
 
-#define Z975 1.959963984540054   /* two-sided 95% normal quantile */
+#include "student_t.h"
+
+#define Z975 JAM_STUDENT_T_Z975
 
 jam_p0fit_params jam_p0fit_defaults(double beta)
 {
@@ -20,11 +22,6 @@ jam_p0fit_params jam_p0fit_defaults(double beta)
                           .accept_p = JAM_P0_ACCEPT_P,
                           .n_boot = JAM_P0_DEFAULT_BOOT, .seed = 20070101UL};
     return p;
-}
-
-double jam_t975(double nu)
-{
-    return nu >= 1 ? gsl_cdf_tdist_Pinv(0.975, nu) : NAN;
 }
 
 /* Weighted line through the pressure means, weights = realizations per
@@ -241,7 +238,7 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
         return JAM_OK;
     }
     double s2 = (o.ss_pe + o.ss_lof) / out->dof;
-    double tq = jam_t975(out->dof);
+    double tq = jam_student_t_975(out->dof);
     out->sigma = sqrt(s2);
     out->x0_se_fit = tq * sqrt(s2 * o.c00) / Z975;
     out->amp_se = tq * sqrt(s2 * o.c11) / Z975;

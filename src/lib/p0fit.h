@@ -105,7 +105,4 @@ typedef struct {
 jam_status jam_p0fit_ols(int np, const double *p, const int *nr,
                          const double *const *y, double beta, jam_p0ols *o);
 
-/* Two-sided 95% Student-t quantile t_{0.975, nu} (nu >= 1). */
-double jam_t975(double nu);
-
 #endif

@@ -6,9 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "p0fit.h"
+#include "student_t.h"
 
-#define Z975 1.959963984540054
+#define Z975 JAM_STUDENT_T_Z975
 
 const char *jam_verdict_name(jam_verdict v)
 {
@@ -22,7 +22,7 @@ const char *jam_verdict_name(jam_verdict v)
 
 double jam_verdict_t_factor(double n)
 {
-    return n >= 2 ? jam_t975(n - 1) / Z975 : NAN;
+    return n >= 2 ? jam_student_t_975(n - 1) / Z975 : NAN;
 }
 
 /* A verdict with no number to compare: the outcome alone decides. */

@@ -17,6 +17,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "p0fit.h"
+#include "student_t.h"
 
 #define Z975 1.959963984540054
 static const double P6[6] = {5e-6, 2e-5, 5e-5, 2e-4, 5e-4, 4e-3};
@@ -44,8 +45,8 @@ static void test_hand_computation(void **state)
     assert_int_equal(f.dof, 4);
     double s2 = (0.06 + 2 * (1.0 / 3600 + 4.0 / 3600 + 1.0 / 3600)) / 4;
     assert_float_equal(f.sigma, sqrt(s2), 1e-12);
-    assert_float_equal(f.x0_se_fit, jam_t975(4) * sqrt(s2 * 28.0 / 24.0) / Z975, 1e-12);
-    assert_float_equal(jam_t975(4), 2.776445105, 1e-8);
+    assert_float_equal(f.x0_se_fit, jam_student_t_975(4) * sqrt(s2 * 28.0 / 24.0) / Z975, 1e-12);
+    assert_float_equal(jam_student_t_975(4), 2.776445105, 1e-8);
     assert_true(f.x0_se == fmax(f.x0_se_fit, f.x0_se_boot));
 }
 
