@@ -1,43 +1,17 @@
 /* jam_protocol_table — the tables of the protocol study (`make protocol`,
- * pipeline/protocol.mk, docs/STUDIES.md "Protocol study"): the distance to
- * the marginal line d = z - 3 - n_m, z, n_m and phi_+R of each study scene
- * at each of its (mu, p) points, and their differences from a reference
- * scene (the default protocol) at the same point.
- *
- * Each scene is given as its data folder (DATA/<scene>): realizations.tsv
- * (pipeline/FORMATS.md §4) for the values, points/<pt>/stamp.txt for the
- * protocol parameters (N, omega0, drag: the same at every point of a scene),
- * events.jsonl for the CPU per packing (the last jam_simulate finish event
- * of each packing), all three through src/lib/study.h.
- *
- * Differences.  Paired (the default): the study scenes share their seeds,
- * so realization r of a variant starts from the same dilute state as
- * realization r of the reference; the difference is the mean over the
- * realizations converged in both, its error the standard error of those
- * per-realization differences.  --unpaired (scenes of different N, whose
- * packings have nothing in common): difference of the means, errors in
- * quadrature.
- *
- * --zero OUT: also one row per scene and mu from DATA/<scene>/zero.tsv (the
- * p -> 0 extrapolation of jam_extrapolate, FORMATS.md §5), with the
- * differences from the reference (in quadrature: the fits have their own
- * errors).
- *
- * The inputs are read through src/lib/study.h (as jam_study_table's);
- * means and standard errors: jam_study_mean_se (GSL). */
+ * pipeline/protocol.mk, docs/STUDIES.md "Protocol study"): d = z - 3 - n_m,
+ * z, n_m and phi_+R of each study scene at each of its (mu, p) points, and
+ * their differences from a reference scene (the default protocol) at the
+ * same point, paired by realization or (--unpaired) differences of means;
+ * --zero OUT also the p -> 0 values of each scene's zero.tsv.  What the
+ * tables hold and how they are made: src/lib/protocol_table.h. */
 #include <getopt.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
-
-#include <gsl/gsl_statistics_double.h>
 
 #include "parse_num.h"
+#include "protocol_table.h"
 #include "status.h"
-#include "study.h"
-#include "tsv.h"
-#include "version.h"
 
 static const char *usage_text =
     "usage: jam_protocol_table -o OUT.tsv [--unpaired] [--zero ZERO_OUT.tsv]\n"
@@ -56,324 +30,6 @@ static const char *usage_text =
     "(CPU; through src/lib/study.h), DIR/zero.tsv (with --zero).\n"
     "exit: 0 ok, 2 usage, 3 bad input (names the file and the problem),\n"
     "      4 I/O error, 8 out of memory; nothing is written on error\n";
-
-#define NQ 4   /* the quantities of a packing, d first */
-static const char *const qname[NQ] = {"d", "z", "n_m", "phi_pR"};
-static const char *const qdoc[NQ] = {
-    "1, distance to the marginal line z - 3 - n_m (per packing)",
-    "1, contact number of the rattler-free network",
-    "1, fully mobilised contacts per non-rattler (N_m/N_i)",
-    "1, packing fraction, rattlers included"};
-/* the same quantities in zero.tsv (jam_extrapolate), d there is "dml" */
-static const char *const qzero[NQ] = {"dml", "z", "n_m", "phi_pR"};
-
-/* the realizations.tsv columns a packing's quantities come from (d: z - 3 - n_m) */
-static const char *const qcols[] = {"z", "n_m", "phi_pR"};
-#define NQCOLS 3
-
-typedef struct {
-    const char *dir;                   /* DATA/<scene>, as given             */
-    jam_study_scene st;                /* its points (src/lib/study.h)       */
-    double n, omega0, damp_initial, damp_final;
-} scene;
-
-/* quantity q of a realization (q = 0: d) */
-static double qval(const jam_study_realization *x, int q)
-{
-    return q == 0 ? x->v[0] - 3 - x->v[1] : x->v[q - 1];
-}
-
-static int same(double a, double b) { return a == b || fabs(a - b) <= 1e-9 * fmax(fabs(a), fabs(b)); }
-
-/* DIR = DATA/NAME: the scene through study.h, its protocol from the stamps
- * (one protocol per scene: every point's stamp must agree) */
-static jam_status read_scene(const char *dir, scene *s)
-{
-    s->dir = dir;
-    char data[4096], name[256];
-    const char *slash = strrchr(dir, '/');
-    if (!slash || !slash[1] || (size_t)(slash - dir) >= sizeof data || strlen(slash + 1) >= sizeof name)
-        return JAM_FAIL(JAM_ERR_USAGE, "'%s': not a scene data folder DATA/<scene>", dir);
-    snprintf(data, sizeof data, "%.*s", (int)(slash - dir), dir);
-    snprintf(name, sizeof name, "%s", slash + 1);
-    jam_status st = jam_study_scene_read(data, name, NQCOLS, qcols, &s->st);
-    if (st) return st;
-    static const char *const key[4] = {"n", "omega0", "damp_initial", "damp_final"};
-    double *par[4] = {&s->n, &s->omega0, &s->damp_initial, &s->damp_final};
-    for (int k = 0; k < 4 && !st; k++) {
-        *par[k] = s->st.npoints ? jam_study_param(&s->st.point[0], key[k]) : NAN;
-        for (int i = 0; i < s->st.npoints && !st; i++) {
-            double v = jam_study_param(&s->st.point[i], key[k]);
-            if (isnan(v))
-                st = JAM_FAIL(JAM_ERR_INPUT, "%s/points: point mu %g p %g: no %s in its stamp.txt",
-                              dir, s->st.point[i].mu, s->st.point[i].p_target, key[k]);
-            else if (!same(v, *par[k]))
-                st = JAM_FAIL(JAM_ERR_INPUT, "%s/points: %s differs between points (one scene, one protocol)",
-                              dir, key[k]);
-        }
-    }
-    if (st) jam_study_scene_free(&s->st);
-    return st;
-}
-
-enum { C_N, C_INV_N, C_OMEGA0, C_DAMP_I, C_DAMP_F, C_MU, C_P, C_NREAL, C_NDROP };
-#define NFIX 9
-#define NCOLS (NFIX + 2 * NQ + 1 + 2 * NQ + 2)
-
-/* Rows of one curve (mu, p) together, along the series (N, omega0, drag):
- * ascending mu, p, N, omega0, damp_final, damp_initial. */
-static int cmp_rows(const void *a, const void *b)
-{
-    static const int key[] = {C_MU, C_P, C_N, C_OMEGA0, C_DAMP_F, C_DAMP_I};
-    const double *x = a, *y = b;
-    for (size_t k = 0; k < sizeof key / sizeof *key; k++)
-        if (x[key[k]] != y[key[k]]) return (x[key[k]] > y[key[k]]) - (x[key[k]] < y[key[k]]);
-    return 0;
-}
-
-static void fixed_columns(const char **names, const char **docs)
-{
-    static const char *const n[NFIX] = {"N", "inv_N", "omega0", "damp_initial", "damp_final",
-                                        "mu", "p_target", "n_real", "n_dropped"};
-    static const char *const d[NFIX] = {
-        "1, number of grains", "1, 1/N", "1/t0, inflation rate of the radius controller",
-        "1/t_c, global drag gamma*t_c while the packing forms",
-        "1/t_c, global drag gamma*t_c in the quench stage (the drag of the drag series)",
-        "1, Coulomb friction coefficient", "E<d>, target pressure",
-        "1, converged realizations (in the means)", "1, realizations not converged (left out)"};
-    for (int k = 0; k < NFIX; k++) {
-        names[k] = n[k];
-        docs[k] = d[k];
-    }
-}
-
-static void fixed_values(const scene *s, double *row)
-{
-    row[C_N] = s->n;
-    row[C_INV_N] = 1 / s->n;
-    row[C_OMEGA0] = s->omega0;
-    row[C_DAMP_I] = s->damp_initial;
-    row[C_DAMP_F] = s->damp_final;
-}
-
-/* One row of the main table: point pt of scene s against the reference's
- * point of the same key (NULL: none; differences NaN).  v, dv: scratch of
- * at least the larger realization count. */
-static void point_row(const scene *s, const jam_study_point *pt, const jam_study_point *rp,
-                      int unpaired, double target, double *v, double *dv, double *row)
-{
-    fixed_values(s, row);
-    row[C_MU] = pt->mu;
-    row[C_P] = pt->p_target;
-    int nc = 0, ncpu = 0;
-    for (int q = 0; q < NQ; q++) {
-        nc = 0;
-        for (int i = 0; i < pt->n; i++)
-            if (pt->real[i].converged) v[nc++] = qval(&pt->real[i], q);
-        jam_study_mean_se(v, nc, &row[NFIX + 2 * q], &row[NFIX + 2 * q + 1]);
-    }
-    row[C_NREAL] = nc;
-    row[C_NDROP] = pt->n - nc;
-    /* differences from the reference at the same point */
-    double *diff = row + NFIX + 2 * NQ;
-    int npairs = 0;
-    for (int q = 0; q < NQ; q++) {
-        double *dq = diff + 1 + 2 * q;
-        int nr = 0;
-        if (unpaired && rp) {
-            for (int i = 0; i < rp->n; i++)
-                if (rp->real[i].converged) dv[nr++] = qval(&rp->real[i], q);
-            double mr, ser;
-            jam_study_mean_se(dv, nr, &mr, &ser);
-            dq[0] = row[NFIX + 2 * q] - mr;
-            dq[1] = hypot(row[NFIX + 2 * q + 1], ser);
-        } else if (rp) {
-            for (int i = 0; i < pt->n; i++) {
-                const jam_study_realization *x = &pt->real[i], *y;
-                if (x->converged && (y = jam_study_realization_find(rp, x->r)) && y->converged)
-                    dv[nr++] = qval(x, q) - qval(y, q);
-            }
-            jam_study_mean_se(dv, nr, &dq[0], &dq[1]);
-            npairs = nr;
-        } else
-            dq[0] = dq[1] = NAN;
-    }
-    diff[0] = npairs;
-    /* realizations for s.e.(d) <= target, at the scatter measured here */
-    double se_d = row[NFIX + 1];
-    double *tail = diff + 1 + 2 * NQ;
-    tail[0] = isnan(se_d) ? NAN : fmax(nc, ceil(nc * (se_d / target) * (se_d / target)));
-    for (int i = 0; i < pt->n; i++)
-        if (pt->real[i].has_cost) v[ncpu++] = pt->real[i].cpu_s;
-    tail[1] = ncpu > 0 ? gsl_stats_mean(v, 1, (size_t)ncpu) : NAN;
-}
-
-static jam_status main_table(const char *out, scene *sc, int ns, int unpaired, double target)
-{
-    const char *names[NCOLS], *docs[NCOLS];
-    char nbuf[2 * NQ + 2 * NQ][32], dbuf[2 * NQ + 2 * NQ][160];
-    fixed_columns(names, docs);
-    int k = NFIX, b = 0;
-    for (int q = 0; q < NQ; q++, b += 2) {
-        snprintf(nbuf[b], sizeof nbuf[b], "%s", qname[q]);
-        snprintf(dbuf[b], sizeof dbuf[b], "%s, mean over converged realizations", qdoc[q]);
-        snprintf(nbuf[b + 1], sizeof nbuf[b + 1], "%s_se", qname[q]);
-        snprintf(dbuf[b + 1], sizeof dbuf[b + 1], "1, standard error of %s", qname[q]);
-        names[k] = nbuf[b]; docs[k++] = dbuf[b];
-        names[k] = nbuf[b + 1]; docs[k++] = dbuf[b + 1];
-    }
-    names[k] = "n_pairs";
-    docs[k++] = unpaired ? "1, 0: differences of means (--unpaired)"
-                         : "1, realizations converged in both this scene and the reference";
-    for (int q = 0; q < NQ; q++, b += 2) {
-        snprintf(nbuf[b], sizeof nbuf[b], "d%s", qname[q]);
-        snprintf(dbuf[b], sizeof dbuf[b], "1, %s minus the reference's at the same (mu, p): %s",
-                 qname[q], unpaired ? "difference of the means" : "mean of the paired differences");
-        snprintf(nbuf[b + 1], sizeof nbuf[b + 1], "d%s_se", qname[q]);
-        snprintf(dbuf[b + 1], sizeof dbuf[b + 1], "1, its standard error (%s)",
-                 unpaired ? "quadrature" : "of the paired differences");
-        names[k] = nbuf[b]; docs[k++] = dbuf[b];
-        names[k] = nbuf[b + 1]; docs[k++] = dbuf[b + 1];
-    }
-    names[k] = "n_real_needed";
-    docs[k++] = "1, realizations for s.e.(d) <= d_se_target at this scatter (at least n_real)";
-    names[k] = "cpu_s";
-    docs[k++] = "s, mean CPU per packing (last jam_simulate finish event; nan: none)";
-
-    int maxreal = 1, maxrows = 0;   /* one row per point */
-    for (int i = 0; i < ns; i++)
-        for (int j = 0; j < sc[i].st.npoints; j++, maxrows++)
-            maxreal = sc[i].st.point[j].n > maxreal ? sc[i].st.point[j].n : maxreal;
-    double *v = malloc((size_t)maxreal * sizeof *v), *dv = malloc((size_t)maxreal * sizeof *dv);
-    double *rows = malloc((size_t)(maxrows ? maxrows : 1) * NCOLS * sizeof *rows);
-    jam_tsv_writer w = {0};
-    jam_status st = (!v || !dv || !rows) ? JAM_FAIL(JAM_ERR_NOMEM, "out of memory") : JAM_OK;
-    if (!st) st = jam_tsv_open(&w, out);
-    if (!st) {
-        jam_tsv_comment(&w, "tool: jam_protocol_table");
-        jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-        for (int i = 0; i < ns; i++) jam_tsv_input(&w, i ? "inputs" : "reference", sc[i].dir, "/realizations.tsv");
-        jam_tsv_comment(&w, "differences: %s", unpaired ? "unpaired" : "paired by realization");
-        jam_tsv_comment(&w, "d_se_target: %.10g", target);
-        jam_tsv_columns(&w, NCOLS, names, docs);
-        int nrows = 0;
-        for (int i = 0; i < ns; i++)
-            for (int j = 0; j < sc[i].st.npoints; j++) {
-                const jam_study_point *pt = &sc[i].st.point[j];
-                point_row(&sc[i], pt, jam_study_point_find(&sc[0].st, pt->key), unpaired, target, v,
-                          dv, rows + (size_t)nrows++ * NCOLS);
-            }
-        qsort(rows, (size_t)nrows, NCOLS * sizeof *rows, cmp_rows);
-        for (int r = 0; r < nrows; r++) jam_tsv_row(&w, rows + (size_t)r * NCOLS);
-        st = jam_tsv_commit(&w);
-    }
-    free(v);
-    free(dv);
-    free(rows);
-    return st;
-}
-
-/* zero table rows: ascending mu, then N */
-static int cmp_zero_rows(const void *a, const void *b)
-{
-    const double *x = a, *y = b;
-    if (x[2] != y[2]) return (x[2] > y[2]) - (x[2] < y[2]);
-    return (x[0] > y[0]) - (x[0] < y[0]);
-}
-
-/* --zero: the p -> 0 values of every scene's zero.tsv, one row per mu. */
-#define NZF 4
-#define NZCOLS (NZF + 4 * NQ + 2)
-static jam_status zero_table(const char *out, scene *sc, int ns)
-{
-    jam_tsv_table *t = calloc((size_t)ns, sizeof *t);
-    if (!t) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-    int nread = 0, col[64][2 * NQ + 2];
-    char path[64][4096];
-    jam_status st = ns > 64 ? JAM_FAIL(JAM_ERR_USAGE, "--zero: at most 64 scenes") : JAM_OK;
-    for (int i = 0; i < ns && !st; i++) {
-        snprintf(path[i], sizeof path[i], "%s/zero.tsv", sc[i].dir);
-        if ((st = jam_tsv_table_read(path[i], &t[i]))) break;
-        nread++;
-        st = jam_tsv_table_require_col(&t[i], path[i], "mu", &col[i][0]);
-        for (int q = 0; q < NQ && !st; q++) {
-            char name[64];
-            snprintf(name, sizeof name, "%s0", qzero[q]);
-            st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][1 + 2 * q]);
-            snprintf(name, sizeof name, "%s0_se", qzero[q]);
-            if (!st) st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][2 + 2 * q]);
-        }
-        if (!st) st = jam_tsv_table_require_col(&t[i], path[i], "dml_fit", &col[i][1 + 2 * NQ]);
-    }
-    const char *names[NZCOLS], *docs[NZCOLS];
-    static const char *const zf[NZF] = {"N", "inv_N", "mu", "d_fit"};
-    static const char *const zfd[NZF] = {"1, number of grains", "1, 1/N", "1, Coulomb friction coefficient",
-                                         "1, dml_fit of zero.tsv: 1 ok, 2 law rejected, 3 untested, 0 no data"};
-    char nbuf[4 * NQ][32], dbuf[4 * NQ][160];
-    for (int k = 0; k < NZF; k++) {
-        names[k] = zf[k];
-        docs[k] = zfd[k];
-    }
-    int k = NZF;
-    for (int q = 0; q < NQ; q++) {
-        const char *fmt_n[4] = {"%s0", "%s0_se", "d%s0", "d%s0_se"};
-        const char *fmt_d[4] = {"1, p -> 0 limit of %s (zero.tsv, jam_extrapolate)",
-                                "1, its error (zero.tsv's %s0_se)",
-                                "1, %s0 minus the reference's at the same mu",
-                                "1, its error (quadrature of the %s0_se)"};
-        for (int m = 0; m < 4; m++, k++) {
-            int b = 4 * q + m;
-            snprintf(nbuf[b], sizeof nbuf[b], fmt_n[m], qname[q]);
-            snprintf(dbuf[b], sizeof dbuf[b], fmt_d[m], qname[q]);
-            names[k] = nbuf[b];
-            docs[k] = dbuf[b];
-        }
-    }
-    names[k] = "omega0"; docs[k++] = "1/t0, inflation rate of the radius controller";
-    names[k] = "damp_final"; docs[k++] = "1/t_c, global drag in the quench stage";
-    jam_tsv_writer w = {0};
-    int maxrows = 0;
-    for (int i = 0; i < nread; i++) maxrows += t[i].nrows;
-    double *rows = st ? NULL : malloc((size_t)(maxrows ? maxrows : 1) * NZCOLS * sizeof *rows);
-    if (!st && !rows) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-    if (!st) st = jam_tsv_open(&w, out);
-    if (!st) {
-        jam_tsv_comment(&w, "tool: jam_protocol_table");
-        jam_tsv_comment(&w, "code_version: %s", jam_code_version());
-        for (int i = 0; i < ns; i++) jam_tsv_input(&w, i ? "inputs" : "reference", path[i], "");
-        jam_tsv_columns(&w, NZCOLS, names, docs);
-        int nrows = 0;
-        for (int i = 0; i < ns; i++)
-            for (int r = 0; r < t[i].nrows; r++) {
-                double mu = jam_tsv_table_get(&t[i], r, col[i][0]), *row = rows + (size_t)nrows++ * NZCOLS;
-                int rr = -1;
-                for (int x = 0; x < t[0].nrows; x++)
-                    if (same(jam_tsv_table_get(&t[0], x, col[0][0]), mu)) rr = x;
-                row[0] = sc[i].n;
-                row[1] = 1 / sc[i].n;
-                row[2] = mu;
-                row[3] = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * NQ]);
-                for (int q = 0; q < NQ; q++) {
-                    double x0 = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * q]);
-                    double se = jam_tsv_table_get(&t[i], r, col[i][2 + 2 * q]);
-                    double *o = row + NZF + 4 * q;
-                    o[0] = x0;
-                    o[1] = se;
-                    o[2] = rr < 0 ? NAN : x0 - jam_tsv_table_get(&t[0], rr, col[0][1 + 2 * q]);
-                    o[3] = rr < 0 ? NAN : hypot(se, jam_tsv_table_get(&t[0], rr, col[0][2 + 2 * q]));
-                }
-                row[NZCOLS - 2] = sc[i].omega0;
-                row[NZCOLS - 1] = sc[i].damp_final;
-            }
-        qsort(rows, (size_t)nrows, NZCOLS * sizeof *rows, cmp_zero_rows);
-        for (int r = 0; r < nrows; r++) jam_tsv_row(&w, rows + (size_t)r * NZCOLS);
-        st = jam_tsv_commit(&w);
-    }
-    for (int i = 0; i < nread; i++) jam_tsv_table_free(&t[i]);
-    free(t);
-    free(rows);
-    return st;
-}
 
 int main(int argc, char **argv)
 {
@@ -402,18 +58,18 @@ int main(int argc, char **argv)
         return jam_exit_code(JAM_ERR_USAGE);
     }
     int ns = argc - optind;
-    scene *sc = st ? NULL : calloc((size_t)ns, sizeof *sc);
+    jam_protocol_table_scene *sc = st ? NULL : calloc((size_t)ns, sizeof *sc);
     if (!st && !sc) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     int nread = 0;
     for (int i = 0; i < ns && !st; i++)
-        if (!(st = read_scene(argv[optind + i], &sc[i]))) nread = i + 1;
+        if (!(st = jam_protocol_table_scene_read(argv[optind + i], &sc[i]))) nread = i + 1;
     /* both tables or neither: the zero table (more inputs) first */
-    if (!st && zero) st = zero_table(zero, sc, ns);
+    if (!st && zero) st = jam_protocol_table_write_zero(zero, sc, ns);
     if (!st) {
-        st = main_table(out, sc, ns, unpaired, target);
+        st = jam_protocol_table_write(out, sc, ns, unpaired, target);
         if (st && zero) remove(zero);
     }
-    for (int i = 0; sc && i < nread; i++) jam_study_scene_free(&sc[i].st);
+    for (int i = 0; sc && i < nread; i++) jam_protocol_table_scene_free(&sc[i]);
     free(sc);
     if (st) {
         fprintf(stderr, "jam_protocol_table: error (%s): %s\n", jam_status_name(st), jam_last_error());
