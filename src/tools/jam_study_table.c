@@ -293,15 +293,15 @@ int main(int argc, char **argv)
         snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s%s", a ? " " : "", arg[a]);
     jam_tsv_comment(&w, "%s: %s", cost ? "levels" : "scenes", joined);
     if (!cost) jam_tsv_comment(&w, "reference: %s", arg[0]);
-    /* provenance: cost names each scene once (level, then reference, in order);
-     * damping each argument */
+    /* provenance: cost names each scene once (level, then reference, in
+     * order), damping each argument */
+    char named[2 * na];
+    memset(named, 0, sizeof named);
     for (int a = 0; a < na; a++)
         for (int j = 0; j < (cost ? 2 : 1); j++) {
             const jam_study_scene *s = j ? rf[a] : lv[a];
-            int seen = 0;
-            for (int b = 0; cost && b <= a; b++)
-                seen |= (b < a && (lv[b] == s || rf[b] == s)) || (b == a && j && lv[a] == s);
-            if (!seen) jam_tsv_comment(&w, "scene %s:%s", s->name, s->versions ? s->versions : "");
+            if (cost && named[s - sc]++) continue;
+            jam_tsv_comment(&w, "scene %s:%s", s->name, s->versions ? s->versions : "");
         }
     jam_tsv_comment(&w, "%s", cost ? cost_doc : damping_doc);
     fprintf(w.f, "%s\n", cost ? cost_header : damping_header);
