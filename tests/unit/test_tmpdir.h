@@ -3,7 +3,8 @@
  * empties and removes it, count_entries() says how many files are in it (to
  * prove nothing was left behind); and assert_close(), a double comparison
  * with a tolerance.
- * Define TEST_TMPDIR_NAME before including; include after cmocka.h. */
+ * Define TEST_TMPDIR_NAME before including; include after cmocka.h.  A
+ * program that needs only assert_close() may leave the folder helpers unused. */
 #ifndef TEST_TMPDIR_H
 #define TEST_TMPDIR_H
 
@@ -25,14 +26,14 @@ static __attribute__((unused)) void assert_close_at(double a, double b, double t
 
 static char dir[256];
 
-static int tmpdir_make(void)
+static __attribute__((unused)) int tmpdir_make(void)
 {
     const char *tmp = getenv("TMPDIR");
     int len = snprintf(dir, sizeof dir, "%s/" TEST_TMPDIR_NAME ".XXXXXX", tmp && *tmp ? tmp : "/tmp");
     return len < (int)sizeof dir && mkdtemp(dir) ? 0 : -1;
 }
 
-static void tmpdir_remove(void)
+static __attribute__((unused)) void tmpdir_remove(void)
 {
     DIR *d = opendir(dir);
     if (d) {
@@ -50,13 +51,13 @@ static void tmpdir_remove(void)
 
 /* Define TEST_TMPDIR_OWN_SETUP to write setup/teardown around the two above. */
 #ifndef TEST_TMPDIR_OWN_SETUP
-static int setup(void **state)
+static __attribute__((unused)) int setup(void **state)
 {
     (void)state;
     return tmpdir_make();
 }
 
-static int teardown(void **state)
+static __attribute__((unused)) int teardown(void **state)
 {
     (void)state;
     tmpdir_remove();
