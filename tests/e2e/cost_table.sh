@@ -5,8 +5,9 @@
 # standard errors over converged realizations only, paired deviations, CPU
 # from the last jam_simulate finish event of each packing (not run_step.sh's
 # own line, not an earlier run), parameters from the point stamps, the
-# fraction at the cap and the marginal-line distance, same bytes twice, and
-# the error paths (usage 2, bad input 3, no partial output).  Then
+# fraction at the cap and the marginal-line distance, same bytes twice and
+# the bytes of the awk scripts it replaced (tests/e2e/expected/), and the
+# error paths (usage 2, bad input 3, no partial output).  Then
 # figures/cost.gp and figures/damping.gp on the tables.  Set KEEP=DIR to keep.
 set -u
 BUILD=${BUILD:-build}
@@ -86,7 +87,7 @@ check() {   # check LABEL FILE FCOL FVAL MU COL WANT
     elif near "$got" "$7"; then ok "$1"; else bad "$1: got '$got', want $7"; fi
 }
 
-# ---- cost_table.sh ------------------------------------------------------
+# ---- cost ------------------------------------------------------------------
 C=$out/cost.tsv
 if CT -b "$B" -o "$C" tol:lvl:ref tol:ref:ref 2>"$tmp/err"; then ok "jam_study_table cost runs"
 else bad "jam_study_table cost failed:"; cat "$tmp/err"; fi
@@ -125,7 +126,13 @@ grep -q '^# scene lvl: code_version: src-aaaa' "$C" && ok "cost: provenance line
 CT -b "$B" -o "$tmp/c2.tsv" tol:lvl:ref tol:ref:ref && cmp -s "$C" "$tmp/c2.tsv" \
     && ok "cost: same bytes twice" || bad "cost: output differs between two runs"
 
-# ---- damping_table.sh ---------------------------------------------------
+# the bytes of the awk script this tool replaced (pipeline/cost_table.sh of
+# 0fd2c4d) on this tree, but the tool line (and the build folder, a temporary)
+norm() { sed 's|^# build: .*|# build: BUILD|' "$1"; }
+cmp -s <(norm "$C") "$here/expected/cost_table.tsv" && ok "cost: the old cost_table.sh's bytes" \
+    || { bad "cost: differs from tests/e2e/expected/cost_table.tsv:"; diff <(norm "$C") "$here/expected/cost_table.tsv" | head; }
+
+# ---- damping ---------------------------------------------------------------
 D=$out/damping.tsv
 if DT -b "$B" -o "$D" ref lvl 2>"$tmp/err"; then ok "jam_study_table damping runs"
 else bad "jam_study_table damping failed:"; cat "$tmp/err"; fi
@@ -145,6 +152,8 @@ check "damping: reference dz = 0" "$D" variant ref 0.1 dz 0
 check "damping: reference dz_se = 0" "$D" variant ref 0.1 dz_se 0
 check "damping: cpu_s" "$D" variant ref 0.001 cpu_s 32
 check "damping: z_se of two" "$D" variant lvl 0.001 z_se 0.1
+cmp -s <(norm "$D") "$here/expected/damping_table.tsv" && ok "damping: the old damping_table.sh's bytes" \
+    || { bad "damping: differs from tests/e2e/expected/damping_table.tsv:"; diff <(norm "$D") "$here/expected/damping_table.tsv" | head; }
 
 # ---- error paths -----------------------------------------------------------
 CT -o "$tmp/x.tsv" >/dev/null 2>&1; rc=$?
