@@ -18,7 +18,7 @@ mkdir -p "$new"
 cp -p "$table" "$new/"
 dirty=$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')
 cpu=$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-    { k = $1 "|" (("level" in c) ? $c["level"] : "") "|" $c["mu"] "|" $c["p_target"]
+    { k = (("level" in c) ? $c["level"] : $1) "|" $c["mu"] "|" $c["p_target"]   # a level of two series once
       if (!(k in seen)) { seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
     END { printf "%.0f", s }' "$table")
 {
