@@ -5,13 +5,11 @@
 # generator's own file (tests/bench/states/lmp.sha256), our reader takes
 # each state with N grains, and conf_to_lmp.sh refuses a short .vel.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 SIM=$BUILD/bin/jam_simulate
 STATES=tests/bench/states
-root=$(mktemp -d "${TMPDIR:-/tmp}/bench_states.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch bench_states
 
 for N in 256 1000 4000; do
   conf=$STATES/conf_N$N.txt vel=$STATES/conf_N$N.vel
@@ -28,5 +26,4 @@ head -n 100 "$STATES/conf_N256.vel" > "$root/short.vel"
 bash tests/bench/conf_to_lmp.sh "$STATES/conf_N256.txt" "$root/short.vel" > /dev/null 2> "$root/err"
 check "conf_to_lmp.sh: too few velocities is exit 3, named" '[ $? -eq 3 ] && grep -q "velocities for 256 grains" "$root/err"'
 
-[ $fails -eq 0 ] && echo "bench_states: all passed" || echo "bench_states: $fails failed"
-[ $fails -eq 0 ]
+finish bench_states

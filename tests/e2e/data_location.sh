@@ -7,17 +7,15 @@
 # from them, a --from run and jam_packing_tsv's tables.  Inputs are recorded
 # relative to the output's folder (FORMATS.md), which is checked too.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 BIN=$BUILD/bin
-root=$(mktemp -d "${TMPDIR:-/tmp}/data_location.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch data_location
 PT=tiny/points/mu_0.1/p_1e-3
 mkdir -p "$root/deep/er/b"
 ln -s "$root/deep/er/b" "$root/link"
 for d in "$root/a" "$root/link"; do
-  make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$d" "$d/$PT/point.tsv" > "$root/make.log" 2>&1
+  mk SCENE=tiny DATA="$d" "$d/$PT/point.tsv" > "$root/make.log" 2>&1
   check "make DATA=$d one point: exit 0" '[ $? -eq 0 ] || { tail -5 "$root/make.log"; false; }'
   # the pipeline's next steps and two tools that record an input, by hand
   "$BIN/jam_tsvcat" -o "$d/tiny/points.tsv" "$d/$PT/point.tsv" &&
@@ -48,5 +46,4 @@ check "a --from packing names its source as r00.h5" \
 check "no output mentions either folder" \
   '! grep -rlF -e "$root/" "$root/a" "$root/deep" --exclude=events.jsonl'
 
-[ $fails -eq 0 ] && echo "data_location: all passed" || echo "data_location: $fails failed"
-[ $fails -eq 0 ]
+finish data_location

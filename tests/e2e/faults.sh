@@ -29,17 +29,17 @@
 # Cases marked KNOWN (none at present) document open defects: they print
 # KNOWN and fail only with JAM_KNOWN_BUGS=1.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 case $BUILD in /*) ;; *) BUILD=$(pwd)/$BUILD ;; esac
 SIM=$BUILD/bin/jam_simulate
 EXT=$BUILD/bin/jam_extract
 TINY=$(pwd)/pipeline/scenes/tiny.scene
-root=$(mktemp -d)
+scratch faults
 mnt=
 cleanup() { [ -n "$mnt" ] && umount "$mnt" 2>/dev/null; rm -rf "$root"; }
 trap cleanup EXIT
-fails=0 known=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+known=0
 known() {   # known NAME CONDITION: the correct behaviour, not yet there
   if eval "$2"; then echo "ok   - $1"
   elif [ "${JAM_KNOWN_BUGS:-0}" = 1 ]; then echo "FAIL - $1 (known bug)"; fails=$((fails+1))
@@ -404,5 +404,4 @@ sleep 0.2; kill -INT $pid; wait $pid; rc=$?
 check "SIGINT, no --checkpoint: exit 7, says so" '[ $rc -eq 7 ] && grep -q "interrupted by signal 2 at step" "$root/stderr"'
 check "... nothing written but the event log" '[ "$(ls -A "$OUT")" = ev.jsonl ]'
 
-echo "faults: $fails failed, $known known"
-[ $fails -eq 0 ]
+finish faults ", $known known"

@@ -6,10 +6,9 @@
 # REQUIRE_NO_SKIPS=1 turns a skip into a non-zero exit.
 set -u
 RUN=${RUN_TESTS:-$(pwd)/pipeline/run_tests.sh}   # RUN_TESTS: try a mutant
-root=$(mktemp -d "${TMPDIR:-/tmp}/run_tests_counts.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch run_tests_counts
 
 # cmocka programs: pass+skip, and pass+skip+fail
 cat > "$root/fake.c" <<'EOF'
@@ -66,5 +65,4 @@ counts "REQUIRE_NO_SKIPS=1 with a skip" 1 "run_tests.sh: REQUIRE_NO_SKIPS=1 and 
 counts "REQUIRE_NO_SKIPS=1 without a skip" 0 "tests: 1 passed, 0 failed, 0 skipped" \
   REQUIRE_NO_SKIPS=1 -- -- "$root/e2e_pass.sh"
 
-[ $fails -eq 0 ] && echo "run_tests_counts: all passed" || echo "run_tests_counts: $fails failed"
-[ $fails -eq 0 ]
+finish run_tests_counts

@@ -8,11 +8,9 @@
 # call either takes no template (GNU mktemp then uses $TMPDIR) or puts it
 # under ${TMPDIR:-/tmp}, and no script names /tmp itself.
 set -u
-BUILD=${BUILD:-build}
-root=$(mktemp -d "${TMPDIR:-/tmp}/scratch_tmpdir.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch scratch_tmpdir
 
 for t in test_tsv test_scene_extra test_fit_tools; do
   bin=$BUILD/tests/$t
@@ -33,7 +31,7 @@ for t in test_tsv test_scene_extra test_fit_tools; do
   check "$t fails when TMPDIR does not exist (it uses TMPDIR)" '[ $? -ne 0 ]'
 done
 
-for s in tests/e2e/*.sh tests/bench/run.sh; do
+for s in tests/e2e/*.sh tests/e2e/lib/*.sh tests/bench/run.sh; do
   [ "$s" = tests/e2e/scratch_tmpdir.sh ] && continue   # its patterns would match themselves
   bad=$(grep -n 'mktemp' "$s" | grep -v '^[0-9]*: *#' | grep -v 'mktemp -d)' | grep -v 'mktemp)' |
         grep -v 'mktemp -d "${TMPDIR:-/tmp}/')
@@ -42,5 +40,4 @@ for s in tests/e2e/*.sh tests/bench/run.sh; do
   check "$s: no literal /tmp" '[ -z "$bad" ] || { echo "  $bad"; false; }'
 done
 
-[ $fails -eq 0 ] && echo "scratch_tmpdir: all passed" || echo "scratch_tmpdir: $fails failed"
-[ $fails -eq 0 ]
+finish scratch_tmpdir

@@ -5,14 +5,13 @@
 # bytes; runs from a configuration (--from ... --steps / --evaluate) are
 # reproducible too.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 SIM=$(cd "$BUILD/bin" && pwd)/jam_simulate
 SCENE=$(pwd)/pipeline/scenes/tiny.scene
 CONF=$(pwd)/tests/bench/states/conf_N256.txt   # run from the repository root
-root=$(mktemp -d "${TMPDIR:-/tmp}/simulate_determinism.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0 skipped=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch simulate_determinism
+skipped=0
 # h5val FILE OBJECT: the values of an attribute (/g/name as -a) or dataset (-d), one per line
 h5val() {
   local kind=-d; h5dump -a "$2" "$1" >/dev/null 2>&1 && kind=-a
@@ -74,6 +73,5 @@ if [ -r "$CONF" ]; then
   check "--evaluate and --steps differ" '! cmp -s "$root/a/adv.h5" "$root/a/ev.h5"'
 fi
 
-[ $fails -eq 0 ] && echo "simulate_determinism: all passed" || echo "simulate_determinism: $fails failed"
-[ $fails -eq 0 ] || exit 1
+finish simulate_determinism || exit 1
 [ "$skipped" = 0 ] || exit 77   # counted as skipped by pipeline/run_tests.sh

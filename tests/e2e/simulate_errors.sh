@@ -4,13 +4,11 @@
 # and writes no output (no packing, no temp file); with --event-log the
 # failure is logged with its status.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 SIM=$(cd "$BUILD/bin" && pwd)/jam_simulate
 TINY=$(pwd)/pipeline/scenes/tiny.scene
-root=$(mktemp -d "${TMPDIR:-/tmp}/simulate_errors.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch simulate_errors
 mkdir -p "$root/out" "$root/in"
 # expect NAME CODE MESSAGE ARGS...: exit CODE, MESSAGE on stderr, $root/out empty
 expect() {
@@ -109,5 +107,4 @@ check "output into a missing directory: exit 4" '[ $? -eq 4 ] && [ ! -e "$root/n
 "$SIM" --help > "$root/h.txt"; check "--help: exit 0, usage on stdout" '[ $? -eq 0 ] && grep -q "^usage:" "$root/h.txt"'
 "$SIM" --help-scene > "$root/hs.txt"; check "--help-scene lists the keys" '[ $? -eq 0 ] && grep -q " hold_steps " "$root/hs.txt" && grep -q " damp_contact " "$root/hs.txt"'
 
-[ $fails -eq 0 ] && echo "simulate_errors: all passed" || echo "simulate_errors: $fails failed"
-[ $fails -eq 0 ]
+finish simulate_errors

@@ -5,14 +5,13 @@
 # SIGKILL between checkpoints and across several interruptions; a
 # checkpoint made with other parameters is ignored with a warning.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 SIM=$(cd "$BUILD/bin" && pwd)/jam_simulate
 TINY=$(pwd)/pipeline/scenes/tiny.scene
-root=$(mktemp -d)
+scratch simulate_resume
 pids=()
 trap 'for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
 # a point that takes ~1e5 steps (a couple of seconds), checkpointing often
 cat > "$root/slow.scene" <<'SCENE'
 n = 200
@@ -73,5 +72,4 @@ wait_ckpt "$root/c.log" 1; kill -INT $pid; wait $pid
 check "foreign checkpoint: exit 0 with a warning" '[ $? -eq 0 ] && grep -q "ignoring checkpoint" "$root/c.err"'
 check "foreign checkpoint: result as a fresh run" 'cmp -s "$root/t.h5" "$root/t2.h5"'
 
-[ $fails -eq 0 ] && echo "simulate_resume: all passed" || echo "simulate_resume: $fails failed"
-[ $fails -eq 0 ]
+finish simulate_resume

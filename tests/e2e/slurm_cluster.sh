@@ -14,7 +14,8 @@
 # Without SLURM installed it exits 77 (a skip: slurm_wrapper.sh's stand-ins
 # are then what ran); CI installs it (WITH_SLURM=1 pipeline/install-deps.sh).
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 for prog in slurmctld slurmd sbatch squeue scancel sinfo; do
   if ! command -v "$prog" > /dev/null; then
     echo "slurm_cluster.sh: SKIP: $prog not found (SLURM not installed: WITH_SLURM=1 bash" \
@@ -23,7 +24,7 @@ for prog in slurmctld slurmd sbatch squeue scancel sinfo; do
   fi
 done
 t_begin=$(date +%s)
-root=$(mktemp -d "${TMPDIR:-/tmp}/slurm_cluster.XXXXXX")
+scratch slurm_cluster
 cl=$root/cluster
 mkpid=
 cleanup() {
@@ -32,13 +33,9 @@ cleanup() {
   rm -rf "$root"
 }
 trap cleanup EXIT
-fails=0
 lap_t=$(date +%s)
 lap() { local t; t=$(date +%s); echo "  ($1: $((t - lap_t)) s)"; lap_t=$t; }
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
 sums() { (cd "$1" && find . -type f -name '*.h5' ! -name '*.ckpt' | LC_ALL=C sort | xargs sha256sum); }
-# Each make is a top-level one, as a user's is, also under `make test`.
-mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory BUILD="$BUILD" "$@"; }
 
 # (two CPUs whatever the machine has: three jobs, one waits)
 env_line=$(SLURM_LOCAL_CPUS=2 pipeline/slurm-local.sh start "$cl")
@@ -185,5 +182,4 @@ lap "a failing job"
 pipeline/slurm-local.sh stop "$cl"
 check "slurm-local.sh stop: both daemons gone, the folder too" \
   '! running_pid "$ctld_pid" && ! running_pid "$d_pid" && [ ! -d "$cl" ]'
-echo "slurm_cluster.sh: $fails failure(s) in $(( $(date +%s) - t_begin )) s"
-[ $fails -eq 0 ]
+finish slurm_cluster.sh " in $(( $(date +%s) - t_begin )) s"

@@ -8,12 +8,10 @@
 # RUNNING, TIMEOUT, or gone from the queue without an end record.  The files
 # are found under the log's folder even when the data folder was moved.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 BIN=$BUILD/bin
-root=$(mktemp -d "${TMPDIR:-/tmp}/status.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch status
 # The log names its packings under /old/data (a folder since moved to $root/s).
 S=$root/s P=/old/data/s/points/mu_0.1/p_1e-3
 mkdir -p "$S/points/mu_0.1/p_1e-3"
@@ -73,5 +71,4 @@ check "...the last line about a job wins (got: $(head -1 <<< "$out"))" \
   'printf "%s\n" "$out" | grep -q "^packings: 2 done of 11, 2 queued, 5 running, 1 failed"'
 "$BIN/jam_log" status --events "$S/events.jsonl" --slurm --jobs "$root/none" > /dev/null 2>&1
 check "an unreadable --jobs file: exit 4" '[ $? -eq 4 ]'
-echo "status.sh: $fails failure(s)"
-[ $fails -eq 0 ]
+finish status.sh

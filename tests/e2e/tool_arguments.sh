@@ -7,13 +7,11 @@
 # the value, and nothing is written.  jam_simulate's are in
 # simulate_errors.sh.  Good values still work (the last checks).
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 BIN=$(cd "$BUILD/bin" && pwd)
 TINY=$(pwd)/pipeline/scenes/tiny.scene
-root=$(mktemp -d "${TMPDIR:-/tmp}/tool_arguments.XXXXXX")
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
+scratch tool_arguments
 mkdir -p "$root/in" "$root/out"
 # refuse NAME MESSAGE TOOL ARGS...: exit 3, MESSAGE on stderr, $root/out empty
 refuse() {
@@ -78,5 +76,4 @@ check "jam_log takes --expect 8" '[ $? -eq 0 ] && grep -q "of 8 packings" "$root
 "$BIN/jam_scene" stamp "$TINY" 0.01 1e-3 > "$root/stdout"
 check "jam_scene stamp takes a grid point" '[ $? -eq 0 ] && grep -q "^mu = 0.01" "$root/stdout"'
 
-[ $fails -eq 0 ] && echo "tool_arguments: all passed" || echo "tool_arguments: $fails failed"
-[ $fails -eq 0 ]
+finish tool_arguments
