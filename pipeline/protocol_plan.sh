@@ -47,21 +47,14 @@ ref_protocol=$(protocol "$ref")
 variants=()
 for s in "$@"; do [ "$(protocol "$s")" = "$ref_protocol" ] || variants+=("$s"); done
 
-# the simulator's finish events of every log: scene mu p realization n cpu_s (last one per packing)
-awk -f <(cat <<'AWK'
-function num(k) { return match($0, "\"" k "\":[^,}]*") ? substr($0, RSTART + length(k) + 3, RLENGTH - length(k) - 3) : "" }
-function str(k) { return match($0, "\"" k "\":\"[^\"]*\"") ? substr($0, RSTART + length(k) + 4, RLENGTH - length(k) - 5) : "" }
-/"event":"finish"/ && /"tool":"jam_simulate"/ && /"steps":/ {
-    key = str("scene") " " num("mu") " " num("p") " " num("realization") " " num("n")
-    if (!(key in cpu)) order[++n] = key
-    cpu[key] = num("cpu_s"); line[key] = $0
-}
-END { for (i = 1; i <= n; i++) { print order[i], cpu[order[i]] > "/dev/stdout"; print line[order[i]] > LINES } }
-AWK
-) -v LINES="$tmp/all.jsonl" "${logs[@]}" > "$tmp/finish.txt"
-# the default-protocol packings, for jam_plan's model
-awk -v skip=" ${variants[*]:-} " '{ split($0, a, "\"scene\":\""); split(a[2], b, "\""); if (index(skip, " " b[1] " ") == 0) print }' \
-    "$tmp/all.jsonl" > "$tmp/default.jsonl"
+# The simulator's last finish event of each packing of the logs: the
+# default-protocol ones into default.jsonl (jam_plan's model), and each
+# variant's cost ratio to REF, "V RATIO PAIRS" (jam_plan --packings, which
+# reads the logs through src/lib/protocol_plan.h).
+args=(--packings "$tmp/default.jsonl" --reference "$ref")
+for l in "${logs[@]}"; do args+=(--events "$l"); done
+for v in "${variants[@]}"; do args+=(--variant "$v"); done
+"$bin/jam_plan" "${args[@]}" > "$tmp/ratios.txt" || die "jam_plan --packings on the logs failed (above)"
 [ -s "$tmp/default.jsonl" ] || die "no finished default-protocol packing in the logs (${logs[*]})"
 
 printf '%-22s %8s %12s %8s %12s  %s\n' scene packings jam_plan_cpu ratio predicted "(ratio from)"
@@ -73,13 +66,11 @@ for s in "$@"; do
     npk=$(sed -n 's/^plan for .* = \([0-9]*\) packings$/\1/p' "$tmp/$s.out")
     ratio=1 from="default protocol"
     if [[ " ${variants[*]:-} " == *" $s "* ]]; then
-        read -r ratio from < <(awk -v v="$s" -v r="$ref" '
-            { k = $2 " " $3 " " $4 " " $5 } $1 == v { cv[k] = $6 } $1 == r { cr[k] = $6 }
-            END { for (k in cv) if (k in cr) { a += cv[k]; b += cr[k]; n++ }
-                  if (n && b > 0) printf "%.3f %d_pairs\n", a / b, n; else print "1 none:_run_make_protocol-calibrate" }' "$tmp/finish.txt")
+        read -r ratio pairs < <(awk -v v="$s" '$1 == v { print $2, $3 }' "$tmp/ratios.txt")
+        if [ "$ratio" = nan ]; then ratio=1 from="none: run make protocol-calibrate"; else from="$pairs pairs"; fi
     fi
     pred=$(awk -v c="$cpu" -v r="$ratio" 'BEGIN { printf "%.0f", c * r }')
-    printf '%-22s %8s %10.0f s %8s %10s s  (%s)\n' "$s" "$npk" "$cpu" "$ratio" "$pred" "${from//_/ }"
+    printf '%-22s %8s %10.0f s %8s %10s s  (%s)\n' "$s" "$npk" "$cpu" "$ratio" "$pred" "$from"
     read -r total sd < <(awk -v t="$total" -v d="$sd" -v c="$cpu" -v e="$csd" -v r="$ratio" \
         'BEGIN { printf "%.6g %.6g\n", t + c * r, d + e * r }')
 done

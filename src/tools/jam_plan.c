@@ -1,14 +1,17 @@
 /* jam_plan — predict the CPU and wall time of a scene before running it,
  * from the packings the event logs already hold (`make plan SCENE=name`):
  * the command line of src/lib/plan.h, which holds the cost model and its
- * uncertainty.
+ * uncertainty.  --packings: the protocol study's inputs instead
+ * (pipeline/protocol_plan.sh; src/lib/protocol_plan.h).
  * Exit: 0 ok, 2 usage, 3 bad input (scene, no usable event), 4 unreadable
  * log, 8 out of memory. */
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "parse_num.h"
 #include "plan.h"
+#include "protocol_plan.h"
 #include "status.h"
 
 static const char *usage_text =
@@ -28,8 +31,33 @@ static const char *usage_text =
     "                   --tsv table is then that comparison); pass the other\n"
     "                   scenes' logs as --events, so the prediction is the one\n"
     "                   made before the run\n"
+    "   or: jam_plan --packings OUT.jsonl --reference REF [--variant V ...]\n"
+    "                --events LOG [--events LOG ...]\n"
+    "The protocol study's inputs (pipeline/protocol_plan.sh): into OUT the last\n"
+    "jam_simulate finish event of each packing (scene, mu, p, realization, n)\n"
+    "of the logs but the variant scenes' (the --events of the study's plans);\n"
+    "on stdout per variant \"V RATIO PAIRS\": V's CPU over REF's on the PAIRS\n"
+    "packings both ran (RATIO nan without a pair)\n"
     "exit: 0 ok, 2 usage, 3 bad input or no finished packing in the logs,\n"
     "      4 a log cannot be read, 8 out of memory\n";
+
+/* --packings: the default-protocol packings of LOGS into OUT, and each
+ * variant's cost ratio to REF on stdout */
+static jam_status protocol_packings(const char **logs, int nlogs, const char *ref,
+                                    const char **variants, int nvariants, const char *out)
+{
+    jam_protocol_plan_packings ps = {0};
+    jam_status st = JAM_OK;
+    for (int i = 0; i < nlogs && !st; i++) st = jam_protocol_plan_read_log(logs[i], &ps);
+    if (!st) st = jam_protocol_plan_write(&ps, variants, nvariants, out);
+    for (int v = 0; v < nvariants && !st; v++) {
+        double ratio;
+        int pairs = jam_protocol_plan_cost_ratio(&ps, variants[v], ref, &ratio);
+        printf("%s %.3f %d\n", variants[v], ratio, pairs);
+    }
+    jam_protocol_plan_packings_free(&ps);
+    return st;
+}
 
 int main(int argc, char **argv)
 {
@@ -39,37 +67,55 @@ int main(int argc, char **argv)
         {"jobs", required_argument, NULL, 'j'},
         {"tsv", required_argument, NULL, 'o'},
         {"actual", required_argument, NULL, 'a'},
+        {"packings", required_argument, NULL, 'P'},
+        {"reference", required_argument, NULL, 'R'},
+        {"variant", required_argument, NULL, 'V'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *scene = NULL, *tsv = NULL;
+    const char *scene = NULL, *tsv = NULL, *packings = NULL, *ref = NULL;
+    /* the --events and --variant arguments, read after the options */
+    const char **logs = calloc((size_t)argc, sizeof *logs);
+    const char **variants = calloc((size_t)argc, sizeof *variants);
+    int nvariants = 0;
     long jobs = 1;
     jam_plan_runs rs = {0}, actual = {0};
     int with_actual = 0;
     int nlogs = 0, c;
-    jam_status st = JAM_OK;
+    jam_status st = (!logs || !variants) ? JAM_FAIL(JAM_ERR_NOMEM, "out of memory") : JAM_OK;
     while (!st && (c = getopt_long(argc, argv, "s:e:j:o:a:h", opts, NULL)) != -1) {
         switch (c) {
         case 's': scene = optarg; break;
-        case 'e': nlogs++; st = jam_plan_read_log(optarg, &rs); break;
+        case 'e': logs[nlogs++] = optarg; break;
         case 'j': st = jam_parse_option_long("--jobs", optarg, 1, 100000, &jobs); break;
         case 'o': tsv = optarg; break;
         case 'a': with_actual = 1; st = jam_plan_read_log(optarg, &actual); break;
+        case 'P': packings = optarg; break;
+        case 'R': ref = optarg; break;
+        case 'V': variants[nvariants++] = optarg; break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
     }
-    if (!st && (!scene || !nlogs || optind < argc)) {
-        fprintf(stderr, "jam_plan: error: %s\n",
-                optind < argc ? "unexpected argument" : "--scene and --events are required");
+    const char *wrong = optind < argc ? "unexpected argument"
+                        : packings ? (!nlogs || !ref || scene
+                                          ? "--packings takes --reference and --events, no --scene" : NULL)
+                        : (!scene || !nlogs ? "--scene and --events are required"
+                           : ref || nvariants ? "--reference and --variant go with --packings" : NULL);
+    if (!st && wrong) {
+        fprintf(stderr, "jam_plan: error: %s\n", wrong);
         fputs(usage_text, stderr);
-        jam_plan_runs_free(&rs);
-        jam_plan_runs_free(&actual);
-        return jam_exit_code(JAM_ERR_USAGE);
+    } else if (!st && packings)
+        st = protocol_packings(logs, nlogs, ref, variants, nvariants, packings);
+    else if (!st) {
+        for (int i = 0; i < nlogs && !st; i++) st = jam_plan_read_log(logs[i], &rs);
+        if (!st) st = jam_plan_report(stdout, scene, &rs, jobs, tsv, with_actual ? &actual : NULL);
     }
-    if (!st) st = jam_plan_report(stdout, scene, &rs, jobs, tsv, with_actual ? &actual : NULL);
     jam_plan_runs_free(&rs);
     jam_plan_runs_free(&actual);
+    free(logs);
+    free(variants);
+    if (!st && wrong) return jam_exit_code(JAM_ERR_USAGE);
     if (st) {
         fprintf(stderr, "jam_plan: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());
