@@ -5,12 +5,10 @@
 # killed with SIGKILL and restarted gives identical bytes; verify prints its
 # summary line.
 set -u
-BUILD=${BUILD:-build}
-root=$(mktemp -d)
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-mk() { make --no-print-directory BUILD="$BUILD" SCENE=tiny "$@"; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch pipeline
+mk_scene=tiny
 # data files whose bytes are the results (figures embed dates; the log has times)
 sums() { (cd "$1" && find . -type f ! -name '*.pdf' ! -name '*.png' ! -name events.jsonl \
           ! -name '*.ckpt' ! -name '*.tmp.*' | LC_ALL=C sort | xargs sha256sum); }
@@ -65,5 +63,4 @@ check "make verify prints its summary line" 'printf "%s\n" "$vout" | grep -qE "^
 stat=$(mk DATA="$root/a" status 2>&1)
 check "make status reads the event log" 'printf "%s" "$stat" | grep -q "packings: 24 done of 24"'
 
-echo "pipeline.sh: $fails failure(s)"
-[ $fails -eq 0 ]
+finish pipeline.sh

@@ -7,15 +7,10 @@
 #   rerun counts only its own steps; warnings stay visible (a packing that
 #   did not converge); and jam_progress's ETA arithmetic on a made-up log.
 set -u
-BUILD=${BUILD:-build}
-root=$(mktemp -d)
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-# Each make is a top-level one, as a user's is, also under `make test`: the
-# outer make's MAKEFLAGS (its -s, its jobserver) would change what it prints.
-mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
-         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch progress
+mk_scene=tiny mk_data=$root/w
 progress_re='^\[ *[0-9]+/[0-9]+\] '
 
 mk -j2 figures > "$root/first.out" 2> "$root/first.err"
@@ -91,5 +86,4 @@ check "jam_progress: a failed step says FAILED with its exit status (got: $line)
 "$BUILD/bin/jam_progress" --events "$log" --run R --target nowhere > /dev/null 2>&1; rc=$?
 check "jam_progress: a target with no end event is an error (exit $rc)" '[ $rc -eq 4 ]'
 
-echo "progress.sh: $fails failure(s)"
-[ $fails -eq 0 ]
+finish progress.sh

@@ -17,13 +17,11 @@
 #    r00, and its tables, in first1/, hold one realization per point;
 #    REALIZATIONS beyond the scene's is refused.
 set -u
-BUILD=${BUILD:-build}
-root=$(mktemp -d)
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
-         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" RESULTS_DIR="$root/res" "$@"; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch results
+mk_scene=tiny mk_data=$root/w
+mk_res() { mk RESULTS_DIR="$root/res" "$@"; }   # publishes to, and checks, $root/res
 col_sum() { awk -F'\t' -v c="$2" '!/^#/ && !h { for (i = 1; i <= NF; i++) k[$i] = i; h = 1; next }
                                     !/^#/ { s += $k[c]; n++ } END { print n, s }' "$1"; }
 res=$root/res sums=$root/res/packings.sha256
@@ -35,11 +33,11 @@ check "...simulating r00 only" \
 check "...its tables in first1/, one realization per point" \
   '[ -s "$root/w/tiny/first1/points.tsv" ] && [ "$(col_sum "$root/res1/points.tsv" n_real)" = "12 12" ]'
 check "...and PROVENANCE says so" 'grep -q "^scene: tiny, 1 realizations per point" "$root/res1/PROVENANCE"'
-mk REALIZATIONS=3 tables > "$root/first3.log" 2>&1; rc=$?
+mk_res REALIZATIONS=3 tables > "$root/first3.log" 2>&1; rc=$?
 check "REALIZATIONS=3 on a 2-realization scene is refused (exit $rc)" \
   '[ $rc -ne 0 ] && grep -q "REALIZATIONS=3: not a number of realizations from 1 to 2" "$root/first3.log"'
 
-mk -j2 publish > "$root/publish.log" 2>&1
+mk_res -j2 publish > "$root/publish.log" 2>&1
 check "make publish on the tiny scene succeeds" '[ $? -eq 0 ] || { tail -20 "$root/publish.log"; false; }'
 for f in points.tsv realizations.tsv zero.tsv muscale.tsv verify.tsv verify.txt PROVENANCE cost.tsv cost.txt \
          figures/fig1.png figures/fig2.pdf figures/fig3.png figures/fig4.pdf; do
@@ -65,30 +63,29 @@ check "the content text has no code version in it" \
 "$BUILD/bin/jam_packing_content" --meta no_such_key "$pk" > /dev/null 2> "$root/meta.err"; rc=$?
 check "--meta of a missing parameter: exit 3, naming it (exit $rc)" '[ $rc -eq 3 ] && grep -q no_such_key "$root/meta.err"'
 
-mk check-results > "$root/check1.log" 2>&1; rc=$?
+mk_res check-results > "$root/check1.log" 2>&1; rc=$?
 check "check-results on the published run passes (exit $rc)" \
   '[ $rc -eq 0 ] && grep -q "24 the same (24 byte for byte" "$root/check1.log"'
 
 rm -f "$root/w/tiny/points/mu_0.1/p_1e-4/r01.h5"
-mk CHECK_ONLY='mu_0\.1/' check-results > "$root/check2.log" 2>&1; rc=$?
+mk_res CHECK_ONLY='mu_0\.1/' check-results > "$root/check2.log" 2>&1; rc=$?
 check "a deleted packing is simulated again and is the same (exit $rc)" \
   '[ $rc -eq 0 ] && grep -q "simulate mu=0.1 p=1e-4 r01" "$root/check2.log" && grep -q "4 packings .*4 the same" "$root/check2.log"'
 
 awk -F'\t' 'BEGIN { OFS = "\t" } $4 == "points/mu_1/p_1e-3/r00.h5" { $1 = "0" substr($1, 2) } { print }' \
   "$sums" > "$sums.x" && mv "$sums.x" "$sums"
-mk check-results > "$root/check3.log" 2>&1; rc=$?
+mk_res check-results > "$root/check3.log" 2>&1; rc=$?
 check "an altered checksum fails check-results (exit $rc)" '[ $rc -ne 0 ]'
 check "...naming the packing that differs" \
   'grep -q "first packing that differs: points/mu_1/p_1e-3/r00.h5 (content)" "$root/check3.log"'
 check "...and counting the others as the same" 'grep -q "23 the same" "$root/check3.log"'
 
-mk CHECK_ONLY='mu_7/' check-results > "$root/check4.log" 2>&1; rc=$?
+mk_res CHECK_ONLY='mu_7/' check-results > "$root/check4.log" 2>&1; rc=$?
 check "CHECK_ONLY matching no packing is refused (exit $rc)" \
   '[ $rc -ne 0 ] && grep -q "no packing of .* matches CHECK_ONLY" "$root/check4.log"'
 RESULTS_DIR_MISSING=$root/none
-env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory BUILD="$BUILD" SCENE=tiny \
-  DATA="$root/w" RESULTS_DIR="$RESULTS_DIR_MISSING" check-results > "$root/check5.log" 2>&1; rc=$?
+mk RESULTS_DIR="$RESULTS_DIR_MISSING" check-results > "$root/check5.log" 2>&1; rc=$?
 check "check-results without published results is refused (exit $rc)" \
   '[ $rc -ne 0 ] && grep -q "no .*none/packings.sha256" "$root/check5.log"'
 
-[ $fails -eq 0 ] && echo "results.sh: all passed" || { echo "results.sh: $fails failed"; exit 1; }
+finish results.sh

@@ -9,12 +9,11 @@
 # there), `make SLURM=1` on the tiny scene through the stand-ins gives the
 # bytes of a local run.  It says which of the two ran.
 set -u
-BUILD=${BUILD:-build}
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
 BIN=$BUILD/bin
-root=$(mktemp -d "${TMPDIR:-/tmp}/slurm_wrapper.XXXXXX")
+scratch slurm_wrapper
 trap '[ -f "$root/job.pid" ] && kill "$(cat "$root/job.pid")" 2>/dev/null; rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
 echo "slurm_wrapper.sh: stand-ins for sbatch, scancel and squeue, not a scheduler" \
      "(tests/e2e/slurm_cluster.sh runs a real one)"
 mkdir -p "$root/bin"
@@ -100,7 +99,6 @@ if command -v slurmctld > /dev/null && command -v slurmd > /dev/null && command 
 else
   echo "slurm_wrapper.sh: SLURM is not installed: make SLURM=1 runs through the stand-ins here" \
        "(slurm_cluster.sh, the real scheduler, skipped)"
-  mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory BUILD="$BUILD" "$@"; }
   mk SCENE=tiny DATA="$root/w" tables > "$root/local.log" 2>&1
   sums() { (cd "$1" && find . -type f -name '*.h5' ! -name '*.ckpt' | LC_ALL=C sort | xargs sha256sum); }
   sums "$root/w" > "$root/local.sums"
@@ -111,5 +109,4 @@ else
   check "every packing went through sbatch (stand-ins)" '[ "$(grep -c jam_simulate "$MOCK_LOG")" -eq 24 ]'
   check "SLURM=1 gives the bytes of a local run (stand-ins)" 'diff "$root/local.sums" <(sums "$root/w") > /dev/null'
 fi
-echo "slurm_wrapper.sh: $fails failure(s)"
-[ $fails -eq 0 ]
+finish slurm_wrapper.sh

@@ -10,15 +10,10 @@
 # every jam_simulate command (pipeline/scene.mk; SLURM=1 sets it to the
 # SLURM wrapper), so LAUNCH=broken_simulator makes every packing fail.
 set -u
-BUILD=${BUILD:-build}
-root=$(mktemp -d)
-trap 'rm -rf "$root"' EXIT
-fails=0
-check() { if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails+1)); fi; }
-# Each make is a top-level one, as a user's is, also under `make test`: the
-# outer make's MAKEFLAGS (its -s, its jobserver) would change what it prints.
-mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
-         make --no-print-directory BUILD="$BUILD" SCENE=tiny DATA="$root/w" "$@"; }
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch stale_tables
+mk_scene=tiny mk_data=$root/w
 newer() { [ -e "$1" ] && [ -e "$2" ] && [ "$1" -nt "$2" ]; }   # (test -nt alone: true if $2 is missing)
 point=$root/w/tiny/points/mu_0.1/p_1e-3
 broken=$root/broken_simulator
@@ -63,5 +58,4 @@ done
 out=$(mk verify 2>&1)
 check "make verify then reports (its summary line)" 'printf "%s\n" "$out" | grep -qE "^verify: [0-9]+ passed"'
 
-echo "stale_tables.sh: $fails failure(s)"
-[ $fails -eq 0 ]
+finish stale_tables.sh
