@@ -120,6 +120,19 @@ static jam_status checkpoint(run_state *r)
     jam_event_str(&ev, "target", o->out);
     jam_event_int(&ev, "step", r->sim.step);
     jam_event_num(&ev, "wall_s", jam_wall_seconds() - o->wall0);
+    /* The state the stopping rule last saw, so that a log traces how a run
+     * approaches the rule (which criterion holds it up; docs/PERFORMANCE.md). */
+    const jam_sim *s = &r->sim;
+    jam_event_num(&ev, "time", s->time);
+    jam_event_num(&ev, "p_dev", s->p_hat / r->sc->p_target - 1.0);
+    jam_event_num(&ev, "z_all", s->n > 0 ? 2.0 * s->ncontacts / s->n : 0);
+    jam_event_num(&ev, "fres", s->last_fres);
+    jam_event_num(&ev, "tres", s->last_tres);
+    jam_event_num(&ev, "ke_n", s->last_ke);
+    jam_event_num(&ev, "fmean", s->last_fmean);
+    jam_event_num(&ev, "rs_rate", s->rs > 0 ? s->rs_dot / s->rs : 0);
+    jam_event_int(&ev, "stage", s->stage);
+    jam_event_int(&ev, "hold", s->hold);
     jam_event_append(&ev, o->event_log);
     return JAM_OK;
 }
