@@ -29,7 +29,7 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
         double a, b, c;
         char extra;
         int k = sscanf(line, "%lf %lf %lf %c", &a, &b, &c, &extra);
-        if (k <= 0)
+        if (k < 0)      /* a blank line; one that does not start with a number is refused */
             continue;
         if (k != 3 || !isfinite(a) || !isfinite(b) || !(c > 0) || !isfinite(c)) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'x y radius' with radius > 0",
@@ -85,7 +85,7 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
                 continue;
             double a, b;
             int k = sscanf(line, "%lf %lf", &a, &b);
-            if (k <= 0)
+            if (k < 0)  /* a blank line */
                 continue;
             if (k != 2 || i >= n || !isfinite(a) || !isfinite(b)) {
                 st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'vx vy' (one line per grain, %d grains)",

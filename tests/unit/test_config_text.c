@@ -125,6 +125,8 @@ static void test_refusals(void **state)
     refused("# L = 4\n0 0 1\n1 2 -0.5\n", NULL, JAM_ERR_INPUT, at);      /* negative */
     refused("# L = 4\n0 0 1\n1 2 nan\n", NULL, JAM_ERR_INPUT, at);
     refused("# L = 4\n0 0 1\n1 inf 1\n", NULL, JAM_ERR_INPUT, at);
+    refused("# L = 4\n0 0 1\nabc\n1 1 1\n", NULL, JAM_ERR_INPUT, at);    /* not a number (was skipped) */
+    refused("# L = 4\n0 0 1\nx 1 2\n1 1 1\n", NULL, JAM_ERR_INPUT, at);
     snprintf(at, sizeof at, "%s: no '# ... L = <box>'", conf);
     refused("0 0 1\n1 1 1\n", NULL, JAM_ERR_INPUT, at);                  /* no header */
     refused("# L = 0\n0 0 1\n1 1 1\n", NULL, JAM_ERR_INPUT, at);
@@ -139,6 +141,7 @@ static void test_refusals(void **state)
     refused(GOOD, "0 0\n0 0\n0 0\n0 0\n", JAM_ERR_INPUT, at);
     snprintf(at, sizeof at, "%s:2: expected 'vx vy'", vel);
     refused(GOOD, "0 0\n1\n0 0\n", JAM_ERR_INPUT, at);
+    refused(GOOD, "0 0\nvx vy\n0 0\n0 0\n", JAM_ERR_INPUT, at);            /* not numbers */
     /* missing files */
     unlink(vel);
     jam_packing pk;
