@@ -46,14 +46,37 @@ static void split_line(split *s, const char *line)
     }
 }
 
-/* The row written by a call, as one line without its newline (the caller frees). */
-static char *rendered(char **buf, size_t *len, FILE *f)
+/* A memory stream a call writes one row into. */
+typedef struct {
+    char *buf;
+    size_t len;
+    FILE *f;
+} mem;
+
+static FILE *mem_open(mem *m)
 {
-    fclose(f);
-    assert_true(*len > 0 && (*buf)[*len - 1] == '\n');
-    (*buf)[*len - 1] = '\0';
-    assert_null(strchr(*buf, '\n'));   /* one row */
-    return *buf;
+    m->buf = NULL;
+    m->len = 0;
+    m->f = open_memstream(&m->buf, &m->len);
+    assert_non_null(m->f);
+    return m->f;
+}
+
+/* The row written, as one line without its newline (free m->buf after). */
+static const char *mem_row(mem *m)
+{
+    fclose(m->f);
+    assert_true(m->len > 0 && m->buf[m->len - 1] == '\n');
+    m->buf[m->len - 1] = '\0';
+    assert_null(strchr(m->buf, '\n'));   /* one row */
+    return m->buf;
+}
+
+/* The point (mu, p) = (0.1, 2e-5) with N realizations REAL and NPAR stamp values. */
+static jam_study_point point01(int n, jam_study_realization *real, int npar, char **name, double *value)
+{
+    return (jam_study_point){.key = "0.1|2e-05", .mu = 0.1, .p_target = 2e-5, .n = n, .real = real,
+                             .npar = npar, .par_name = name, .par_value = value};
 }
 
 /* Column NAME of ROW, where HEADER names the columns: WANT to the 10
@@ -89,6 +112,16 @@ static void check_text(const char *row, int col, const char *want)
     free(r.buf);
 }
 
+typedef struct {
+    const char *name;
+    double want;
+} want;
+
+static void check_all(const char *header, const char *row, const want *w, size_t n)
+{
+    for (size_t k = 0; k < n; k++) check(header, row, w[k].name, w[k].want);
+}
+
 /* ------------------------------------------------------------------ cost */
 
 /* Level: r0, r1, r3 converged (z 4.0 4.2 4.4, n_m 0.5 0.3 0.1, phi_pR
@@ -110,22 +143,17 @@ static double cost_par_value[] = {1e-5, 10000};
 static void test_cost_row(void **state)
 {
     (void)state;
-    jam_study_point pt = {.key = "0.1|2e-05", .mu = 0.1, .p_target = 2e-5, .n = 4, .real = lvr,
-                          .npar = 2, .par_name = cost_par_name, .par_value = cost_par_value};
-    jam_study_point rp = {.key = "0.1|2e-05", .mu = 0.1, .p_target = 2e-5, .n = 3, .real = rfr};
+    jam_study_point pt = point01(4, lvr, 2, cost_par_name, cost_par_value), rp = point01(3, rfr, 0, NULL, NULL);
     jam_study_scene lv = {.name = "lvl", .npoints = 1, .point = &pt};
     jam_study_scene rf = {.name = "ref", .npoints = 1, .point = &rp};
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    assert_non_null(f);
-    jam_study_table_cost_row(f, "tol", &lv, &rf, &pt, &rp);
-    const char *row = rendered(&buf, &len, f), *h = jam_study_table_cost_header;
+    mem m;
+    jam_study_table_cost_row(mem_open(&m), "tol", &lv, &rf, &pt, &rp);
+    const char *row = mem_row(&m), *h = jam_study_table_cost_header;
     check_text(row, 0, "tol");
     check_text(row, 1, "lvl");
     check_text(row, 2, "ref");
     const double s3 = sqrt(3.0);
-    const struct { const char *name; double want; } col[] = {
+    const want col[] = {
         {"mu", 0.1}, {"p_target", 2e-5}, {"tol_force", 1e-5}, {"tol_ke", NAN}, {"hold_steps", 10000},
         {"dt_fraction", NAN}, {"n_real", 3}, {"n_dropped", 1},
         /* r0, r1, r3: sd 0.2, 0.2, 0.02 */
@@ -137,18 +165,14 @@ static void test_cost_row(void **state)
          * dz 0.1 0.2, dn_m 0.05 -0.05, dphi 0.01 0.02; s.e. = |a - b| / 2 */
         {"n_paired", 2}, {"dz", 0.15}, {"dz_se", 0.05}, {"dn_m", 0}, {"dn_m_se", 0.05},
         {"dphi_pR", 0.015}, {"dphi_pR_se", 0.005}};
-    for (size_t k = 0; k < sizeof col / sizeof col[0]; k++) check(h, row, col[k].name, col[k].want);
-    free(buf);
+    check_all(h, row, col, sizeof col / sizeof col[0]);
+    free(m.buf);
 
     /* no reference point: the level's own columns, no pairs */
-    f = open_memstream(&buf, &len);
-    jam_study_table_cost_row(f, "tol", &lv, &rf, &pt, NULL);
-    row = rendered(&buf, &len, f);
-    check(h, row, "z", 4.2);
-    check(h, row, "n_paired", 0);
-    check(h, row, "dz", NAN);
-    check(h, row, "dphi_pR_se", NAN);
-    free(buf);
+    jam_study_table_cost_row(mem_open(&m), "tol", &lv, &rf, &pt, NULL);
+    const want unpaired[] = {{"z", 4.2}, {"n_paired", 0}, {"dz", NAN}, {"dphi_pR_se", NAN}};
+    check_all(h, mem_row(&m), unpaired, 4);
+    free(m.buf);
 }
 
 /* Three levels of two series over points mu = 0.1, 1, 10 (10 listed first:
@@ -168,18 +192,15 @@ static void test_cost_order(void **state)
     jam_study_scene r = {.name = "R", .npoints = 3, .point = rp};
     const char *ser[] = {"tol", "dt", "tol"};
     jam_study_scene *lv[] = {&l1, &l2, &l3}, *rf[] = {&r, &r, &r};
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    assert_non_null(f);
-    jam_study_table_cost_rows(f, 3, ser, lv, rf);
-    fclose(f);
-    static const char *const want[] = {"tol\tL1\tR\t0.1\t", "tol\tL3\tR\t0.1\t", "tol\tL3\tR\t1\t",
+    mem m;
+    jam_study_table_cost_rows(mem_open(&m), 3, ser, lv, rf);
+    fclose(m.f);
+    static const char *const order[] = {"tol\tL1\tR\t0.1\t", "tol\tL3\tR\t0.1\t", "tol\tL3\tR\t1\t",
                                        "tol\tL1\tR\t10\t", "dt\tL2\tR\t0.1\t"};
-    const char *line = buf;
+    const char *line = m.buf;
     for (int i = 0; i < 5; i++) {
         assert_non_null(line);
-        if (strncmp(line, want[i], strlen(want[i])) != 0) fail_msg("row %d: %.20s, want %s", i, line, want[i]);
+        if (strncmp(line, order[i], strlen(order[i])) != 0) fail_msg("row %d: %.20s, want %s", i, line, order[i]);
         char one[1024];
         snprintf(one, sizeof one, "%.*s", (int)strcspn(line, "\n"), line);
         check(jam_study_table_cost_header, one, "n_paired", 1);   /* paired with R */
@@ -187,7 +208,7 @@ static void test_cost_order(void **state)
         line = line && line[1] ? line + 1 : NULL;
     }
     assert_null(line);
-    free(buf);
+    free(m.buf);
 }
 
 /* --------------------------------------------------------------- damping */
@@ -210,20 +231,15 @@ static double damp_par_value[] = {0.01, 0.05, 0.1};
 static void test_damping_row(void **state)
 {
     (void)state;
-    jam_study_point pt = {.key = "0.1|2e-05", .mu = 0.1, .p_target = 2e-5, .n = 3, .real = dxr,
-                          .npar = 3, .par_name = damp_par_name, .par_value = damp_par_value};
-    jam_study_point rp = {.key = "0.1|2e-05", .mu = 0.1, .p_target = 2e-5, .n = 2, .real = drr};
+    jam_study_point pt = point01(3, dxr, 3, damp_par_name, damp_par_value), rp = point01(2, drr, 0, NULL, NULL);
     jam_study_scene s = {.name = "damping_x", .npoints = 1, .point = &pt};
     jam_study_scene ref = {.name = "damping_ref", .npoints = 1, .point = &rp};
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    assert_non_null(f);
-    jam_study_table_damping_row(f, &s, &pt, &ref, &rp);
-    const char *row = rendered(&buf, &len, f), *h = jam_study_table_damping_header;
+    mem m;
+    jam_study_table_damping_row(mem_open(&m), &s, &pt, &ref, &rp);
+    const char *row = mem_row(&m), *h = jam_study_table_damping_header;
     check_text(row, 0, "x");
     const double s2 = sqrt(2.0), s3 = sqrt(3.0);
-    const struct { const char *name; double want; } col[] = {
+    const want col[] = {
         {"mu", 0.1}, {"p_target", 2e-5}, {"damp_initial", 0.01}, {"damp_final", 0.05},
         {"damp_switch_ke", 0.1}, {"n_real", 2}, {"n_dropped", 1},
         /* two values a, b: mean (a + b) / 2, s.e. |a - b| / 2 */
@@ -235,25 +251,20 @@ static void test_damping_row(void **state)
         /* reference: z 3.8 +- 0.1, n_m 0.5 +- 0.1, f_m 0.3 +- 0.1, phi_pR 0.79 +- 0.01 */
         {"dz", 0.1}, {"dz_se", 0.1 * s2}, {"dn_m", 0.1}, {"dn_m_se", 0.1 * s2},
         {"df_m", -0.095}, {"df_m_se", sqrt(0.195 * 0.195 + 0.01)}, {"dphi_pR", 0.02}, {"dphi_pR_se", 0.01 * s2}};
-    for (size_t k = 0; k < sizeof col / sizeof col[0]; k++) check(h, row, col[k].name, col[k].want);
-    free(buf);
+    check_all(h, row, col, sizeof col / sizeof col[0]);
+    free(m.buf);
 
     /* the reference against itself: differences 0; no reference point: nan */
-    f = open_memstream(&buf, &len);
-    jam_study_table_damping_row(f, &ref, &rp, &ref, &rp);
-    row = rendered(&buf, &len, f);
+    jam_study_table_damping_row(mem_open(&m), &ref, &rp, &ref, &rp);
+    row = mem_row(&m);
     check_text(row, 0, "ref");
-    check(h, row, "dz", 0);
-    check(h, row, "df_m_se", 0);
-    check(h, row, "cpu_s", NAN);   /* no finish events */
-    free(buf);
-    f = open_memstream(&buf, &len);
-    jam_study_table_damping_row(f, &s, &pt, &ref, NULL);
-    row = rendered(&buf, &len, f);
-    check(h, row, "z", 3.9);
-    check(h, row, "dz", NAN);
-    check(h, row, "dphi_pR_se", NAN);
-    free(buf);
+    const want itself[] = {{"dz", 0}, {"df_m_se", 0}, {"cpu_s", NAN} /* no finish events */};
+    check_all(h, row, itself, 3);
+    free(m.buf);
+    jam_study_table_damping_row(mem_open(&m), &s, &pt, &ref, NULL);
+    const want no_reference[] = {{"z", 3.9}, {"dz", NAN}, {"dphi_pR_se", NAN}};
+    check_all(h, mem_row(&m), no_reference, 3);
+    free(m.buf);
 }
 
 /* N_c = 0: f_m NaN, not counted as collapsed; nothing converged: NaN
