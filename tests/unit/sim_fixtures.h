@@ -66,6 +66,21 @@ static inline double fx_hertz_stiffness(double Ri, double Rj, double delta)
 
 static inline double fx_wrap(double d, double L) { return d - L * nearbyint(d / L); }
 
+/* A small protocol run (N = 64, the tiny scene's stopping rule: seconds):
+ * the default protocol at (mu, p). */
+static inline jam_scene fx_small_protocol_scene(double mu, double p)
+{
+    jam_scene sc;
+    jam_scene_defaults(&sc);
+    sc.n = 64;
+    sc.hold_steps = 500;
+    sc.tol_force = 1e-4;
+    sc.max_steps = 2000000;
+    sc.mu = mu;
+    sc.p_target = p;
+    return sc;
+}
+
 /* Scene defaults with the damping the spec tests want: none, unless the
  * test sets it.  p_target = 0: init_from uses t_c = 1 and dt_cap = 0.1. */
 static inline jam_scene fx_scene(double mu)

@@ -118,14 +118,7 @@ static void test_global_drag_exact(void **state)
 
 static jam_scene protocol_scene(double mu, double p, int law)
 {
-    jam_scene sc;
-    jam_scene_defaults(&sc);
-    sc.n = 64;
-    sc.hold_steps = 500;
-    sc.tol_force = 1e-4;
-    sc.max_steps = 2000000;
-    sc.mu = mu;
-    sc.p_target = p;
+    jam_scene sc = fx_small_protocol_scene(mu, p);
     if (law == JAM_LAW_LINEAR) {
         sc.normal_law = JAM_LAW_LINEAR;
         sc.k_n = 2.385;

@@ -16,15 +16,8 @@
 
 static jam_scene small_scene(double mu, double p)
 {
-    jam_scene sc;
-    jam_scene_defaults(&sc);
-    sc.n = 64;
-    sc.hold_steps = 500;
-    sc.tol_force = 1e-4;
-    sc.max_steps = 2000000;
+    jam_scene sc = fx_small_protocol_scene(mu, p);
     sc.checkpoint_every = 1000;
-    sc.mu = mu;
-    sc.p_target = p;
     return sc;
 }
 
