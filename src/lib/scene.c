@@ -51,6 +51,12 @@ static const param_row TABLE[] = {
      "switch to damp_final once KE/N < damp_switch_ke * p_target"},
     {"damp_contact", T_DBL, OFF(damp_contact), "0", "1", 0, 10, 1, NULL,
      "normal/tangential contact dashpot damping ratio (0 = none)"},
+    {"settle_hold", T_LONG, OFF(settle_hold), "0", "steps", 0, 1e9, 1, NULL,
+     "settling stage: from the quench stage, switch to damp_settle once |p/p_t - 1| < tol_pressure has held this many steps (0 = never)"},
+    {"damp_settle", T_DBL, OFF(damp_settle), "0.1", "1/t_c", 0, 10, 1, NULL,
+     "global viscous drag gamma*t_c in the settling stage (settle_hold > 0)"},
+    {"settle_contact", T_DBL, OFF(settle_contact), "0", "1", 0, 10, 1, NULL,
+     "contact dashpot damping ratio in the settling stage (0 = damp_contact throughout)"},
     {"omega0", T_DBL, OFF(omega0), "0.06", "1/t0", 1e-6, 10, 1, NULL,
      "radius controller: rs''=-4 w0 rs' - w0^2 (p/p_t - 1) rs"},
     {"controller_dt", T_DBL, OFF(controller_dt), "1", "1", 0.01, 1.9, 1, NULL,
@@ -339,6 +345,11 @@ jam_status jam_scene_validate(const jam_scene *s)
                         s->phi_init, s->phi_guess);
     if (s->damp_final <= 0 && s->damp_initial <= 0 && s->damp_contact <= 0)
         return JAM_FAIL(JAM_ERR_INPUT, "all damping is zero: a packing can never come to rest");
+    if (s->settle_hold > 0 && s->damp_settle <= 0 && s->damp_contact <= 0 &&
+        s->settle_contact <= 0)
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "settle_hold %ld with damp_settle 0 and no contact damping: a packing can never come to rest",
+                        s->settle_hold);
     return JAM_OK;
 }
 

@@ -37,6 +37,9 @@ typedef struct {
     double damp_final;      /* global drag gamma * t_c, last stage        */
     double damp_switch_ke;  /* switch when KE/N < this * p_target         */
     double damp_contact;    /* contact dashpot damping ratio (0 = off)    */
+    double damp_settle;     /* global drag gamma * t_c, settling stage    */
+    long settle_hold;       /* enter it once p held this many steps (0 = never) */
+    double settle_contact;  /* contact dashpot ratio from then on (0 = as before) */
     /* protocol */
     double omega0;          /* radius controller frequency (1/t0)         */
     double controller_dt;   /* bound on Omega_c dt of the controller       */

@@ -429,12 +429,28 @@ double jam_sim_kinetic(const jam_sim *s)
 
 /* Global drag over a half step h is applied exactly, v *= exp(-gamma h)
  * (stable for any h); returns 1 (no drag) when it is off. */
+static double stage_drag(const jam_sim *s)
+{
+    return s->stage == 2 ? s->sc.damp_settle : s->stage ? s->sc.damp_final : s->sc.damp_initial;
+}
+
 static double drag_factor(const jam_sim *s, double h)
 {
-    double damp = s->stage ? s->sc.damp_final : s->sc.damp_initial;
+    double damp = stage_drag(s);
     return damp > 0 ? exp(-damp / s->t_c * h) : 1.0;
 }
 
+
+/* The settling stage's contact dashpot (settle_contact > 0) replaces the
+ * scene's from here on: the run's own copy of the scene changes, and the
+ * force loop with a dashpot piece is chosen in place of the one without. */
+jam_status jam_sim_enter_settle(jam_sim *s)
+{
+    if (s->sc.settle_contact <= 0)
+        return JAM_OK;
+    s->sc.damp_contact = s->sc.settle_contact;
+    return jam_sim_kernels_choose(s);
+}
 
 /* The paper's controller: rs'' = -4 w0 rs' - w0^2 (p/p_t - 1) rs. */
 static double controller_accel(const jam_sim *s)
@@ -443,7 +459,7 @@ static double controller_accel(const jam_sim *s)
     return -4.0 * w0 * s->rs_dot - w0 * w0 * (s->p_hat / s->sc.p_target - 1.0) * s->rs;
 }
 
-static void check_stop(jam_sim *s)
+static jam_status check_stop(jam_sim *s)
 {
     double ke = jam_sim_kinetic(s);
     double fres = 0, tres = 0;
@@ -464,6 +480,19 @@ static void check_stop(jam_sim *s)
      * here are in simulation units, equal to final ones to O(rs - 1). */
     if (!s->stage && ke_per < s->sc.damp_switch_ke * s->sc.p_target)
         s->stage = 1;
+    /* The settling stage: once the controller has held the pressure, what is
+     * left is the slow relaxation at fixed p, overdamped at the default drag
+     * (docs/PERFORMANCE.md, the trace); a weaker drag relaxes it faster. */
+    if (s->stage == 1 && s->sc.settle_hold > 0 && s->controller) {
+        int held = fabs(s->p_hat / s->sc.p_target - 1.0) < s->sc.tol_pressure;
+        s->p_hold = held ? s->p_hold + CHECK_EVERY : 0;
+        if (s->p_hold >= s->sc.settle_hold) {
+            s->stage = 2;
+            jam_status st = jam_sim_enter_settle(s);
+            if (st)
+                return st;
+        }
+    }
     int ok = s->ncontacts > 0 && s->changes == 0 &&
              s->last_fres < s->sc.tol_force && s->last_tres < s->sc.tol_force &&
              ke_per < s->sc.tol_ke * fmean * dmean &&
@@ -475,6 +504,7 @@ static void check_stop(jam_sim *s)
     s->changes = 0;
     if (s->hold >= s->sc.hold_steps)
         s->converged = 1;
+    return JAM_OK;
 }
 
 /* The step: the bound from the stiffest contact, and the controller's.  The
@@ -519,8 +549,7 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
     for (long k = 0; k < nsteps && !s->converged; k++) {
         choose_dt(s);
         const double h = 0.5 * s->dt;
-        const double damp = s->stage ? s->sc.damp_final : s->sc.damp_initial;
-        const int use_drag = damp > 0;
+        const int use_drag = stage_drag(s) > 0;
         const double f = drag_factor(s, h);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
@@ -549,7 +578,9 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
                                 "step %ld: the grains grew past the box's range (rs = %.4g > "
                                 "%.4g): n = %d is too small for phi_guess = %g",
                                 s->step, s->rs, s->rs_limit, s->n, s->sc.phi_guess);
-            check_stop(s);
+            st = check_stop(s);
+            if (st)
+                return st;
             if (!isfinite(s->last_ke))
                 return JAM_FAIL(JAM_ERR_NUMERIC, "step %ld: kinetic energy non-finite", s->step);
         }

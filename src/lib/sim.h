@@ -47,7 +47,8 @@ struct jam_sim {
     double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap),  */
     int sums_due;                /* ... computed only when this is set        */
     /* damping */
-    int stage;                   /* 0: damp_initial, 1: damp_final            */
+    int stage;                   /* 0: damp_initial, 1: damp_final, 2: damp_settle */
+    long p_hold;                 /* steps the pressure has held (stage 1 only) */
     double t_c;                  /* contact time of the smallest pair at p_t  */
     double dt_cap;               /* step bound from the target-pressure stiffness */
     /* stopping rule */
@@ -79,6 +80,9 @@ void jam_sim_free(jam_sim *s);
 
 /* Advance up to nsteps steps; stops early when converged (s->converged). */
 jam_status jam_sim_advance(jam_sim *s, long nsteps);
+/* Enter the settling stage's contact damping (scene settle_contact); called
+ * when the stage switches to 2 and when a checkpoint in stage 2 is read. */
+jam_status jam_sim_enter_settle(jam_sim *s);
 /* Evaluate forces at the current state without moving (for --evaluate). */
 jam_status jam_sim_evaluate(jam_sim *s);
 

@@ -11,7 +11,7 @@
 #include "sim_checkpoint.h"
 
 #define CKPT_FORMAT "jam-checkpoint"
-#define CKPT_VERSION 3   /* 2: a_prev stored with F_t; 3: the controller's p slope */
+#define CKPT_VERSION 4   /* 2: a_prev stored with F_t; 3: the controller's p slope; 4: p_hold */
 
 #define TRY(expr) do { if ((st = (expr)) != JAM_OK) goto done; } while (0)
 
@@ -59,6 +59,7 @@ static jam_status checkpoint_body(hid_t f, const void *ctx)
     TRY(jam_h5_attr_int(f, "step", s->step));
     TRY(jam_h5_attr_int(f, "stage", s->stage));
     TRY(jam_h5_attr_int(f, "hold", s->hold));
+    TRY(jam_h5_attr_int(f, "p_hold", s->p_hold));
     TRY(jam_h5_attr_int(f, "changes", s->changes));
     TRY(jam_h5_attr_int(f, "controller", s->controller));
     double sc[] = {s->L, s->rs, s->rs_dot, s->dt, s->time, s->p_hat, s->kmax, s->p_slope};
@@ -87,7 +88,7 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
         return JAM_FAIL(JAM_ERR_INPUT, "%s: checkpoint unreadable (truncated?)", path);
     jam_status st = JAM_OK;
     char got[16384];
-    long n, step, stage, hold, changes, controller;
+    long n, step, stage, hold, p_hold, changes, controller;
     int nt = 0, cols;
     int *pairs = NULL;
     double *ft = NULL;
@@ -101,6 +102,7 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
     TRY(jam_h5_get_attr_int(f, "step", &step));
     TRY(jam_h5_get_attr_int(f, "stage", &stage));
     TRY(jam_h5_get_attr_int(f, "hold", &hold));
+    TRY(jam_h5_get_attr_int(f, "p_hold", &p_hold));
     TRY(jam_h5_get_attr_int(f, "changes", &changes));
     TRY(jam_h5_get_attr_int(f, "controller", &controller));
     if (n != s->n) {
@@ -135,9 +137,12 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
     s->step = step;
     s->stage = (int)stage;
     s->hold = hold;
+    s->p_hold = p_hold;
     s->changes = changes;
     s->controller = (int)controller;
     s->converged = 0;
+    if (s->stage == 2)
+        TRY(jam_sim_enter_settle(s));
     jam_sim_update_mass_scale(s);
     TRY(jam_neighbor_build(&s->nl, s->x, s->y, s->r0, s->rs, s->r0max, s->L,
                         s->sc.skin * s->rs));

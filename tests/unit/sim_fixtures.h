@@ -112,6 +112,21 @@ static inline void fx_put(jam_packing *pk, int i, double x, double y, double r)
 }
 
 /* Scratch directory under $TMPDIR (unset: /tmp), removed (flat) afterwards. */
+/* Two runs are in the same state, bit for bit (grains, rs, clock, stage). */
+static inline int fx_same_state(const jam_sim *a, const jam_sim *b)
+{
+    size_t sz = sizeof(double) * (size_t)a->n;
+    return a->n == b->n && a->step == b->step &&
+           !memcmp(a->x, b->x, sz) && !memcmp(a->y, b->y, sz) &&
+           !memcmp(a->vx, b->vx, sz) && !memcmp(a->vy, b->vy, sz) &&
+           !memcmp(a->w, b->w, sz) && !memcmp(a->fx, b->fx, sz) &&
+           !memcmp(a->fy, b->fy, sz) && !memcmp(a->r0, b->r0, sz) &&
+           !memcmp(&a->rs, &b->rs, sizeof a->rs) && !memcmp(&a->rs_dot, &b->rs_dot, sizeof a->rs) &&
+           !memcmp(&a->time, &b->time, sizeof a->time) &&
+           !memcmp(&a->p_hat, &b->p_hat, sizeof a->p_hat) && a->stage == b->stage &&
+           a->hold == b->hold;
+}
+
 static char fx_dir[256];
 
 static inline int fx_setup_dir(void **state)

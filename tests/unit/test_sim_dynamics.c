@@ -215,20 +215,6 @@ static void test_protocol_linear_frictionless(void **state) { (void)state; check
 
 /* ---- determinism -------------------------------------------------------- */
 
-static int same_state(const jam_sim *a, const jam_sim *b)
-{
-    size_t sz = sizeof(double) * (size_t)a->n;
-    return a->n == b->n && a->step == b->step &&
-           !memcmp(a->x, b->x, sz) && !memcmp(a->y, b->y, sz) &&
-           !memcmp(a->vx, b->vx, sz) && !memcmp(a->vy, b->vy, sz) &&
-           !memcmp(a->w, b->w, sz) && !memcmp(a->fx, b->fx, sz) &&
-           !memcmp(a->fy, b->fy, sz) && !memcmp(a->r0, b->r0, sz) &&
-           !memcmp(&a->rs, &b->rs, sizeof a->rs) && !memcmp(&a->rs_dot, &b->rs_dot, sizeof a->rs) &&
-           !memcmp(&a->time, &b->time, sizeof a->time) &&
-           !memcmp(&a->p_hat, &b->p_hat, sizeof a->p_hat) && a->stage == b->stage &&
-           a->hold == b->hold;
-}
-
 static void test_same_seed_same_state(void **state)
 {
     (void)state;
@@ -238,12 +224,12 @@ static void test_same_seed_same_state(void **state)
     assert_ok(jam_sim_init_random(&a, &sc, seed));
     assert_ok(jam_sim_init_random(&b, &sc, seed));
     assert_ok(jam_sim_init_random(&c, &sc, seed + 1));
-    assert_true(same_state(&a, &b));
-    assert_false(same_state(&a, &c));
+    assert_true(fx_same_state(&a, &b));
+    assert_false(fx_same_state(&a, &c));
     assert_ok(jam_sim_advance(&a, 4000));
     assert_ok(jam_sim_advance(&b, 1500));
     assert_ok(jam_sim_advance(&b, 2500));   /* chunking does not matter */
-    assert_true(same_state(&a, &b));
+    assert_true(fx_same_state(&a, &b));
     jam_sim_free(&a);
     jam_sim_free(&b);
     jam_sim_free(&c);
@@ -276,7 +262,7 @@ static void test_every_width_same_state(void **state)
                 assert_true(ref.simd == 1);
                 continue;
             }
-            if (!same_state(&ref, &s))
+            if (!fx_same_state(&ref, &s))
                 fail_msg("%s mu = %g: width %d differs from width 1", s.force_kernel,
                          sc.mu, s.simd);
             jam_sim_free(&s);
@@ -304,7 +290,7 @@ static void test_list_rebuilds_do_not_matter(void **state)
                       sc.mu, a.nl.builds, b.nl.builds, a.nl.npairs, b.nl.npairs);
         assert_true(a.nl.builds > 2 * b.nl.builds);   /* the lists really differ */
         assert_true(b.nl.npairs > a.nl.npairs);
-        assert_true(same_state(&a, &b));
+        assert_true(fx_same_state(&a, &b));
         jam_sim_free(&a);
         jam_sim_free(&b);
     }
@@ -339,7 +325,7 @@ static void test_checkpoint_resume(void **state)
     assert_ok(jam_sim_checkpoint_read(&b, &sc, ck, "stamp 2.385"));
     assert_int_equal(b.step, 3700);
     assert_ok(jam_sim_advance(&b, 2300));
-    assert_true(same_state(&a, &b));
+    assert_true(fx_same_state(&a, &b));
     /* and to the end: the same packing bytes */
     run_to_convergence(&a);
     run_to_convergence(&b);
