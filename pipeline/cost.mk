@@ -3,7 +3,9 @@
 #   make cost      accuracy vs cost: the stopping rule (tol_force, tol_ke,
 #                  hold_steps: loose / default / tight) and the time step
 #                  (dt_fraction 0.04 / 0.02 / 0.01) at mu = 1e-3 and 0.1,
-#                  p = 2e-5, N = 500, 4 realizations
+#                  p = 2e-5, N = 500, 16 realizations (paired: enough that the
+#                  differences resolve a third of the paper's error bars;
+#                  docs/STUDIES.md, 'The error budget')
 #                  -> $(DATA)/cost/cost.tsv, cost.pdf, cost.png (DATA = build)
 #   make damping   the damping protocol (default, weak, strong, late switch,
 #                  x3, /3) at mu = 0.01 .. 1e3, p = 2e-5, N = 500, 3 realizations
