@@ -71,7 +71,7 @@ ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib
                   src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.* src/lib/jsonl.*)
 ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolate.* src/lib/muscale.* \
                   src/lib/event_summary.* src/lib/plan.* src/lib/run_cost.* src/lib/progress.* \
-                  src/lib/aggregate.* src/lib/student_t.*)
+                  src/lib/aggregate.* src/lib/student_t.* src/lib/strhash.h)
 ANALYSIS_SRC += $(wildcard src/lib/packing_content.*)
 ANALYSIS_SRC += $(wildcard src/lib/study.* src/lib/study_table.* src/lib/protocol_table.* src/lib/protocol_plan.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch] src/lib/*/*.h))) src/tools/jam_simulate.c

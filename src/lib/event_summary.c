@@ -7,14 +7,7 @@
 #include <unistd.h>
 
 #include "jsonl.h"
-
-static uint64_t hash(const char *s)
-{
-    uint64_t h = 1469598103934665603ull;
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 1099511628211ull;
-    return h;
-}
+#include "strhash.h"
 
 jam_event_summary_packing *jam_event_summary_packing_of(jam_event_summary *t,
                                                         const char *target)
@@ -25,7 +18,7 @@ jam_event_summary_packing *jam_event_summary_packing_of(jam_event_summary *t,
         if (!slot)
             return NULL;
         for (size_t k = 0; k < t->npk; k++) {
-            size_t h = hash(t->pk[k].target) & (ns - 1);
+            size_t h = jam_strhash(t->pk[k].target) & (ns - 1);
             while (slot[h])
                 h = (h + 1) & (ns - 1);
             slot[h] = k + 1;
@@ -34,7 +27,7 @@ jam_event_summary_packing *jam_event_summary_packing_of(jam_event_summary *t,
         t->slot = slot;
         t->nslot = ns;
     }
-    size_t h = hash(target) & (t->nslot - 1);
+    size_t h = jam_strhash(target) & (t->nslot - 1);
     while (t->slot[h]) {
         jam_event_summary_packing *r = &t->pk[t->slot[h] - 1];
         if (strcmp(r->target, target) == 0)

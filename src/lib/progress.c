@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "jsonl.h"
+#include "strhash.h"
 
 /* "2026-12-15T18:32:09.551Z" as seconds since the epoch; NAN if malformed. */
 double jam_progress_parse_time(const char *s)
@@ -23,14 +24,6 @@ double jam_progress_parse_time(const char *s)
     return (double)timegm(&tm) + sec;
 }
 
-static uint64_t hash(const char *s)
-{
-    uint64_t h = 1469598103934665603ull;   /* FNV-1a */
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 1099511628211ull;
-    return h;
-}
-
 static int grow(jam_progress_ledger *lg)
 {
     size_t cap = lg->cap ? 2 * lg->cap : 1024;
@@ -40,7 +33,7 @@ static int grow(jam_progress_ledger *lg)
     for (size_t i = 0; i < lg->cap; i++) {
         if (!lg->slots[i].target)
             continue;
-        size_t j = hash(lg->slots[i].target) & (cap - 1);
+        size_t j = jam_strhash(lg->slots[i].target) & (cap - 1);
         while (slots[j].target)
             j = (j + 1) & (cap - 1);
         slots[j] = lg->slots[i];
@@ -56,7 +49,7 @@ static jam_progress_step *entry(jam_progress_ledger *lg, const char *target)
 {
     if (2 * (lg->used + 1) > lg->cap && !grow(lg))
         return NULL;
-    size_t j = hash(target) & (lg->cap - 1);
+    size_t j = jam_strhash(target) & (lg->cap - 1);
     while (lg->slots[j].target && strcmp(lg->slots[j].target, target))
         j = (j + 1) & (lg->cap - 1);
     jam_progress_step *s = &lg->slots[j];

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "parse_num.h"
+#include "tsv.h"
 
 const char *const jam_targets_table_name[JAM_NTABLES] = {"points", "zero", "muscale"};
 const char *const jam_targets_table_option[JAM_NTABLES] = {"--points", "--zero", "--muscale"};
@@ -14,23 +15,6 @@ const char *const jam_targets_table_option[JAM_NTABLES] = {"--points", "--zero",
 static const char *const field_name[JAM_TF_N] = {"name", "value", "tol", "tol_by", "table",
                                                  "column", "error", "status", "select",
                                                  "where", "hint"};
-
-static int split_tabs(char *line, char **field, int max)
-{
-    int n = 0;
-    char *p = line;
-    for (;;) {
-        char *tab = strchr(p, '\t');
-        if (n < max)
-            field[n] = p;
-        n++;
-        if (!tab)
-            break;
-        *tab = '\0';
-        p = tab + 1;
-    }
-    return n;
-}
 
 /* ",mu>X,mu<=Y" after all / wmean: the rows kept. */
 static int parse_mu_conditions(const char *s, jam_target *t)
@@ -136,7 +120,7 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
         if (len == 0 || line[0] == '#')
             continue;
         char *field[64];
-        int nf = split_tabs(line, field, 64);
+        int nf = jam_tsv_split_tabs(line, field, 64);
         if (nf > 64) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: more than 64 fields", path, lineno);
             break;

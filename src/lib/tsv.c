@@ -59,9 +59,7 @@ static void chomp(char *line, ssize_t *len)
         line[--(*len)] = '\0';
 }
 
-/* Split `line` in place at tabs into at most `max` fields; returns the number
- * of fields found (may exceed max, in which case only max are stored). */
-static int split_tabs(char *line, char **field, int max)
+int jam_tsv_split_tabs(char *line, char **field, int max)
 {
     int n = 0;
     char *p = line;
@@ -137,7 +135,7 @@ jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
             ncols = count_tabs(line) + 1;
             field = malloc((size_t)ncols * sizeof *field);
             if (!field) goto nomem;
-            split_tabs(line, field, ncols);
+            jam_tsv_split_tabs(line, field, ncols);
             for (int c = 0; c < ncols; c++) {
                 if (field[c][0] == '\0') {
                     st = JAM_FAIL(JAM_ERR_INPUT,
@@ -176,7 +174,7 @@ jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
                           path, lineno, nf, ncols);
             goto fail;
         }
-        split_tabs(line, field, ncols);
+        jam_tsv_split_tabs(line, field, ncols);
         if ((size_t)(nrows + 1) * (size_t)ncols > vcap) {
             size_t cap = vcap ? 2 * vcap : (size_t)ncols * 16;
             while (cap < (size_t)(nrows + 1) * (size_t)ncols) cap *= 2;

@@ -22,6 +22,9 @@ typedef struct {
 } jam_tsv_table;
 
 jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t);
+/* Split `line` in place at tabs into at most `max` fields; returns the number
+ * of fields found (may exceed max, in which case only max are stored). */
+int jam_tsv_split_tabs(char *line, char **field, int max);
 void jam_tsv_table_free(jam_tsv_table *t);
 int jam_tsv_table_col(const jam_tsv_table *t, const char *name);   /* -1 if absent */
 /* Like jam_tsv_table_col, but a missing column is JAM_ERR_INPUT naming `path`
