@@ -11,7 +11,7 @@
 #   size   N = 250 500 1000 (2000 with PROTOCOL_N2000=1) at the default protocol, mu = 0.01 0.1, the
 #          paper's six pressures, and the p -> 0 limit of each (zero.tsv,
 #          jam_extrapolate); differences from N = 500 unpaired
-# -> $(DATA)/protocol/{rate,drag,size,size_zero}.tsv,
+# -> $(DATA)/protocol/{rate,drag,size,size_zero}.tsv, {rate,drag}_trend.tsv (per decade),
 #    protocol.{pdf,png} (d, phi_+R, z against omega0; d against drag),
 #    protocol_size.{pdf,png} (d against 1/N)
 # `make protocol-plan` first: the study's predicted CPU (pipeline/protocol_plan.sh,
@@ -70,6 +70,12 @@ endef
 $(eval $(call protocol_series,rate,$(PROTOCOL_REF) $(filter-out $(PROTOCOL_REF),$(PROTOCOL_RATE)),))
 $(eval $(call protocol_series,drag,$(PROTOCOL_REF) $(filter-out $(PROTOCOL_REF),$(PROTOCOL_DRAG)),))
 $(eval $(call protocol_series,size,$(PROTOCOL_SIZE_REF) $(filter-out $(PROTOCOL_SIZE_REF),$(PROTOCOL_SIZE)),--unpaired --zero $(PROTOCOL_DIR)/size_zero.tsv))
+# per decade of the varied parameter (src/lib/protocol_trend.h)
+PROTOCOL_TREND := $(BIN)/jam_protocol_trend
+$(PROTOCOL_DIR)/rate_trend.tsv: $(PROTOCOL_DIR)/rate.tsv $(PROTOCOL_TREND)
+	pipeline/run_step.sh $(PROTOCOL_DIR)/events.jsonl protocol_trend $@ -- $(PROTOCOL_TREND) -o $@ --x omega0 $<
+$(PROTOCOL_DIR)/drag_trend.tsv: $(PROTOCOL_DIR)/drag.tsv $(PROTOCOL_TREND)
+	pipeline/run_step.sh $(PROTOCOL_DIR)/events.jsonl protocol_trend $@ -- $(PROTOCOL_TREND) -o $@ --x damp_final $<
 $(PROTOCOL_DIR)/size_zero.tsv: | $(PROTOCOL_DIR)/size.tsv
 	test -f $@ || { echo "$@ missing: remove $(PROTOCOL_DIR)/size.tsv and rerun" >&2; exit 1; }
 
@@ -83,7 +89,7 @@ $(PROTOCOL_DIR)/protocol_size.pdf $(PROTOCOL_DIR)/protocol_size.png &: figures/p
 	pipeline/run_step.sh $(PROTOCOL_DIR)/events.jsonl gnuplot $(PROTOCOL_DIR)/protocol_size.pdf -- \
 	  gnuplot -c $< $(PROTOCOL_DIR)/protocol_size $(PROTOCOL_DIR)/size.tsv $(PROTOCOL_DIR)/size_zero.tsv
 
-PROTOCOL_OUTPUTS := $(addprefix $(PROTOCOL_DIR)/,rate.tsv drag.tsv size.tsv size_zero.tsv \
+PROTOCOL_OUTPUTS := $(addprefix $(PROTOCOL_DIR)/,rate.tsv drag.tsv size.tsv size_zero.tsv rate_trend.tsv drag_trend.tsv \
                       protocol.pdf protocol.png protocol_size.pdf protocol_size.png)
 protocol: $(PROTOCOL_OUTPUTS)
 

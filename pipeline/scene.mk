@@ -74,7 +74,7 @@ ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolat
                   src/lib/aggregate.* src/lib/student_t.* src/lib/strhash.h)
 ANALYSIS_SRC += $(wildcard src/lib/packing_content.*)
 ANALYSIS_SRC += $(wildcard src/lib/study.* src/lib/study_table.* src/lib/protocol_table.* src/lib/protocol_plan.* \
-                  src/lib/budget.*)
+                  src/lib/budget.* src/lib/protocol_trend.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch] src/lib/*/*.h))) src/tools/jam_simulate.c
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)

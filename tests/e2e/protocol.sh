@@ -48,7 +48,7 @@ mk -j2 protocol > "$tmp/b.log" 2>&1
 grep -qE "simulate|protocol_table|gnuplot|extrapolate" "$tmp/b.log" && { bad "a second make protocol reran steps"; cat "$tmp/b.log"; } ||
     ok "a second make protocol does nothing"
 P=$W/protocol
-for f in rate.tsv drag.tsv size.tsv size_zero.tsv protocol.pdf protocol.png protocol_size.pdf protocol_size.png; do
+for f in rate.tsv drag.tsv size.tsv size_zero.tsv rate_trend.tsv drag_trend.tsv protocol.pdf protocol.png protocol_size.pdf protocol_size.png; do
     [ -s "$P/$f" ] && ok "$f made" || bad "$f missing"
 done
 cols=$(awk '/^#/ { next } { print; exit }' "$P/rate.tsv" 2>/dev/null)
@@ -80,6 +80,11 @@ gn=$(get "$P/rate.tsv" n_pairs omega0 0.006 p_target 1e-4)
 near "$got" "$m" && near "$gse" "$se" && [ "$gn" = "$n" ] &&
     ok "rate variant: paired dd = $got +- $gse over $gn pairs (computed here: $m +- $se)" ||
     bad "rate variant: dd $got +- $gse ($gn pairs), want $m +- $se ($n)"
+# one rate variant, one decade below the reference: d per decade = -dd
+gs=$(get "$P/rate_trend.tsv" d_slope p_target 1e-4)
+want=$(awk -v d="$got" 'BEGIN { printf "%.12g", -d }')
+near "$gs" "$want" && ok "rate_trend.tsv: d per decade of omega0 = $gs (one variant a decade down: -dd)" ||
+    bad "rate_trend d_slope $gs, want $want"
 read -r m2 _ _ < <(paired protocol_rate0p006 protocol_drag0p3 1e-4)
 near "$m" "$m2" && bad "the test cannot tell the reference from the drag variant (same d)" ||
     ok "the paired difference is against protocol_default, not protocol_drag0p3 ($m vs $m2)"

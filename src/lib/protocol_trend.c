@@ -1,0 +1,143 @@
+/* protocol_trend.c — see protocol_trend.h. */
+#include "protocol_trend.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_fit.h>
+
+#include "tsv.h"
+#include "version.h"
+
+enum { NQ = JAM_PROTOCOL_TREND_NQ };
+static const char *const qname[NQ] = {"d", "z", "n_m", "phi_pR"};
+
+jam_protocol_trend_fit jam_protocol_trend_fit_points(const double *x, const double *y,
+                                                     const double *e, int n)
+{
+    jam_protocol_trend_fit f = {NAN, NAN, NAN, 0};
+    double *xs = malloc((size_t)(n > 0 ? n : 1) * 3 * sizeof *xs);
+    if (!xs)
+        return f;
+    double *ys = xs + n, *ws = ys + n;
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        if (isfinite(x[i]) && x[i] != 0 && isfinite(y[i]) && isfinite(e[i]) && e[i] > 0) {
+            xs[m] = x[i];
+            ys[m] = y[i];
+            ws[m++] = 1.0 / (e[i] * e[i]);
+        }
+    f.n = m;
+    double c1, cov11, sumsq;
+    if (m >= 1 && gsl_fit_wmul(xs, 1, ws, 1, ys, 1, (size_t)m, &c1, &cov11, &sumsq) == 0) {
+        f.slope = c1;
+        f.chi2_dof = m > 1 ? sumsq / (m - 1) : NAN;
+        f.slope_se = sqrt(cov11) * (m > 1 && f.chi2_dof > 1 ? sqrt(f.chi2_dof) : 1.0);
+    }
+    free(xs);
+    return f;
+}
+
+static int same(double a, double b) { return a == b || fabs(a - b) <= 1e-12 * fabs(a); }
+
+jam_status jam_protocol_trend_write(const char *in, const char *xcol, const char *out)
+{
+    jam_tsv_table t = {0};
+    jam_status st = jam_tsv_table_read(in, &t);
+    if (st)
+        return st;
+    int cmu, cp, cx, cd[NQ], cde[NQ];
+    st = jam_tsv_table_require_col(&t, in, "mu", &cmu);
+    if (!st) st = jam_tsv_table_require_col(&t, in, "p_target", &cp);
+    if (!st) st = jam_tsv_table_require_col(&t, in, xcol, &cx);
+    for (int q = 0; q < NQ && !st; q++) {
+        char name[32];
+        snprintf(name, sizeof name, "d%s", qname[q]);
+        st = jam_tsv_table_require_col(&t, in, name, &cd[q]);
+        snprintf(name, sizeof name, "d%s_se", qname[q]);
+        if (!st) st = jam_tsv_table_require_col(&t, in, name, &cde[q]);
+    }
+    enum { NC = 4 + 3 * NQ };
+    const char *names[NC], *docs[NC];
+    char nbuf[3 * NQ][32], dbuf[3 * NQ][200];
+    names[0] = "mu"; docs[0] = "1, Coulomb friction coefficient";
+    names[1] = "p_target"; docs[1] = "E<d>, target pressure";
+    names[2] = "x_ref"; docs[2] = "the reference's value of the parameter (its row: differences all 0)";
+    names[3] = "n_levels"; docs[3] = "1, variants at this point besides the reference";
+    for (int q = 0; q < NQ; q++) {
+        const char *fn[3] = {"%s_slope", "%s_slope_se", "%s_chi2_dof"};
+        const char *fd[3] = {"1, change of %s per decade of the parameter (weighted fit of the paired differences through 0)",
+                             "1, its error (scaled by sqrt(chi2/dof) when that exceeds 1)",
+                             "1, chi2 per degree of freedom of that fit (nan with one variant)"};
+        for (int m = 0; m < 3; m++) {
+            snprintf(nbuf[3 * q + m], sizeof nbuf[0], fn[m], qname[q]);
+            snprintf(dbuf[3 * q + m], sizeof dbuf[0], fd[m], qname[q]);
+            names[4 + 3 * q + m] = nbuf[3 * q + m];
+            docs[4 + 3 * q + m] = dbuf[3 * q + m];
+        }
+    }
+    int n = t.nrows;
+    double *x = st ? NULL : malloc((size_t)(n ? n : 1) * 3 * sizeof *x);
+    int *done = st ? NULL : calloc((size_t)(n ? n : 1), sizeof *done);
+    if (!st && (!x || !done)) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    jam_tsv_writer w = {0};
+    if (!st) st = jam_tsv_open(&w, out);
+    if (!st) {
+        jam_tsv_comment(&w, "tool: jam_protocol_trend");
+        jam_tsv_comment(&w, "code_version: %s", jam_code_version());
+        jam_tsv_input(&w, "inputs", in, "");
+        jam_tsv_comment(&w, "parameter: %s (per decade: log10 of it over the reference's)", xcol);
+        jam_tsv_columns(&w, NC, names, docs);
+    }
+    for (int r = 0; r < n && !st; r++) {
+        if (done[r]) continue;
+        double mu = jam_tsv_table_get(&t, r, cmu), p = jam_tsv_table_get(&t, r, cp);
+        int ref = -1, nref = 0, rows[4096], nr = 0;
+        for (int k = r; k < n && nr < 4096; k++) {
+            if (!same(jam_tsv_table_get(&t, k, cmu), mu) || !same(jam_tsv_table_get(&t, k, cp), p))
+                continue;
+            done[k] = 1;
+            int is_ref = 1;
+            for (int q = 0; q < NQ; q++)
+                is_ref = is_ref && jam_tsv_table_get(&t, k, cd[q]) == 0 &&
+                         jam_tsv_table_get(&t, k, cde[q]) == 0;
+            if (is_ref) ref = k, nref++;
+            else rows[nr++] = k;
+        }
+        if (nref != 1) {
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s: mu = %g, p = %g: %d reference rows (all differences 0), "
+                          "expected 1 (a paired jam_protocol_table table?)", in, mu, p, nref);
+            break;
+        }
+        double xref = jam_tsv_table_get(&t, ref, cx);
+        double row[NC] = {mu, p, xref, nr};
+        for (int k = 0; k < nr && !st; k++) {
+            double xv = jam_tsv_table_get(&t, rows[k], cx);
+            if (!(xv > 0) || !(xref > 0))
+                st = JAM_FAIL(JAM_ERR_INPUT, "%s: %s = %g: the parameter must be positive (decades)",
+                              in, xcol, xv > 0 ? xref : xv);
+            x[k] = log10(xv / xref);
+        }
+        for (int q = 0; q < NQ && !st; q++) {
+            double *y = x + n, *e = y + n;
+            for (int k = 0; k < nr; k++) {
+                y[k] = jam_tsv_table_get(&t, rows[k], cd[q]);
+                e[k] = jam_tsv_table_get(&t, rows[k], cde[q]);
+            }
+            jam_protocol_trend_fit f = jam_protocol_trend_fit_points(x, y, e, nr);
+            row[4 + 3 * q] = f.slope;
+            row[5 + 3 * q] = f.slope_se;
+            row[6 + 3 * q] = f.chi2_dof;
+        }
+        if (!st) jam_tsv_row(&w, row);
+    }
+    if (w.f) {
+        if (st) jam_tsv_abort(&w);
+        else st = jam_tsv_commit(&w);
+    }
+    free(x);
+    free(done);
+    jam_tsv_table_free(&t);
+    return st;
+}
