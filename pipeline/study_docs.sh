@@ -11,37 +11,7 @@
 set -euo pipefail
 [ $# -eq 2 ] && { [ "$1" = cost ] || [ "$1" = damping ]; } && [ -r "$2" ] \
     || { echo "usage: study_docs.sh cost|damping TABLE.tsv" >&2; exit 2; }
-awk -F'\t' -v kind="$1" -v file="$2" '
-function need(names,    n, k, i) {
-    n = split(names, k, " ")
-    for (i = 1; i <= n; i++) if (!(k[i] in c)) {
-        print "study_docs.sh: " file ": no column " k[i] > "/dev/stderr"; bad = 1; exit 3 }
-}
-function v(name) { return $c[name] }
-# a power of ten as 10⁻³, anything else as %g
-function num(x,    e, r, s, sup, d, i, out) {
-    if (x <= 0 || (x >= 0.01 && x < 1000)) return sprintf("%g", x)
-    e = log(x) / log(10); r = int(e + (e < 0 ? -0.5 : 0.5))
-    if (e - r > 1e-9 || r - e > 1e-9) return sprintf("%g", x)
-    s = sprintf("%d", r)
-    split("⁰ ¹ ² ³ ⁴ ⁵ ⁶ ⁷ ⁸ ⁹", sup, " "); out = "10"
-    for (i = 1; i <= length(s); i++) { d = substr(s, i, 1); out = out (d == "-" ? "⁻" : sup[d + 1]) }
-    return out
-}
-function pm(x, se, f) {   # mean ± s.e. with format f; the mean alone without an s.e.
-    if (x == "nan") return "—"
-    if (se == "nan") return sprintf(f, x)
-    if (x + 0 == 0 && se + 0 == 0) return "0"
-    return sprintf(f " ± " f, x, se)
-}
-function minus(s) { gsub(/-/, "−", s); return s }
-function dpm(x, se, f,    m) {   # a signed difference ± s.e.; no sign where it rounds to zero
-    if (x == "nan") return "—"
-    if (x + 0 == 0 && se + 0 == 0) return "0"
-    m = sprintf(f, x < 0 ? -x : x)
-    return minus((m ~ /^[0.]*$/ ? "" : x < 0 ? "-" : "+") m " ± " sprintf(f, se))
-}
-function conv(s) { return v("n_dropped") > 0 ? s " (" v("n_real") " of " v("n_real") + v("n_dropped") ")" : s }
+awk -F'\t' -v kind="$1" -v file="$2" -v tool=study_docs.sh -f pipeline/docs_fmt.awk -f /dev/fd/3 "$2" 3<<'AWK'
 /^#/ { next }
 !h {
     for (i = 1; i <= NF; i++) c[$i] = i; h = 1
@@ -73,4 +43,5 @@ kind == "damping" {
         conv(pm(v("z"), v("z_se"), "%.3f")), pm(v("n_m"), v("n_m_se"), "%.3f"), pm(v("f_m"), v("f_m_se"), "%.3f"),
         pm(v("phi_pR"), v("phi_pR_se"), "%.4f"), pm(v("iso"), v("iso_se"), "%.3f"), v("cpu_s")
 }
-END { if (bad) exit 3 }' "$2"
+END { if (bad) exit 3 }
+AWK

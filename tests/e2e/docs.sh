@@ -67,6 +67,25 @@ refuse "a renderer that fails" "bad.md:1: 'pipeline/study_docs.sh damping $tmp/n
     "<!-- make docs: pipeline/study_docs.sh damping $tmp/none.tsv -->" "<!-- end make docs -->"
 [ ! -e "$tmp/x" ] && ok "no command of a refused page ran" || bad "a refused page ran a command"
 
+# ---- the protocol study's renderer (pipeline/protocol_docs.sh) ----------------
+Q=$tmp/rate.tsv
+{ echo "# tool: jam_protocol_table"
+  printf '%s\t' N inv_N omega0 damp_initial damp_final mu p_target n_real n_dropped d d_se z z_se n_m n_m_se \
+      phi_pR phi_pR_se n_pairs dd dd_se dz dz_se dn_m dn_m_se dphi_pR dphi_pR_se n_real_needed; echo cpu_s
+  printf '500\t0.002\t0.06\t0.1\t0.1\t0.1\t5e-06\t8\t0\t0.2\t0.03\t3.7\t0.01\t0.5\t0.02\t0.82\t0.001\t8\t0\t0\t0\t0\t0\t0\t0\t0\t8\t20\n'
+  printf '500\t0.002\t0.6\t0.1\t0.1\t0.1\t5e-06\t7\t1\t0.1\t0.03\t3.7\t0.01\t0.6\t0.02\t0.82\t0.001\t7\t-0.1\t0.02\t0\t0.01\t0.1\t0.02\t-0.0012\t0.0004\t9\t30\n'
+} > "$Q"
+out=$(pipeline/protocol_docs.sh rate "$Q")
+grep -q '^| 0.1 | 5e-06 | 0.06 | 0.200 ± 0.030 | ref | 3.700 ± 0.010 | 0.500 ± 0.020 | 0.8200 ± 0.0010 | ref | 8 | 8 | 20.0 |$' <<< "$out" \
+    && ok "protocol_docs.sh rate: the reference row says ref" || bad "protocol_docs.sh rate: $out"
+grep -q '| 0.6 | 0.100 ± 0.030 | −0.100 ± 0.020 | 3.700 ± 0.010 (7 of 8) |.*| −0.0012 ± 0.0004 | 7 | 9 | 30.0 |$' <<< "$out" \
+    && ok "protocol_docs.sh rate: a variant's paired differences, signs as U+2212, a dropped realization said" \
+    || bad "protocol_docs.sh rate variant: $out"
+cut -f 1-9 "$Q" > "$tmp/short.tsv"
+pipeline/protocol_docs.sh rate "$tmp/short.tsv" > /dev/null 2> "$tmp/err"; rc=$?
+[ $rc = 3 ] && grep -q "protocol_docs.sh: $tmp/short.tsv: no column d" "$tmp/err" \
+    && ok "protocol_docs.sh: a missing column -> exit 3, named" || bad "protocol_docs.sh missing column: exit $rc $(cat "$tmp/err")"
+
 # ---- the real docs -------------------------------------------------------------
 size=$(wc -c < README.md)
 [ "$size" -le 8000 ] && ok "README.md is $size bytes (<= 8000; detail goes to docs/)" || bad "README.md is $size bytes, over 8000"

@@ -1,0 +1,35 @@
+# docs_fmt.awk — the number formats of the docs' tables, shared by the
+# renderers of `make docs` (pipeline/study_docs.sh, pipeline/protocol_docs.sh):
+# mean ± s.e., signed differences, powers of ten as 10⁻³.  The caller's
+# program sets c[name] = column index from the header row, `file` and `tool`
+# (the renderer's name, for messages).
+function need(names,    n, k, i) {
+    n = split(names, k, " ")
+    for (i = 1; i <= n; i++) if (!(k[i] in c)) {
+        print tool ": " file ": no column " k[i] > "/dev/stderr"; bad = 1; exit 3 }
+}
+function v(name) { return $c[name] }
+# a power of ten as 10⁻³, anything else as %g
+function num(x,    e, r, s, sup, d, i, out) {
+    if (x <= 0 || (x >= 0.01 && x < 1000)) return sprintf("%g", x)
+    e = log(x) / log(10); r = int(e + (e < 0 ? -0.5 : 0.5))
+    if (e - r > 1e-9 || r - e > 1e-9) return sprintf("%g", x)
+    s = sprintf("%d", r)
+    split("⁰ ¹ ² ³ ⁴ ⁵ ⁶ ⁷ ⁸ ⁹", sup, " "); out = "10"
+    for (i = 1; i <= length(s); i++) { d = substr(s, i, 1); out = out (d == "-" ? "⁻" : sup[d + 1]) }
+    return out
+}
+function pm(x, se, f) {   # mean ± s.e. with format f; the mean alone without an s.e.
+    if (x == "nan") return "—"
+    if (se == "nan") return minus(sprintf(f, x))
+    if (x + 0 == 0 && se + 0 == 0) return "0"
+    return minus(sprintf(f " ± " f, x, se))
+}
+function minus(s) { gsub(/-/, "−", s); return s }
+function dpm(x, se, f,    m) {   # a signed difference ± s.e.; no sign where it rounds to zero
+    if (x == "nan") return "—"
+    if (x + 0 == 0 && se + 0 == 0) return "0"
+    m = sprintf(f, x < 0 ? -x : x)
+    return minus((m ~ /^[0.]*$/ ? "" : x < 0 ? "-" : "+") m " ± " sprintf(f, se))
+}
+function conv(s) { return v("n_dropped") > 0 ? s " (" v("n_real") " of " v("n_real") + v("n_dropped") ")" : s }
