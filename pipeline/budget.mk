@@ -49,3 +49,8 @@ $(BUDGET_DIR)/budget.pdf $(BUDGET_DIR)/budget.png &: figures/budget.gp figures/c
 
 .PHONY: budget
 budget: $(addprefix $(BUDGET_DIR)/,budget.tsv curves.tsv budget.pdf budget.png)
+
+# The budget's tables and figure into results/budget/ (the input of make docs)
+.PHONY: publish-budget
+publish-budget: $(addprefix $(BUDGET_DIR)/,budget.tsv curves.tsv budget.pdf budget.png)
+	pipeline/publish_study.sh results/budget $^ -- make BUILD=$(BUILD) DATA=$(DATA) BUDGET_RESULTS=$(BUDGET_RESULTS) budget

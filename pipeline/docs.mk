@@ -10,6 +10,7 @@
 #                    a results/ table changed without `make docs` fails)
 #   make publish-studies  the tables of `make cost damping` (under $(DATA))
 #                    into results/cost/ and results/damping/
+#   (make publish-protocol, publish-budget: pipeline/protocol.mk, budget.mk)
 # Renderers: pipeline/study_docs.sh (cost, damping), pipeline/verify_table.sh
 # (the verdict tables).  results/paper/ is published by pipeline/results.mk.
 DOCS_MD := README.md $(sort $(wildcard docs/*.md))
@@ -23,3 +24,4 @@ STUDY_PUBLISH_CMD = make -j2 BUILD=$(BUILD) DATA=$(DATA) cost damping
 publish-studies: $(COST_DIR)/cost.tsv $(DAMP_DIR)/damping.tsv
 	pipeline/publish_study.sh results/cost $(COST_DIR)/cost.tsv $(STUDY_PUBLISH_CMD)
 	pipeline/publish_study.sh results/damping $(DAMP_DIR)/damping.tsv $(STUDY_PUBLISH_CMD)
+

@@ -93,6 +93,12 @@ PROTOCOL_OUTPUTS := $(addprefix $(PROTOCOL_DIR)/,rate.tsv drag.tsv size.tsv size
                       protocol.pdf protocol.png protocol_size.pdf protocol_size.png)
 protocol: $(PROTOCOL_OUTPUTS)
 
+# The study's tables and figures into results/protocol/ (the input of make docs)
+.PHONY: publish-protocol
+PROTOCOL_PUBLISH_CMD = make -j2 BUILD=$(BUILD) DATA=$(DATA) $(if $(filter 1,$(PROTOCOL_N2000)),PROTOCOL_N2000=1 )protocol
+publish-protocol: $(PROTOCOL_OUTPUTS)
+	pipeline/publish_study.sh results/protocol $(PROTOCOL_OUTPUTS) -- $(PROTOCOL_PUBLISH_CMD)
+
 # The cost before the run: jam_plan on every scene (the logs of every scene
 # run so far under DATA, as `make plan`, and PROTOCOL_PLAN_EVENTS), the
 # rate and drag scenes scaled by their measured cost ratio to the reference

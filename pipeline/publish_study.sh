@@ -1,33 +1,50 @@
 #!/usr/bin/env bash
-# publish_study.sh DEST TABLE.tsv COMMAND... — a study table (make cost,
-# make damping) into results/<study>/ of the repository, the input of
-# `make docs` (pipeline/docs.mk): DEST/TABLE and DEST/PROVENANCE with the
-# command that made it, the commit (and whether src/ or pipeline/ had
-# uncommitted changes), the code versions the table names, and the CPU its
-# packings took (sum over distinct level/variant and point of cpu_s x
-# packings).  DEST is built beside itself and swapped in whole.
-# Exit: 0 ok, 2 usage, 3 no such table.
+# publish_study.sh DEST TABLE.tsv COMMAND...
+# publish_study.sh DEST FILE... -- COMMAND...
+# — a study's tables (make cost, make damping, make protocol; with `--`
+# several files, figures too) into results/<study>/ of the repository, the
+# input of `make docs` (pipeline/docs.mk): DEST/FILE... and DEST/PROVENANCE
+# with the command that made them, the commit (and whether src/ or pipeline/
+# had uncommitted changes), the code versions the tables name, and the CPU
+# their packings took (sum of cpu_s x packings over the tables' distinct
+# rows: a row is its level, else its N, omega0 and drags, with mu and p; a
+# scene in two tables counts once).  DEST is built beside itself and swapped
+# in whole.
+# Exit: 0 ok, 2 usage, 3 no such file.
 set -euo pipefail
-[ $# -ge 3 ] || { echo "usage: publish_study.sh DEST TABLE.tsv COMMAND..." >&2; exit 2; }
-dest=$1 table=$2
-shift 2
-[ -s "$table" ] || { echo "publish_study.sh: $table: missing or empty" >&2; exit 3; }
+usage() { echo "usage: publish_study.sh DEST TABLE.tsv COMMAND... | DEST FILE... -- COMMAND..." >&2; exit 2; }
+[ $# -ge 3 ] || usage
+dest=$1
+shift
+files=()
+if printf '%s\n' "$@" | grep -qx -- --; then
+    while [ "$1" != -- ]; do files+=("$1"); shift; done
+    shift
+else
+    files=("$1")
+    shift
+fi
+[ ${#files[@]} -ge 1 ] && [ $# -ge 1 ] || usage
+for f in "${files[@]}"; do [ -s "$f" ] || { echo "publish_study.sh: $f: missing or empty" >&2; exit 3; }; done
+tables=()
+for f in "${files[@]}"; do case $f in *.tsv) tables+=("$f") ;; esac; done
 new="$dest.new.$$" old="$dest.old.$$"
 trap 'rm -rf "$new" "$old"' EXIT
 mkdir -p "$new"
-cp -p "$table" "$new/"
+cp -p "${files[@]}" "$new/"
 dirty=$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')
-cpu=$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-    { k = (("level" in c) ? $c["level"] : $1) "|" $c["mu"] "|" $c["p_target"]   # a level of two series once
-      if (!(k in seen)) { seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
-    END { printf "%.0f", s }' "$table")
+cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+    { id = ("level" in c) ? $c["level"] : (("N" in c) ? $c["N"] "|" $c["omega0"] "|" $c["damp_initial"] "|" $c["damp_final"] : $1)
+      k = id "|" $c["mu"] "|" $c["p_target"]   # a scene of two series or tables once
+      if (("cpu_s" in c) && !(k in seen)) { seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
+    END { printf "%.0f", s }' "${tables[@]}")
 {
-  echo "table: $(basename "$table")"
+  echo "files: $(for f in "${files[@]}"; do basename "$f"; done | tr '\n' ' ' | sed 's/ $//')"
   echo "command: $*"
   echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$dirty"
-  echo "code versions: $(grep '^# scene ' "$table" | sed 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/' | tr '\n' ';' | sed 's/;$//')"
-  echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the table's rows)"
+  echo "code versions: $(cat "${tables[@]}" | grep '^# scene ' | sed 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/' | tr '\n' ';' | sed 's/;$//')"
+  echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"
 } > "$new/PROVENANCE"
 if [ -e "$dest" ]; then mv "$dest" "$old"; fi
 mv "$new" "$dest"
-echo "publish: $table in $dest"
+echo "publish: ${files[*]} in $dest"
