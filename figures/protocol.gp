@@ -61,7 +61,8 @@ do for [pass = 1:2] {
         set tics font ",8"
         set xlabel XL(q) offset 0, 0.4 font ",9"; set ylabel YL(q) offset 1.2, 0 font ",9"
         set errorbars small
-        set label 1 "(".word("a b c d", q).")" at graph 0.04, 0.92 font ",9" front
+        # above the frame's top left corner: inside, it sat on the curves
+        set label 1 "(".word("a b c d", q).")" at graph 0, graph 1.05 left font ",9" front
         set arrow 1 from XDEF(q), graph 0 to XDEF(q), graph 1 nohead dt 3 lw 0.8 lc rgb "#888888" back
         set key off
         plot for [i = 1:NMU] for [j = 1:NP] _t \

@@ -54,13 +54,16 @@ do for [pass = 1:2] {
         set errorbars small
         set label 1 "(".word("a b", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
+        # a row of this mu at the lowest pressure (x and y both undefined
+        # elsewhere, so that the other pressures do not widen the y range)
+        at_lo(i) = near(column("mu"), MUV[i]) && near(column("p_target"), PLO)
         plot for [i = 1:NMU] ZERO using (near(column("mu"), MUV[i]) ? column("inv_N") : NaN):(column(_y."0")):(column(_y."0_se")) \
                  with yerrorbars pt 7 ps 0.6 lc rgb mucol(MUV[i]) notitle, \
              for [i = 1:NMU] ZERO using (near(column("mu"), MUV[i]) ? column("inv_N") : NaN):(column(_y."0")) \
                  with lines lw 0.8 lc rgb mucol(MUV[i]) notitle, \
-             for [i = 1:NMU] SIZE using (near(column("mu"), MUV[i]) && near(column("p_target"), PLO) ? column("inv_N") : NaN):(column(_y)):(column(_y."_se")) \
+             for [i = 1:NMU] SIZE using (at_lo(i) ? column("inv_N") : NaN):(at_lo(i) ? column(_y) : NaN):(column(_y."_se")) \
                  with yerrorbars pt 6 ps 0.6 lc rgb mucol(MUV[i]) notitle, \
-             for [i = 1:NMU] SIZE using (near(column("mu"), MUV[i]) && near(column("p_target"), PLO) ? column("inv_N") : NaN):(column(_y)) \
+             for [i = 1:NMU] SIZE using (at_lo(i) ? column("inv_N") : NaN):(at_lo(i) ? column(_y) : NaN) \
                  with lines lw 0.8 dt 2 lc rgb mucol(MUV[i]) notitle
     }
     reset
