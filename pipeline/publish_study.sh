@@ -36,7 +36,8 @@ dirty=$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncomm
 cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
     { id = ("level" in c) ? $c["level"] : (("N" in c) ? $c["N"] "|" $c["omega0"] "|" $c["damp_initial"] "|" $c["damp_final"] : $1)
       k = id "|" $c["mu"] "|" $c["p_target"]   # a scene of two series or tables once
-      if (("cpu_s" in c) && !(k in seen)) { seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
+      if (("cpu_s" in c) && ("n_real" in c) && $c["cpu_s"] != "nan" && !(k in seen)) {
+          seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
     END { printf "%.0f", s }' "${tables[@]}")
 {
   echo "files: $(for f in "${files[@]}"; do basename "$f"; done | tr '\n' ' ' | sed 's/ $//')"
