@@ -14,13 +14,15 @@
 BUDGET_RESULTS ?= results/paper_first3
 BUDGET_DIR     := $(DATA)/budget
 # KNOB:SETTING:DIR:REF_DIR[:unpaired]; SETTING default: the paper grid's own
-# setting, against the more expensive reference
+# setting, against the more expensive reference; N = 2000 with
+# PROTOCOL_N2000=1 (as make protocol)
 BUDGET_KNOBS   := dt:default:$(DATA)/cost_default:$(DATA)/cost_dt01 \
                   dt:0.04:$(DATA)/cost_dt04:$(DATA)/cost_dt01 \
                   stopping:default:$(DATA)/cost_default:$(DATA)/cost_tight \
                   stopping:loose:$(DATA)/cost_loose:$(DATA)/cost_tight \
                   N:500:$(DATA)/protocol_n500:$(DATA)/protocol_n1000:unpaired \
-                  N:250:$(DATA)/protocol_n250:$(DATA)/protocol_n1000:unpaired
+                  N:250:$(DATA)/protocol_n250:$(DATA)/protocol_n1000:unpaired \
+                  $(if $(filter 1,$(PROTOCOL_N2000)),N:2000:$(DATA)/protocol_n2000:$(DATA)/protocol_n1000:unpaired)
 budget_dirs    = $(sort $(foreach k,$(1),$(word 3,$(subst :, ,$(k))) $(word 4,$(subst :, ,$(k)))))
 BUDGET_INPUTS  := $(foreach d,$(call budget_dirs,$(BUDGET_KNOBS)),$(d)/realizations.tsv $(d)/events.jsonl)
 
