@@ -310,8 +310,12 @@ static void provenance(jam_tsv_writer *w, const jam_budget *b)
 {
     jam_tsv_comment(w, "tool: jam_budget");
     jam_tsv_comment(w, "code_version: %s", jam_code_version());
-    jam_tsv_input(w, "verify", b->verify_path, "");
-    jam_tsv_input(w, "scene_cost", b->cost_path, "");
+    /* As given, not relative to the output: they are published results of
+     * the repository (results/<scene>/), while the output lies in a data
+     * folder that may be anywhere; a path from one to the other would name
+     * the machine's folders. */
+    jam_tsv_comment(w, "verify: %s", b->verify_path);
+    jam_tsv_comment(w, "scene_cost: %s", b->cost_path);
     jam_tsv_comment(w, "realizations: %d (smallest done of scene_cost)", b->cost.k);
     jam_tsv_comment(w, "cpu_per_realization_s: %.10g (cpu_done_s / realizations)", b->cost.cpu_per_real);
     for (int i = 0; i < b->nk; i++) {

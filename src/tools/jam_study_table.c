@@ -105,7 +105,12 @@ int main(int argc, char **argv)
         return fail(st);
     }
     jam_tsv_comment(&w, "tool: jam_study_table %s", argv[1]);
-    jam_tsv_comment(&w, "build: %s", dir);
+    /* the scenes' folder relative to the table ("DIR/.": relpath.h keeps the
+     * last name as given, so the folder itself must be the parent), not the
+     * machine's path */
+    char build_dir[4096];
+    snprintf(build_dir, sizeof build_dir, "%s/.", dir);
+    jam_tsv_input(&w, "build", build_dir, "");
     char joined[8192] = "";
     for (int a = 0; a < na; a++)
         snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s%s", a ? " " : "", arg[a]);

@@ -123,8 +123,10 @@ order=$(awk -F'\t' '/^#/ { next } !h { h = 1; next } { printf "%s/%s ", $4, $2 }
 [ "$order" = "0.001/lvl 0.001/ref 0.1/lvl 0.1/ref " ] && ok "cost: rows by point (ascending mu), then level" \
     || bad "cost: row order '$order'"
 grep -q '^# scene lvl: code_version: src-aaaa' "$C" && ok "cost: provenance line" || bad "cost: no provenance line for lvl"
-CT -b "$B" -o "$tmp/c2.tsv" tol:lvl:ref tol:ref:ref && cmp -s "$C" "$tmp/c2.tsv" \
+CT -b "$B" -o "$out/c2.tsv" tol:lvl:ref tol:ref:ref && cmp -s "$C" "$out/c2.tsv" \
     && ok "cost: same bytes twice" || bad "cost: output differs between two runs"
+grep -q "^# build: \.\./build/\.$" "$C" && ok "cost: the scenes' folder named relative to the table (no machine path)" \
+    || bad "cost: build line $(grep "^# build:" "$C")"
 
 # the bytes of the awk script this tool replaced (pipeline/cost_table.sh of
 # 0fd2c4d) on this tree, but the tool line (and the build folder, a temporary)

@@ -91,6 +91,11 @@ size=$(wc -c < README.md)
 [ "$size" -le 8000 ] && ok "README.md is $size bytes (<= 8000; detail goes to docs/)" || bad "README.md is $size bytes, over 8000"
 nblocks=$(cat README.md docs/*.md | grep -c '^<!-- make docs: ')
 [ "$nblocks" -ge 3 ] && ok "README.md and docs/*.md hold $nblocks generated blocks" || bad "only $nblocks generated blocks in the docs"
+# a published table names its inputs relative to itself or to the
+# repository, never by this machine's folders (a clone has none of them)
+leak=$(grep -nE '^# [a-z_ ]+: (/|(\.\./){3,})' results/*/*.tsv | head -3)
+[ -z "$leak" ] && ok "results/*/*.tsv: no input named by an absolute or out-of-tree path" \
+    || bad "results tables point outside the repository: $leak"
 # (the command of `make docs-check`, pipeline/docs.mk, without the make: the
 # includes of the Makefile would build the tools first)
 "$R" --check README.md docs/*.md > "$tmp/out" 2>&1 \
