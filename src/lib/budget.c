@@ -230,11 +230,6 @@ void jam_budget_knob_free(jam_budget_knob *k)
     k->loaded = 0;
 }
 
-/* the columns of a jam_protocol_table_point_row row (protocol_table.h) */
-#define R_NREAL 7
-#define R_NPAIRS (JAM_PROTOCOL_TABLE_NFIX + 2 * JAM_PROTOCOL_TABLE_NQ)
-#define R_DIFF(q) (R_NPAIRS + 1 + 2 * (q))
-#define R_CPU (JAM_PROTOCOL_TABLE_NCOLS - 1)
 
 jam_status jam_budget_knob_effect(const jam_budget_knob *k, const char *name, jam_budget_effect *ef)
 {
@@ -261,12 +256,12 @@ jam_status jam_budget_knob_effect(const jam_budget_knob *k, const char *name, ja
     free(dv);
     ef->mu = pt->mu;
     ef->p_target = pt->p_target;
-    ef->n_pairs = row[R_NPAIRS];
-    ef->n_real = row[R_NREAL];
-    ef->effect = row[R_DIFF(q)];
-    ef->effect_se = row[R_DIFF(q) + 1];
-    ef->cpu_s = row[R_CPU];
-    ef->ref_cpu_s = rrow[R_CPU];
+    ef->n_pairs = row[JAM_PROTOCOL_TABLE_COL_N_PAIRS];
+    ef->n_real = row[JAM_PROTOCOL_TABLE_COL_N_REAL];
+    ef->effect = row[JAM_PROTOCOL_TABLE_COL_DIFF(q)];
+    ef->effect_se = row[JAM_PROTOCOL_TABLE_COL_DIFF_SE(q)];
+    ef->cpu_s = row[JAM_PROTOCOL_TABLE_COL_CPU];
+    ef->ref_cpu_s = rrow[JAM_PROTOCOL_TABLE_COL_CPU];
     ef->cpu_ratio = ef->cpu_s / ef->ref_cpu_s;
     ef->measured = !isnan(ef->effect) || !isnan(ef->effect_se);
     return JAM_OK;

@@ -38,6 +38,16 @@
  * its error (NFIX + 2 NQ + 1 + 2q, ... + 1); n_real_needed; cpu_s. */
 #define JAM_PROTOCOL_TABLE_NFIX 9
 #define JAM_PROTOCOL_TABLE_NCOLS (JAM_PROTOCOL_TABLE_NFIX + 4 * JAM_PROTOCOL_TABLE_NQ + 3)
+/* the columns of such a row by name, for the callers of
+ * jam_protocol_table_point_row */
+#define JAM_PROTOCOL_TABLE_COL_N_REAL 7
+#define JAM_PROTOCOL_TABLE_COL_MEAN(q) (JAM_PROTOCOL_TABLE_NFIX + 2 * (q))
+#define JAM_PROTOCOL_TABLE_COL_SE(q) (JAM_PROTOCOL_TABLE_NFIX + 2 * (q) + 1)
+#define JAM_PROTOCOL_TABLE_COL_N_PAIRS (JAM_PROTOCOL_TABLE_NFIX + 2 * JAM_PROTOCOL_TABLE_NQ)
+#define JAM_PROTOCOL_TABLE_COL_DIFF(q) (JAM_PROTOCOL_TABLE_COL_N_PAIRS + 1 + 2 * (q))
+#define JAM_PROTOCOL_TABLE_COL_DIFF_SE(q) (JAM_PROTOCOL_TABLE_COL_N_PAIRS + 2 + 2 * (q))
+#define JAM_PROTOCOL_TABLE_COL_NEEDED (JAM_PROTOCOL_TABLE_COL_N_PAIRS + 1 + 2 * JAM_PROTOCOL_TABLE_NQ)
+#define JAM_PROTOCOL_TABLE_COL_CPU (JAM_PROTOCOL_TABLE_COL_NEEDED + 1)
 
 typedef struct {
     const char *dir;                   /* DATA/<scene>, as given             */

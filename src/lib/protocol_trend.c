@@ -80,7 +80,8 @@ jam_status jam_protocol_trend_write(const char *in, const char *xcol, const char
     int n = t.nrows;
     double *x = st ? NULL : malloc((size_t)(n ? n : 1) * 3 * sizeof *x);
     int *done = st ? NULL : calloc((size_t)(n ? n : 1), sizeof *done);
-    if (!st && (!x || !done)) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    int *rows = st ? NULL : malloc((size_t)(n ? n : 1) * sizeof *rows);   /* a point's variants */
+    if (!st && (!x || !done || !rows)) st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     jam_tsv_writer w = {0};
     if (!st) st = jam_tsv_open(&w, out);
     if (!st) {
@@ -93,8 +94,8 @@ jam_status jam_protocol_trend_write(const char *in, const char *xcol, const char
     for (int r = 0; r < n && !st; r++) {
         if (done[r]) continue;
         double mu = jam_tsv_table_get(&t, r, cmu), p = jam_tsv_table_get(&t, r, cp);
-        int ref = -1, nref = 0, rows[4096], nr = 0;
-        for (int k = r; k < n && nr < 4096; k++) {
+        int ref = -1, nref = 0, nr = 0;
+        for (int k = r; k < n; k++) {
             if (!same(jam_tsv_table_get(&t, k, cmu), mu) || !same(jam_tsv_table_get(&t, k, cp), p))
                 continue;
             done[k] = 1;
@@ -103,7 +104,7 @@ jam_status jam_protocol_trend_write(const char *in, const char *xcol, const char
                 is_ref = is_ref && jam_tsv_table_get(&t, k, cd[q]) == 0 &&
                          jam_tsv_table_get(&t, k, cde[q]) == 0;
             if (is_ref) ref = k, nref++;
-            else rows[nr++] = k;
+            else rows[nr++] = k;   /* at most n: rows has n entries */
         }
         if (nref != 1) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s: mu = %g, p = %g: %d reference rows (all differences 0), "
@@ -138,6 +139,7 @@ jam_status jam_protocol_trend_write(const char *in, const char *xcol, const char
     }
     free(x);
     free(done);
+    free(rows);
     jam_tsv_table_free(&t);
     return st;
 }

@@ -427,16 +427,16 @@ double jam_sim_kinetic(const jam_sim *s)
     return 0.5 * ke;
 }
 
-/* Global drag over a half step h is applied exactly, v *= exp(-gamma h)
- * (stable for any h); returns 1 (no drag) when it is off. */
+/* The global drag gamma*t_c of the current damping stage. */
 static double stage_drag(const jam_sim *s)
 {
     return s->stage == 2 ? s->sc.damp_settle : s->stage ? s->sc.damp_final : s->sc.damp_initial;
 }
 
-static double drag_factor(const jam_sim *s, double h)
+/* Global drag DAMP over a half step h is applied exactly, v *= exp(-gamma h)
+ * (stable for any h); returns 1 (no drag) when it is off. */
+static double drag_factor(const jam_sim *s, double damp, double h)
 {
-    double damp = stage_drag(s);
     return damp > 0 ? exp(-damp / s->t_c * h) : 1.0;
 }
 
@@ -549,8 +549,9 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
     for (long k = 0; k < nsteps && !s->converged; k++) {
         choose_dt(s);
         const double h = 0.5 * s->dt;
-        const int use_drag = stage_drag(s) > 0;
-        const double f = drag_factor(s, h);
+        const double damp = stage_drag(s);
+        const int use_drag = damp > 0;
+        const double f = drag_factor(s, damp, h);
         if (s->controller)
             s->rs_dot += h * controller_accel(s);
         double vmax = s->drift(s, f, h, use_drag);

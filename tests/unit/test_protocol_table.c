@@ -17,13 +17,13 @@
 
 enum { NFIX = JAM_PROTOCOL_TABLE_NFIX, NQ = JAM_PROTOCOL_TABLE_NQ };
 /* the row's columns (protocol_table.h) */
-#define MEAN(q) (NFIX + 2 * (q))
-#define SE(q) (NFIX + 2 * (q) + 1)
-#define NPAIRS (NFIX + 2 * NQ)
-#define DIFF(q) (NPAIRS + 1 + 2 * (q))
-#define DIFF_SE(q) (NPAIRS + 2 + 2 * (q))
-#define NEEDED (NPAIRS + 1 + 2 * NQ)
-#define CPU (NEEDED + 1)
+#define MEAN(q) JAM_PROTOCOL_TABLE_COL_MEAN(q)
+#define SE(q) JAM_PROTOCOL_TABLE_COL_SE(q)
+#define NPAIRS JAM_PROTOCOL_TABLE_COL_N_PAIRS
+#define DIFF(q) JAM_PROTOCOL_TABLE_COL_DIFF(q)
+#define DIFF_SE(q) JAM_PROTOCOL_TABLE_COL_DIFF_SE(q)
+#define NEEDED JAM_PROTOCOL_TABLE_COL_NEEDED
+#define CPU JAM_PROTOCOL_TABLE_COL_CPU
 
 #define TOL 1e-12
 
