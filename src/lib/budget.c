@@ -485,8 +485,8 @@ jam_status jam_budget_write_curves(const char *out, const jam_budget *b)
     static const char *const names[] = {"headline", "way", "K", "cpu_factor", "cpu_h", "stat", "sys", "total", "t"};
     static const char *const docs[] = {
         "-, the headline (z00, n_m_small_mu)",
-        "-, how the CPU is spent: realizations (the default settings), KNOB REF (a default setting replaced "
-        "by its reference), KNOB SETTING (another setting)",
+        ("-, how the CPU is spent: realizations (the default settings), KNOB REF (a default setting replaced "
+         "by its reference), KNOB SETTING (another setting)"),
         "1, realizations of the grid",
         "1, CPU of the way per CPU of the default grid (budget.h)",
         "h, K * cpu_per_realization_s * cpu_factor / 3600",
