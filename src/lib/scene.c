@@ -57,6 +57,8 @@ static const param_row TABLE[] = {
      "global viscous drag gamma*t_c in the settling stage (settle_hold > 0)"},
     {"settle_contact", T_DBL, OFF(settle_contact), "0", "1", 0, 10, 1, NULL,
      "contact dashpot damping ratio in the settling stage (0 = damp_contact throughout)"},
+    {"drag_off", T_INT, OFF(drag_off), "0", "1", 0, 1, 1, NULL,
+     "1: once the stopping rule holds, switch the global drag off and run until it holds again (contact dashpots only; Somfai et al. 2007)"},
     {"omega0", T_DBL, OFF(omega0), "0.06", "1/t0", 1e-6, 10, 1, NULL,
      "radius controller: rs''=-4 w0 rs' - w0^2 (p/p_t - 1) rs"},
     {"controller_dt", T_DBL, OFF(controller_dt), "1", "1", 0.01, 1.9, 1, NULL,
@@ -79,6 +81,10 @@ static const param_row TABLE[] = {
      "stop: KE per grain / (F_mean delta_mean) below this"},
     {"tol_rs", T_DBL, OFF(tol_rs), "1e-9", "1/t0", 1e-16, 1, 1, NULL,
      "stop: |rs'|/rs below this"},
+    {"stop_rule", T_ENUM, OFF(stop_rule), "forces", "-", 0, 0, 1, "forces accel",
+     "forces: tol_force, tol_ke, tol_rs and an unchanged contact list; accel: every grain's acceleration below tol_accel (Somfai et al. 2005); both with tol_pressure"},
+    {"tol_accel", T_DBL, OFF(tol_accel), "1e-10", "E/(rho<d>)", 1e-20, 1, 1, NULL,
+     "stop (accel): max over grains of |a| and R|alpha|, drag included"},
     {"hold_steps", T_LONG, OFF(hold_steps), "10000", "steps", 1, 1e9, 1, NULL,
      "stop: all criteria (and an unchanged contact list) hold this many steps"},
     {"max_steps", T_LONG, OFF(max_steps), "20000000", "steps", 1, 1e12, 1, NULL,
@@ -349,6 +355,15 @@ jam_status jam_scene_validate(const jam_scene *s)
         s->settle_contact <= 0)
         return JAM_FAIL(JAM_ERR_INPUT,
                         "settle_hold %ld with damp_settle 0 and no contact damping: a packing can never come to rest",
+                        s->settle_hold);
+    if (s->drag_off && s->damp_contact <= 0)
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "drag_off 1 with damp_contact 0: without the drag nothing damps the grains");
+    if (s->drag_off && s->stop_rule != JAM_STOP_ACCEL)
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "drag_off 1 needs stop_rule accel: without the drag a rattler keeps its speed, and the forces rule's kinetic-energy test never holds");
+    if (s->drag_off && s->settle_hold > 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "drag_off 1 and settle_hold %ld: choose one last stage",
                         s->settle_hold);
     return JAM_OK;
 }

@@ -18,6 +18,9 @@
 typedef enum { JAM_LAW_HERTZ = 0, JAM_LAW_LINEAR = 1 } jam_normal_law;
 typedef enum { JAM_POLY_FLAT = 0, JAM_POLY_GAUSSIAN = 1 } jam_poly_shape;
 typedef enum { JAM_MASS_SPHERE = 0, JAM_MASS_DISK = 1 } jam_mass_model;
+/* forces: net force, torque, kinetic energy, rs rate (the project's rule);
+ * accel: every grain's acceleration (Somfai et al. 2005's rule) */
+typedef enum { JAM_STOP_FORCES = 0, JAM_STOP_ACCEL = 1 } jam_stop_rule;
 
 typedef struct {
     /* system */
@@ -40,6 +43,7 @@ typedef struct {
     double damp_settle;     /* global drag gamma * t_c, settling stage    */
     long settle_hold;       /* enter it once p held this many steps (0 = never) */
     double settle_contact;  /* contact dashpot ratio from then on (0 = as before) */
+    int drag_off;           /* 1: global drag off once the packing is made, made again */
     /* protocol */
     double omega0;          /* radius controller frequency (1/t0)         */
     double controller_dt;   /* bound on Omega_c dt of the controller       */
@@ -53,6 +57,8 @@ typedef struct {
     double tol_force;       /* max |F_i| / F_mean, max |tau_i|/(F_mean R) */
     double tol_ke;          /* KE/N / (F_mean delta_mean)                 */
     double tol_rs;          /* |rs'|/rs * t0                              */
+    int stop_rule;          /* jam_stop_rule                              */
+    double tol_accel;       /* accel: max |a_i| (translation, R*rotation)  */
     long hold_steps;        /* all must hold this long                    */
     long max_steps;         /* cap                                        */
     long checkpoint_every;  /* steps between checkpoints (0 = never)      */

@@ -427,10 +427,16 @@ double jam_sim_kinetic(const jam_sim *s)
     return 0.5 * ke;
 }
 
-/* The global drag gamma*t_c of the current damping stage. */
+/* The global drag gamma*t_c of the current damping stage (stage 3, after
+ * drag_off, has none). */
 static double stage_drag(const jam_sim *s)
 {
-    return s->stage == 2 ? s->sc.damp_settle : s->stage ? s->sc.damp_final : s->sc.damp_initial;
+    switch (s->stage) {
+    case 0: return s->sc.damp_initial;
+    case 1: return s->sc.damp_final;
+    case 2: return s->sc.damp_settle;
+    default: return 0.0;
+    }
 }
 
 /* Global drag DAMP over a half step h is applied exactly, v *= exp(-gamma h)
@@ -457,6 +463,49 @@ static double controller_accel(const jam_sim *s)
 {
     double w0 = s->sc.omega0;
     return -4.0 * w0 * s->rs_dot - w0 * w0 * (s->p_hat / s->sc.p_target - 1.0) * s->rs;
+}
+
+/* The largest acceleration of any grain, the drag included (a rattler that
+ * drifts freely has none): max over i of |F_i/m_i - gamma v_i| and, with
+ * friction, R_i |tau_i/I_i - gamma w_i|.  In simulation units, equal to the
+ * final reduced units to O(rs - 1). */
+static double max_acceleration(const jam_sim *s)
+{
+    const double gamma = stage_drag(s) / s->t_c;
+    double amax2 = 0, rmax = 0;
+    for (int i = 0; i < s->n; i++) {
+        double im = s->invm0[i] * s->m_scale;
+        double ax = s->fx[i] * im - gamma * s->vx[i];
+        double ay = s->fy[i] * im - gamma * s->vy[i];
+        double a2 = ax * ax + ay * ay;
+        if (a2 > amax2) amax2 = a2;
+        if (s->friction) {
+            double alpha = s->tq[i] * s->invI0[i] * s->I_scale - gamma * s->w[i];
+            double ar = fabs(alpha) * s->rs * s->r0[i];
+            if (ar > rmax) rmax = ar;
+        }
+    }
+    double amax = sqrt(amax2);
+    return amax > rmax ? amax : rmax;
+}
+
+/* The scene's stopping rule at this check, without the hold. */
+static int stop_criteria_hold(jam_sim *s, double ke_per, double fmean, double dmean)
+{
+    int ok = s->ncontacts > 0 && (s->stage || s->sc.damp_final <= 0);
+    if (s->sc.stop_rule == JAM_STOP_ACCEL) {
+        s->last_accel = max_acceleration(s);
+        ok = ok && s->last_accel < s->sc.tol_accel;
+    } else {
+        ok = ok && s->changes == 0 && s->last_fres < s->sc.tol_force &&
+             s->last_tres < s->sc.tol_force && ke_per < s->sc.tol_ke * fmean * dmean;
+    }
+    /* A grain's acceleration does not see a slow common inflation: the
+     * controller's own rate is checked under either rule. */
+    if (s->controller)
+        ok = ok && fabs(s->p_hat / s->sc.p_target - 1.0) < s->sc.tol_pressure &&
+             fabs(s->rs_dot) / s->rs < s->sc.tol_rs;
+    return ok;
 }
 
 static jam_status check_stop(jam_sim *s)
@@ -493,17 +542,19 @@ static jam_status check_stop(jam_sim *s)
                 return st;
         }
     }
-    int ok = s->ncontacts > 0 && s->changes == 0 &&
-             s->last_fres < s->sc.tol_force && s->last_tres < s->sc.tol_force &&
-             ke_per < s->sc.tol_ke * fmean * dmean &&
-             (s->stage || s->sc.damp_final <= 0);
-    if (s->controller)
-        ok = ok && fabs(s->p_hat / s->sc.p_target - 1.0) < s->sc.tol_pressure &&
-             fabs(s->rs_dot) / s->rs < s->sc.tol_rs;
+    int ok = stop_criteria_hold(s, ke_per, fmean, dmean);
     s->hold = ok ? s->hold + CHECK_EVERY : 0;
     s->changes = 0;
-    if (s->hold >= s->sc.hold_steps)
-        s->converged = 1;
+    if (s->hold >= s->sc.hold_steps) {
+        /* drag_off: the packing is made; without the drag it must come to
+         * rest again under its contact dashpots alone. */
+        if (s->sc.drag_off && s->stage != 3) {
+            s->stage = 3;
+            s->hold = 0;
+        } else {
+            s->converged = 1;
+        }
+    }
     return JAM_OK;
 }
 

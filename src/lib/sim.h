@@ -47,7 +47,8 @@ struct jam_sim {
     double fn_sum, delta_sum;    /* sums over contacts (mean force, overlap),  */
     int sums_due;                /* ... computed only when this is set        */
     /* damping */
-    int stage;                   /* 0: damp_initial, 1: damp_final, 2: damp_settle */
+    int stage;                   /* 0: damp_initial, 1: damp_final, 2: damp_settle,
+                                  * 3: no drag (drag_off, once the packing is made) */
     long p_hold;                 /* steps the pressure has held (stage 1 only) */
     double t_c;                  /* contact time of the smallest pair at p_t  */
     double dt_cap;               /* step bound from the target-pressure stiffness */
@@ -55,6 +56,7 @@ struct jam_sim {
     long hold;                   /* steps for which every criterion held      */
     int converged;
     double last_ke, last_fres, last_tres, last_fmean;   /* diagnostics        */
+    double last_accel;           /* max acceleration (stop_rule accel only)   */
     double m_scale, I_scale;     /* inverse mass factors at the current rs    */
     jam_force_fn forces;         /* specialised force loop, chosen once       */
     jam_drift_fn drift;          /* the step's two passes over the grains,    */

@@ -105,6 +105,10 @@ jam_status jam_sim_checkpoint_read(jam_sim *s, const jam_scene *sc, const char *
     TRY(jam_h5_get_attr_int(f, "p_hold", &p_hold));
     TRY(jam_h5_get_attr_int(f, "changes", &changes));
     TRY(jam_h5_get_attr_int(f, "controller", &controller));
+    if (stage < 0 || stage > 3) {
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: checkpoint damping stage %ld not in 0..3", path, stage);
+        goto done;
+    }
     if (n != s->n) {
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: checkpoint has %ld grains, scene %d", path, n, s->n);
         goto done;
