@@ -1,0 +1,76 @@
+# marginal.mk — `make marginal`: which of the project's choices set the
+# distance to the generalised isostaticity line d = z - 3 - n_m (issue 21;
+# docs/STUDIES.md, "The marginal line").  Study scenes, each run through the
+# scene graph (one sub-make per scene, pipeline/scene.mk, as make protocol):
+#   screen   N = 500, mu = 0.01 0.1 0.316, p = 2e-5 5e-6, 8 realizations:
+#            marginal_default and one scene per change from it, alone and
+#            combined (MARGINAL_SCREEN); all share the default seed, so every
+#            variant is paired with marginal_default realization by
+#            realization
+#   confirm  N = 1000, the paper's six pressures, the same mu: the default
+#            and the literal protocol (MARGINAL_CONFIRM), each with its own
+#            p -> 0 limit (zero.tsv), paired with marginal_n1000_default
+# -> $(DATA)/marginal/<scene>.tsv: jam_protocol_table of the scene against its
+#    reference (the reference's rows first, then the scene's, with the paired
+#    differences), <scene>_zero.tsv for the confirm scenes;
+#    marginal.tsv: the variants' rows of all of them, a scene column first
+#    (pipeline/marginal_table.sh), the input of docs/STUDIES.md.
+# `make marginal-plan` first: the predicted CPU (pipeline/protocol_plan.sh).
+# MARGINAL_SCENE_DIR (default pipeline/scenes): where the scenes are read.
+
+MARGINAL_SCENE_DIR ?= pipeline/scenes
+MARGINAL_REF       := marginal_default
+MARGINAL_SCREEN    := marginal_rescale0 marginal_dash marginal_accel marginal_dash_accel marginal_dragoff \
+                      marginal_literal marginal_literal_z0p5
+MARGINAL_CONFIRM_REF := marginal_n1000_default
+MARGINAL_CONFIRM   := marginal_n1000_literal
+# every scene once, each reference before its variants, in the order the
+# sub-makes run in: what the decision needs first (the default and the
+# literal protocol, screened, then confirmed at N = 1000), then each change
+# alone
+MARGINAL_SCENES    := $(MARGINAL_REF) marginal_literal $(MARGINAL_CONFIRM_REF) $(MARGINAL_CONFIRM) \
+                      $(filter-out marginal_literal,$(MARGINAL_SCREEN))
+MARGINAL_DIR       := $(DATA)/marginal
+
+.PHONY: marginal marginal-plan marginal-always
+marginal_submake = +$(MAKE) --no-print-directory SCENE=$* SCENE_FILE=$(MARGINAL_SCENE_DIR)/$*.scene \
+  BUILD=$(BUILD) DATA=$(DATA) STUDY_SUB=1 $@
+ifndef STUDY_SUB
+MARGINAL_ZERO := $(filter-out $(OUT)/zero.tsv,$(call pzero,$(MARGINAL_SCENES)))
+marginal-always:
+$(MARGINAL_ZERO): $(DATA)/%/zero.tsv: marginal-always | $(TOOLS) $(SIM_STAMP)
+	$(marginal_submake)
+ifneq ($(filter marginal,$(MAKECMDGOALS)),)
+  $(call protocol_order,$(MARGINAL_SCENES))
+endif
+endif
+
+$(MARGINAL_DIR):
+	mkdir -p $@
+
+# marginal_pair SCENE, REF, OPTIONS: the scene against its reference
+define marginal_pair
+$(MARGINAL_DIR)/$(1).tsv: $(call pzero,$(2) $(1)) $(PROTOCOL_TABLE) | $(MARGINAL_DIR)
+	pipeline/run_step.sh $(MARGINAL_DIR)/events.jsonl protocol_table $$@ -- \
+	  $(PROTOCOL_TABLE) -o $$@ $(3) $(call pdirs,$(2) $(1))
+endef
+$(foreach s,$(MARGINAL_SCREEN),$(eval $(call marginal_pair,$(s),$(MARGINAL_REF),)))
+$(foreach s,$(MARGINAL_CONFIRM),$(eval $(call marginal_pair,$(s),$(MARGINAL_CONFIRM_REF),--zero $(MARGINAL_DIR)/$(s)_zero.tsv)))
+$(foreach s,$(MARGINAL_CONFIRM),$(eval $(MARGINAL_DIR)/$(s)_zero.tsv: | $(MARGINAL_DIR)/$(s).tsv))
+
+MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM),$(MARGINAL_DIR)/$(s).tsv)
+$(MARGINAL_DIR)/marginal.tsv: $(MARGINAL_PAIRS) pipeline/marginal_table.sh
+	pipeline/marginal_table.sh $@ $(MARGINAL_PAIRS)
+
+MARGINAL_OUTPUTS := $(MARGINAL_DIR)/marginal.tsv $(MARGINAL_PAIRS) \
+                    $(foreach s,$(MARGINAL_CONFIRM),$(MARGINAL_DIR)/$(s)_zero.tsv)
+marginal: $(MARGINAL_OUTPUTS)
+
+.PHONY: publish-marginal
+publish-marginal: $(MARGINAL_OUTPUTS)
+	pipeline/publish_study.sh results/marginal $(MARGINAL_OUTPUTS) -- make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal
+
+PROTOCOL_PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+marginal-plan: $(BIN)/jam_plan
+	pipeline/protocol_plan.sh -b $(BIN) -d $(DATA) -s $(MARGINAL_SCENE_DIR) -r $(MARGINAL_REF) \
+	  -j $(PROTOCOL_PLAN_JOBS) -- $(MARGINAL_SCENES)
