@@ -52,8 +52,10 @@ PROTOCOL_ZERO := $(filter-out $(OUT)/zero.tsv,$(call pzero,$(PROTOCOL_SCENES)))
 protocol-always:
 $(PROTOCOL_ZERO): $(DATA)/%/zero.tsv: protocol-always | $(TOOLS) $(SIM_STAMP)
 	$(protocol_submake)
+# protocol_order SCENES: each scene's tables after the previous scene's (also
+# used by pipeline/marginal.mk)
+protocol_order = $(if $(word 2,$(1)),$(eval $(DATA)/$(word 2,$(1))/zero.tsv: | $(DATA)/$(firstword $(1))/zero.tsv)$(call protocol_order,$(wordlist 2,$(words $(1)),$(1))))
 ifneq ($(filter protocol,$(MAKECMDGOALS)),)
-  protocol_order = $(if $(word 2,$(1)),$(eval $(DATA)/$(word 2,$(1))/zero.tsv: | $(DATA)/$(firstword $(1))/zero.tsv)$(call protocol_order,$(wordlist 2,$(words $(1)),$(1))))
   $(call protocol_order,$(PROTOCOL_SCENES))
 endif
 endif
