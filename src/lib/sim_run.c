@@ -2,6 +2,7 @@
 #include "sim_run.h"
 
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -137,6 +138,44 @@ static jam_status checkpoint(run_state *r)
     return JAM_OK;
 }
 
+/* The trace's columns (jam_sim_run_opts.cone_trace): at this step, the
+ * contacts of the packing as it would be written now, those on the cone
+ * (m >= 1 - 1e-6, the n_m tolerance of the analysis) and within 1% of it
+ * (m >= 0.99), m = |F_t| / (mu F_n) over every contact with F_n > 0 (before
+ * any rattler or weak-force cut: the simulator's view, not the analysis'). */
+static const char CONE_TRACE_HEADER[] =
+    "# jam_simulate --cone-trace: contacts on the Coulomb cone during the run\n"
+    "# col step: 1, time step\n# col time: t0, simulated time\n"
+    "# col stage: 1, damping stage (0 forming, 1 quench, 2 settle, 3 no drag)\n"
+    "# col hold: steps, steps the stopping rule has held\n"
+    "# col contacts: 1, contacts with F_n > 0\n"
+    "# col on_cone: 1, contacts with m >= 1 - 1e-6\n# col near_cone: 1, contacts with m >= 0.99\n"
+    "# col ke_per: E<d>^3, kinetic energy per grain\n# col p_ratio: 1, p / p_target\n"
+    "step\ttime\tstage\thold\tcontacts\ton_cone\tnear_cone\tke_per\tp_ratio\n";
+
+static jam_status cone_trace_line(run_state *r)
+{
+    const jam_sim *s = &r->sim;
+    jam_packing pk;
+    jam_status st = jam_sim_packing(s, &pk);
+    if (st)
+        return st;
+    int nc = 0, on = 0, near = 0;
+    for (int c = 0; c < pk.nc; c++) {
+        if (!(pk.fn[c] > 0))
+            continue;
+        nc++;
+        double m = s->sc.mu > 0 ? fabs(pk.ft[c]) / (s->sc.mu * pk.fn[c]) : 0.0;
+        on += m >= 1.0 - 1e-6;
+        near += m >= 0.99;
+    }
+    jam_packing_free(&pk);
+    fprintf(r->o->cone_trace, "%ld\t%.6g\t%d\t%ld\t%d\t%d\t%d\t%.6g\t%.10g\n", s->step, s->time,
+            s->stage, s->hold, nc, on, near, jam_sim_kinetic(s) / s->n,
+            s->sc.p_target > 0 ? s->p_hat / s->sc.p_target : NAN);
+    return ferror(r->o->cone_trace) ? JAM_FAIL(JAM_ERR_IO, "writing the cone trace failed") : JAM_OK;
+}
+
 /* Steps in chunks up to the limit (a --from run counts from where it
  * started, a packing from step 0), checkpointing on the scene's schedule and
  * when asked to stop. */
@@ -146,12 +185,17 @@ static jam_status advance(run_state *r)
     jam_sim *s = &r->sim;
     const long limit = o->from ? (o->evaluate ? 0 : o->steps) : r->sc->max_steps;
     const long base = o->from ? r->start_step : 0;
+    const long chunk = o->cone_trace ? o->cone_every : STEPS_PER_CHUNK;
+    if (o->cone_trace)
+        fputs(CONE_TRACE_HEADER, o->cone_trace);
     while (!s->converged && s->step - base < limit) {
-        long todo = STEPS_PER_CHUNK - s->step % STEPS_PER_CHUNK;
+        long todo = chunk - s->step % chunk;
         if (s->step - base + todo > limit)
             todo = limit - (s->step - base);
         jam_status st = jam_sim_advance(s, todo);
         if (st)
+            return st;
+        if (o->cone_trace && (st = cone_trace_line(r)))
             return st;
         if (!o->quiet)
             progress(r, 0);

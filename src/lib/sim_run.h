@@ -30,6 +30,10 @@ typedef struct {
     int quiet;
     int report_tty;              /* report is a terminal: progress rewritten in
                                   * place every 0.5 s, else a line a minute      */
+    FILE *cone_trace;            /* NULL, or every cone_every steps a line: the
+                                  * contacts on and near the Coulomb cone (the
+                                  * packing's own count, jam_sim_cone_count)     */
+    long cone_every;             /* steps between its lines (> 0 with a trace)   */
     volatile sig_atomic_t *stop; /* set (to the signal) to stop: checkpoint and
                                   * JAM_INTERRUPTED (NULL: never)               */
     double wall0, cpu0;          /* the tool's start (jam_wall/cpu_seconds)      */

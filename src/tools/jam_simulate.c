@@ -8,6 +8,7 @@
 #include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@ static void usage(FILE *f)
     fprintf(f,
 "usage: jam_simulate --scene FILE --mu MU --p P --realization R -o OUT.h5\n"
 "                    [--checkpoint CK.h5] [--event-log LOG] [--quiet]\n"
+"                    [--cone-trace TRACE.tsv [--cone-every K]]\n"
 "       jam_simulate --scene FILE --from CONF [--vel VEL] (--evaluate | --steps K)\n"
 "                    [--mu MU] -o OUT.h5\n"
 "       jam_simulate --help-scene\n"
@@ -31,12 +33,17 @@ static void usage(FILE *f)
 "Numbers are checked as the scene table checks them (jam_scene help):\n"
 "--mu >= 0, --p in [1e-12, 1], --realization an integer in [0, 9999],\n"
 "--steps an integer >= 1; a bad one is bad input (exit 3).\n"
+"--cone-trace: every K steps (a divisor of 1000, default 100) a line of the\n"
+"contacts on the Coulomb cone (m >= 1 - 1e-6) and near it (m >= 0.99), the\n"
+"stage and the hold, into TRACE.tsv (written whole at the end; a diagnostic:\n"
+"the packing does not depend on it).\n"
 "Exit: 0 ok, 2 usage, 3 bad input, 4 I/O, 5 numerical, 6 not converged\n"
 "(file written, flagged), 7 interrupted (checkpoint written), 8 no memory.\n");
 }
 
 typedef struct {
     const char *scene, *mu, *p, *realization_text, *steps_text;
+    const char *cone_trace, *cone_every_text;
     jam_sim_run_opts run;
 } options;
 
@@ -96,9 +103,10 @@ int main(int argc, char **argv)
         {"event-log", required_argument, 0, 'l'}, {"from", required_argument, 0, 'f'},
         {"vel", required_argument, 0, 'v'}, {"evaluate", no_argument, 0, 'e'},
         {"steps", required_argument, 0, 'k'}, {"quiet", no_argument, 0, 'q'},
+        {"cone-trace", required_argument, 0, 'T'}, {"cone-every", required_argument, 0, 'E'},
         {"help", no_argument, 0, 'h'}, {"help-scene", no_argument, 0, 'H'}, {0, 0, 0, 0}};
     int c;
-    while ((c = getopt_long(argc, argv, "s:m:p:r:o:c:l:f:v:ek:qhH", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "s:m:p:r:o:c:l:f:v:ek:qT:E:hH", longopts, NULL)) != -1) {
         switch (c) {
         case 's': o.scene = optarg; break;
         case 'm': o.mu = optarg; break;
@@ -112,13 +120,15 @@ int main(int argc, char **argv)
         case 'e': run->evaluate = 1; break;
         case 'k': o.steps_text = optarg; break;
         case 'q': run->quiet = 1; break;
+        case 'T': o.cone_trace = optarg; break;
+        case 'E': o.cone_every_text = optarg; break;
         case 'h': usage(stdout); return 0;
         case 'H': jam_scene_print_help(stdout); return 0;
         default: usage(stderr); return 2;
         }
     }
     if (optind < argc || !o.scene || !run->out || (!run->from && (!o.mu || !o.p)) ||
-        (run->from && !run->evaluate && !o.steps_text)) {
+        (run->from && !run->evaluate && !o.steps_text) || (o.cone_every_text && !o.cone_trace)) {
         usage(stderr);
         return 2;
     }
@@ -145,7 +155,31 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
 
+    char trace_tmp[4096] = "";
+    if (o.cone_trace) {
+        run->cone_every = 100;
+        if (o.cone_every_text) {
+            char *end;
+            long k = strtol(o.cone_every_text, &end, 10);
+            if (*end || k <= 0 || 1000 % k != 0)
+                return fail(JAM_FAIL(JAM_ERR_INPUT, "--cone-every %s: not a divisor of 1000",
+                                     o.cone_every_text), &o);
+            run->cone_every = k;
+        }
+        snprintf(trace_tmp, sizeof trace_tmp, "%s.tmp.%ld", o.cone_trace, (long)getpid());
+        if (!(run->cone_trace = fopen(trace_tmp, "w")))
+            return fail(JAM_FAIL(JAM_ERR_IO, "%s: cannot write the cone trace", o.cone_trace), &o);
+    }
     jam_status outcome;
     st = jam_sim_run(run, &sc, &outcome);
+    if (run->cone_trace) {
+        int bad = fclose(run->cone_trace) != 0;
+        if (!st && bad)
+            st = JAM_FAIL(JAM_ERR_IO, "%s: writing the cone trace failed", o.cone_trace);
+        if (!st && rename(trace_tmp, o.cone_trace) != 0)
+            st = JAM_FAIL(JAM_ERR_IO, "%s: cannot rename the cone trace into place", o.cone_trace);
+        if (st)
+            remove(trace_tmp);
+    }
     return st ? fail(st, &o) : jam_exit_code(outcome);
 }
