@@ -180,17 +180,35 @@ static double real_value(const jam_extrapolate_input *in, int r, int x)
 /* The exponent fitted freely on the range the rule chose: means with errors
  * sigma/sqrt(n_j), sigma the pooled residual sd of the fixed-exponent fit
  * (the same estimates as least squares over every realization); the error
- * gets the same Student-t factor as X0. */
-static void free_exponent(const jam_p0fit *f, const jam_extrapolate_group *g, double *const *y,
-                          double *out_beta, double *out_se)
+ * gets the same Student-t factor as X0.  No exponent (NaN) comes with its
+ * reason in WHY (N bytes), so that the table says it and a verdict can;
+ * only running out of memory is an error. */
+static jam_status free_exponent(const jam_p0fit *f, const jam_extrapolate_group *g,
+                                double *const *y, double *out_beta, double *out_se,
+                                char *why, size_t n)
 {
     *out_beta = *out_se = NAN;
+    why[0] = '\0';
     int k = f->np;
-    if (f->status == JAM_P0_NO_DATA || f->exact || k < 3 || !(f->sigma > 0) ||
-        f->n - 3 < 1)
-        return;
+    if (f->status == JAM_P0_NO_DATA) return JAM_OK;   /* X_fit's comment says why */
+    if (f->exact) {
+        snprintf(why, n, "every realization equal: no exponent to fit");
+        return JAM_OK;
+    }
+    if (k < 3) {
+        snprintf(why, n, "%d pressures in the range: a free exponent needs 3", k);
+        return JAM_OK;
+    }
+    if (!(f->sigma > 0)) {
+        snprintf(why, n, "no scatter about the fixed-exponent fit: no error bar");
+        return JAM_OK;
+    }
+    if (f->n - 3 < 1) {
+        snprintf(why, n, "%d realizations: a free exponent needs 4 for an error bar", f->n);
+        return JAM_OK;
+    }
     double *mean = malloc(2 * (size_t)k * sizeof *mean), *se = mean ? mean + k : NULL;
-    if (!mean) return;   /* NaN: the check is not made (said by the NaN) */
+    if (!mean) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     for (int j = 0; j < k; j++) {
         double s = 0;
         for (int r = 0; r < g->nr[j]; r++) s += y[j][r];
@@ -198,12 +216,21 @@ static void free_exponent(const jam_p0fit *f, const jam_extrapolate_group *g, do
         se[j] = f->sigma / sqrt((double)g->nr[j]);
     }
     jam_fit ff;
-    if (jam_fit_power_free(k, g->p, mean, se, JAM_EXTRAPOLATE_BETA_FREE_LO,
-                           JAM_EXTRAPOLATE_BETA_FREE_HI, &ff) == JAM_OK) {
-        *out_beta = ff.par[JAM_POW_BETA];
-        *out_se = jam_student_t_975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
-    }
+    jam_status st = jam_fit_power_free(k, g->p, mean, se, JAM_EXTRAPOLATE_BETA_FREE_LO,
+                                       JAM_EXTRAPOLATE_BETA_FREE_HI, &ff);
     free(mean);
+    if (st == JAM_ERR_NOMEM) return st;
+    if (st) {
+        /* the fit's message without its " [file:line]": a table's bytes must
+         * not move when the code does */
+        const char *msg = jam_last_error(), *at = strrchr(msg, '[');
+        int len = at && at > msg ? (int)(at - msg - 1) : (int)strlen(msg);
+        snprintf(why, n, "lowest %d pressures: %.*s", k, len, msg);
+        return JAM_OK;
+    }
+    *out_beta = ff.par[JAM_POW_BETA];
+    *out_se = jam_student_t_975(f->n - 3) * ff.se[JAM_POW_BETA] / Z975;
+    return JAM_OK;
 }
 
 jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapolate_params *o,
@@ -256,7 +283,11 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
         out[JAM_EX_S_SE_BOOT] = f.x0_se_boot;
         out[JAM_EX_S_AMP] = f.amp;
         out[JAM_EX_S_AMP_SE] = f.amp_se;
-        free_exponent(&f, &g, y, &out[JAM_EX_S_BFREE], &out[JAM_EX_S_BFREE_SE]);
+        char why[300];
+        if ((st = free_exponent(&f, &g, y, &out[JAM_EX_S_BFREE], &out[JAM_EX_S_BFREE_SE], why,
+                                sizeof why)))
+            goto done;
+        if (why[0]) jam_tsv_comment(w, "%s_beta_free mu=%.10g: %s", xname[x], mu, why);
     }
 done:
     free(vals);

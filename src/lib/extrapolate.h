@@ -7,7 +7,8 @@
  *   phi_mR, dml 1/3, phi_pR 2/3; linear springs 1/2),
  * fitted over the converged realizations with the range rule and error
  * bars of p0fit.h; X_beta_free, the same law with the exponent free on the
- * same range, checks beta.  The abscissa is the target pressure p_target
+ * same range, checks beta (NaN with its reason when the data do not pick
+ * one).  The abscissa is the target pressure p_target
  * (the controller holds the measured one to 1e-4 of it, and the point and
  * realization tables are keyed by it).
  *
@@ -91,7 +92,8 @@ enum { JAM_EX_S_X0, JAM_EX_S_SE, JAM_EX_S_SE_FIT, JAM_EX_S_SE_BOOT, JAM_EX_S_AMP
 static inline int jam_extrapolate_col(int x, int s) { return 2 + x * JAM_EX_NPERX + s; }
 
 /* One output row (JAM_EXTRAPOLATE_NCOL values) for MU; each fit's reason
- * goes to W as the comment "X_fit mu=MU: ..." (W NULL: not written).  A
+ * goes to W as the comment "X_fit mu=MU: ...", and "X_beta_free mu=MU: ..."
+ * for a fit with data but no free exponent (W NULL: not written).  A
  * series that cannot be extrapolated is a row with its outcome, not an
  * error. */
 jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapolate_params *par,

@@ -2,7 +2,8 @@
  * grouping of the realizations by point (sorted by p, unconverged ones
  * left out, p_max), data on the law recovered exactly (X0, amp, the free
  * exponent, dml = z - 3 - n_m, the exponents of each law), the bootstrap
- * streams, the whole table, and every refusal of inconsistent tables. */
+ * streams, the whole table, the reason of a free exponent not found, and
+ * every refusal of inconsistent tables. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -38,6 +39,15 @@ static const double X0[4] = {4.0, 0.5, 0.84, 0.80}, AMP[4] = {30.0, 2.0, 5.0, 3.
 static const double BETA[4] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3};
 static double law(int x, double p) { return X0[x] + AMP[x] * pow(p, BETA[x]); }
 
+/* 1: z at mu = 0.1 is no power law but a step, 4 below the highest
+ * pressure and 5 there: a free exponent runs to the top of its range. */
+static int z_step;
+static double value(int x, double mu, int j, int np, const double *p)
+{
+    if (x == 0 && z_step && mu == 0.1) return j == np - 1 ? 5.0 : 4.0;
+    return law(x, p[j]);
+}
+
 /* NP pressures at each of two mu (0.1 and 1), two converged realizations
  * at law +- d each, and one unconverged realization far off the law. */
 static void write_scene(int np, const double *p)
@@ -48,14 +58,15 @@ static void write_scene(int np, const double *p)
     const double mus[2] = {1.0, 0.1};   /* not sorted: the tool sorts */
     for (int m = 0; m < 2; m++)
         for (int j = np - 1; j >= 0; j--) {
+            double v[4];
+            for (int x = 0; x < 4; x++) v[x] = value(x, mus[m], j, np, p);
             snprintf(line, sizeof line, "%g\t%g\t2\t%g\t0.1\t%g\t0.1\t%g\t0.1\t%g\t0.1\n",
-                     mus[m], p[j], law(0, p[j]), law(1, p[j]), law(2, p[j]), law(3, p[j]));
+                     mus[m], p[j], v[0], v[1], v[2], v[3]);
             strcat(pt, line);
             for (int r = 0; r < 3; r++) {
                 double d = r == 0 ? 0.01 : r == 1 ? -0.01 : 5.0;
                 snprintf(line, sizeof line, "%g\t%g\t%d\t%.17g\t%.17g\t%.17g\t%.17g\n", mus[m],
-                         p[j], r < 2, law(0, p[j]) + d, law(1, p[j]) + d,
-                         law(2, p[j]) + d / 100, law(3, p[j]) + d / 100);
+                         p[j], r < 2, v[0] + d, v[1] + d, v[2] + d / 100, v[3] + d / 100);
                 strcat(rt, line);
             }
         }
@@ -197,10 +208,13 @@ static void test_whole_table(void **state)
     assert_int_equal(jam_tsv_table_col(&t, "dml_beta_free_se"), JAM_EXTRAPOLATE_NCOL - 1);
     int c = jam_tsv_table_col(&t, "z0");
     assert_close(jam_tsv_table_get(&t, 1, c), X0[0], 1e-8);
-    int reasons = 0;
-    for (int k = 0; k < t.ncomments; k++)
+    int reasons = 0, no_exponent = 0;
+    for (int k = 0; k < t.ncomments; k++) {
         reasons += strncmp(t.comment[k], "dml_fit mu=", 11) == 0;
+        no_exponent += strstr(t.comment[k], "_beta_free mu=") != NULL;
+    }
     assert_int_equal(reasons, 2);
+    assert_int_equal(no_exponent, 0);   /* every free exponent found */
     jam_tsv_table_free(&t);
     unlink(out);
     /* an input that cannot be read: nothing written */
@@ -209,6 +223,47 @@ static void test_whole_table(void **state)
     assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_ERR_IO);
     assert_int_equal(count_entries(), before);
     snprintf(reals, sizeof reals, "%s/realizations.tsv", dir);
+}
+
+/* A free exponent that runs to the edge of its range is NaN with its
+ * reason in the table, "z_beta_free mu=0.1: ...", while the fixed-exponent
+ * fit stays ok: a verdict on it then says why (verify.h). */
+static void test_free_exponent_reason(void **state)
+{
+    (void)state;
+    z_step = 1;
+    write_scene(4, P4);
+    z_step = 0;
+    char out[512];
+    snprintf(out, sizeof out, "%s/zero.tsv", dir);
+    jam_extrapolate_params par = jam_extrapolate_defaults();
+    par.all_pressures = 1;
+    par.boot = 20;
+    assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
+    int r = jam_tsv_table_get(&t, 0, 0) == 0.1 ? 0 : 1;
+    assert_close(jam_tsv_table_get(&t, r, 0), 0.1, 0);
+    assert_close(jam_tsv_table_get(&t, r, jam_tsv_table_col(&t, "z_fit")), JAM_P0_OK, 0);
+    assert_true(isnan(jam_tsv_table_get(&t, r, jam_tsv_table_col(&t, "z_beta_free"))));
+    assert_true(isnan(jam_tsv_table_get(&t, r, jam_tsv_table_col(&t, "z_beta_free_se"))));
+    assert_close(jam_tsv_table_get(&t, 1 - r, jam_tsv_table_col(&t, "z_beta_free")),
+                 BETA[0], 1e-5);
+    const char *why = NULL;
+    int others = 0;
+    for (int k = 0; k < t.ncomments; k++) {
+        if (strncmp(t.comment[k], "z_beta_free mu=0.1: ", 20) == 0) why = t.comment[k] + 20;
+        else
+            others += strstr(t.comment[k], "_beta_free mu=") != NULL &&
+                      strncmp(t.comment[k], "dml_", 4) != 0;   /* dml = z - 3 - n_m steps too */
+    }
+    assert_non_null(why);
+    assert_string_equal(why, "lowest 4 pressures: free-exponent fit: chi2 keeps falling "
+                             "towards the edge beta = 5 of [0.02, 5]: the data do not "
+                             "select an exponent");
+    assert_int_equal(others, 0);
+    jam_tsv_table_free(&t);
+    unlink(out);
 }
 
 /* Tables that cannot be from one run, refused with a message. */
@@ -271,6 +326,7 @@ int main(void)
         cmocka_unit_test(test_no_data_row),
         cmocka_unit_test(test_seed_streams),
         cmocka_unit_test(test_whole_table),
+        cmocka_unit_test(test_free_exponent_reason),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, setup_files, teardown_files);
