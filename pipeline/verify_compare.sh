@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # verify_compare.sh SCENE... — the verdict tables results/SCENE/verify.tsv of
 # several scenes side by side, the README's table (a renderer of `make docs`, pipeline/docs.mk):
-# target, the paper's v ± t, then per scene "x ± e VERDICT" ("NOT CHECKED"
-# where the scene has no data), targets in the first table's order; below,
+# target, the paper's v ± t, then per scene "x ± e VERDICT" (the verdict alone
+# where there is no value: NOT CHECKED, or a refused or missing fit), targets
+# in the first table's order; below,
 # each scene's counts as `make verify` prints them.  Columns of VERIFY.tsv:
 # pipeline/FORMATS.md section 6a (pipeline/verify_table.sh renders one).
 # Run from the repository root.  Exit: 0 ok, 2 usage (or no such table),
@@ -24,7 +25,7 @@ FNR == 1 { f++; h = 0 }
      next }
 { t = $c["name"]
   if (f == 1) { order[++nt] = t; paper[t] = $c["value"] " ± " $c["tol"] }
-  cell[f, t] = $c["verdict"] == "NOT CHECKED" ? "NOT CHECKED" : sprintf("%.4g ± %.2g %s", $c["x"], $c["e"], $c["verdict"])
+  cell[f, t] = $c["x"] == "nan" ? $c["verdict"] : sprintf("%.4g ± %.2g %s", $c["x"], $c["e"], $c["verdict"])
   count[f, $c["verdict"]]++ }
 END {
     if (bad) exit 3

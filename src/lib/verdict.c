@@ -59,7 +59,10 @@ void jam_verdict_judge(double v, double t, double x, double e, jam_judgement *j)
     j->e = e;
     j->delta = fabs(x - v);
     if (!isfinite(x)) {
-        jam_verdict_not_checked(j, "no value");
+        /* the caller found the row, so the scene has data here: a missing
+         * number is not a missing scene (NOT CHECKED is the caller's, for
+         * no table, no row in range, no data for the fit) */
+        without_value(j, JAM_V_UNRESOLVED, "no value: cannot tell");
         return;
     }
     if (!isfinite(e) || e < 0) {
@@ -92,10 +95,15 @@ void jam_verdict_judge_outcome(double v, double t, double x, double e, int outco
     const char *w = why && *why ? why : "no reason recorded";
     switch (outcome) {
     case JAM_OUTCOME_OK:
-        jam_verdict_judge(v, t, x, e, j);
-        return;
     case JAM_OUTCOME_LAW_REJECTED: {
+        /* a fit that had data but left no number: its reason says why */
+        if (!isfinite(x)) {
+            without_value(j, JAM_V_UNRESOLVED, "no value%s: %s",
+                          outcome == JAM_OUTCOME_OK ? "" : " (law rejected on every range)", w);
+            return;
+        }
         jam_verdict_judge(v, t, x, e, j);
+        if (outcome == JAM_OUTCOME_OK) return;
         size_t n = strlen(j->reason);
         snprintf(j->reason + n, sizeof j->reason - n, "; note: %s", w);
         return;

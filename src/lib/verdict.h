@@ -5,7 +5,8 @@
  * delta = |x - v|:
  *   FAIL        delta > 2 sigma, whatever e is;
  *   PASS        delta <= 2 sigma and e <= t (ours at least as sharp);
- *   UNRESOLVED  delta <= 2 sigma but e > t (consistent, cannot tell);
+ *   UNRESOLVED  delta <= 2 sigma but e > t (consistent, cannot tell); also
+ *               no value or no error bar where the scene has data;
  *   NOT CHECKED only when the scene has no data for the target.
  * e is a standard error, or the 95% half-width / 1.96 where the tables say
  * so (X0_se of zero.tsv), so that 2 sigma is about a 95% test.
@@ -13,7 +14,8 @@
  * Before the numbers, the outcome of the fit that made x (the X_fit and
  * <law>_fit columns of zero.tsv and muscale.tsv) decides:
  *   1 ok -> the rule; 2 the p -> 0 law was rejected on every range -> the
- *   rule, with that noted (the misfit is in e); 0 no data and 3 too few
+ *   rule, with that noted (the misfit is in e); either with no value ->
+ *   UNRESOLVED with `why` (the reason the table gives); 0 no data and 3 too few
  *   pressures for the range rule -> NOT CHECKED; -1 refused because the data
  *   contradict the law -> FAIL; -2 exponent undetermined -> UNRESOLVED. */
 #ifndef JAM_VERDICT_H
@@ -45,8 +47,9 @@ typedef struct {
     char reason[400];
 } jam_judgement;
 
-/* The rule on numbers alone.  x NaN: NOT CHECKED (no value); e NaN or
- * infinite: UNRESOLVED (no error bar, cannot tell). */
+/* The rule on numbers alone.  x NaN: UNRESOLVED (no value: the caller has
+ * found data, else it says NOT CHECKED itself); e NaN or infinite:
+ * UNRESOLVED (no error bar, cannot tell). */
 void jam_verdict_judge(double v, double t, double x, double e, jam_judgement *j);
 
 /* The rule with the outcome of the fit first (see above); `why` is that

@@ -107,27 +107,45 @@ static double expr_error(const jam_tsv_table *tb, const expr *e, int r)
     return sqrt(s2);
 }
 
-/* The reason a fit recorded for its outcome: the table comment
- * "<status col>: ..." (muscale) or "<status col> mu=<mu>: ..." (zero). */
-static void outcome_reason(const jam_tsv_table *tb, const expr *e, int r, char *buf,
-                           size_t n)
+/* The reason the table records for column COL at row r: the comment
+ * "<col> mu=<mu>: ..." (zero) or "<col>: ..." (muscale); "" if none. */
+static void column_reason(const jam_tsv_table *tb, int col, int r, char *buf, size_t n)
 {
     buf[0] = '\0';
-    if (e->status < 0) return;
-    const char *col = tb->name[e->status];
+    if (col < 0) return;
     char key[160];
     int cmu = jam_tsv_table_col(tb, "mu");
     for (int pass = 0; pass < 2; pass++) {
         if (pass == 0 && cmu >= 0)
-            snprintf(key, sizeof key, "%s mu=%.10g: ", col, jam_tsv_table_get(tb, r, cmu));
+            snprintf(key, sizeof key, "%s mu=%.10g: ", tb->name[col],
+                     jam_tsv_table_get(tb, r, cmu));
         else
-            snprintf(key, sizeof key, "%s: ", col);
+            snprintf(key, sizeof key, "%s: ", tb->name[col]);
         for (int k = 0; k < tb->ncomments; k++)
             if (strncmp(tb->comment[k], key, strlen(key)) == 0) {
                 snprintf(buf, n, "%s", tb->comment[k] + strlen(key));
                 return;
             }
     }
+}
+
+/* Why row r has the number it has: the fit's recorded reason for its
+ * outcome, or, when the fit had data (OUTCOME ok or law rejected) but the
+ * value is missing, the reason the missing column records (the free
+ * exponent of zero.tsv: "X_beta_free mu=<mu>: ..."), if it records one. */
+static void row_reason(const jam_tsv_table *tb, const expr *e, int r, int outcome, char *buf,
+                       size_t n)
+{
+    buf[0] = '\0';
+    if ((outcome == JAM_OUTCOME_OK || outcome == JAM_OUTCOME_LAW_REJECTED) &&
+        !isfinite(expr_value(tb, e, r))) {
+        int cols[2] = {e->a, e->b};
+        for (int k = 0; k < 2 && !buf[0]; k++)
+            if (cols[k] >= 0 && !isfinite(jam_tsv_table_get(tb, r, cols[k])))
+                column_reason(tb, cols[k], r, buf, n);
+        if (buf[0]) return;
+    }
+    column_reason(tb, e->status, r, buf, n);
 }
 
 static jam_status row_outcome(const jam_tsv_table *tb, const char *tpath, const jam_target *t,
@@ -154,7 +172,7 @@ static jam_status judge_row(const jam_target *t, const jam_tsv_table *tb, const 
     jam_status st = row_outcome(tb, tpath, t, e, r, &outcome);
     if (st) return st;
     char why[320];
-    outcome_reason(tb, e, r, why, sizeof why);
+    row_reason(tb, e, r, outcome, why, sizeof why);
     jam_verdict_judge_outcome(t->value, t->tol, expr_value(tb, e, r), expr_error(tb, e, r),
                               outcome, why, j);
     return JAM_OK;
@@ -240,15 +258,31 @@ static jam_status pick_extreme(const jam_tsv_table *tb, const char *tpath, const
     return JAM_OK;
 }
 
-/* Every kept row must agree: FAIL if any row fails, else UNRESOLVED if any
- * is unresolved, else PASS if any passes; the row reported is the worst of
- * the deciding kind (largest delta/sigma). */
+/* Appends ", <mu>" (or "<mu>" first) of row r to the list LIST of N bytes;
+ * a list that would overflow ends in "...". */
+static void list_mu(char *list, size_t n, const jam_tsv_table *tb, int cmu, int r)
+{
+    if (cmu < 0) return;
+    size_t used = strlen(list);
+    char item[40];
+    snprintf(item, sizeof item, "%s%g", used ? ", " : "", jam_tsv_table_get(tb, r, cmu));
+    if (used + strlen(item) + 4 < n) strcat(list, item);
+    else if (used + 4 < n && (used < 3 || strcmp(list + used - 3, "...") != 0))
+        strcat(list, "...");
+}
+
+/* Every kept row is judged and must agree: FAIL if any row fails; else NOT
+ * CHECKED if no row has data (each row's fit says no data); else UNRESOLVED
+ * if any row has no value (how many and why said) or is unresolved; else
+ * PASS.  The row reported is the worst of the deciding kind (largest
+ * delta/sigma) among those with a value, or a failing one. */
 static jam_status judge_all(const jam_target *t, const jam_tsv_table *tb, const char *tpath,
                             const expr *e, int cmu, jam_verify_result *res)
 {
-    int count[4] = {0, 0, 0, 0}, nrow = 0, worst = -1;
+    int count[4] = {0, 0, 0, 0}, nrow = 0, worst = -1, nmiss = 0;
     double worst_q = -1;
-    jam_judgement j1, best = {0};
+    jam_judgement j1, best = {0}, first_miss = {0};
+    char miss_mu[96] = "";
     jam_status st;
     for (int r = 0; r < tb->nrows; r++) {
         if (cmu >= 0 && !jam_targets_row_kept(t, jam_tsv_table_get(tb, r, cmu)))
@@ -257,7 +291,12 @@ static jam_status judge_all(const jam_target *t, const jam_tsv_table *tb, const 
         if ((st = judge_row(t, tb, tpath, e, r, &j1)))
             return st;
         count[j1.v]++;
-        /* rank: FAIL > UNRESOLVED > PASS > NOT CHECKED, then delta/sigma */
+        if (!isfinite(j1.x)) {
+            if (nmiss++ == 0) first_miss = j1;
+            list_mu(miss_mu, sizeof miss_mu, tb, cmu, r);
+            if (j1.v != JAM_V_FAIL) continue;   /* a refused fit may still be the worst */
+        }
+        /* rank: FAIL > UNRESOLVED > PASS, then delta/sigma */
         static const int rank[4] = {[JAM_V_PASS] = 1, [JAM_V_FAIL] = 3,
                                     [JAM_V_UNRESOLVED] = 2, [JAM_V_NOT_CHECKED] = 0};
         double q = rank[j1.v] * 1e6 + (isfinite(j1.dz) ? j1.dz : 0);
@@ -272,24 +311,42 @@ static jam_status judge_all(const jam_target *t, const jam_tsv_table *tb, const 
                                 t->f[JAM_TF_SELECT]);
         return JAM_OK;
     }
-    res->j = best;
-    char at[64] = "";
-    if (cmu >= 0)
+    if (count[JAM_V_FAIL] > 0 || nmiss == 0) {
+        res->j = best;
+    } else if (count[JAM_V_NOT_CHECKED] == nrow) {
+        res->j = first_miss;   /* no row has data: the scene's, not ours */
+    } else {
+        /* a row without a value cannot be said to agree: the rows that
+         * have one must not speak for it */
+        res->j = worst >= 0 ? best : first_miss;
+        res->j.v = JAM_V_UNRESOLVED;
+        snprintf(res->j.reason, sizeof res->j.reason, "%d of %d rows without a value%s%s%s; "
+                 "the first: %.240s", nmiss, nrow, miss_mu[0] ? " (mu = " : "", miss_mu,
+                 miss_mu[0] ? ")" : "", first_miss.reason);
+    }
+    char at[64] = "", miss[40] = "";
+    if (cmu >= 0 && worst >= 0)
         snprintf(at, sizeof at, " at mu = %g", jam_tsv_table_get(tb, worst, cmu));
+    if (nmiss)
+        snprintf(miss, sizeof miss, "; %d without a value", nmiss);
     snprintf(res->rows, sizeof res->rows, "worst of %d rows%s; %d pass, %d fail, "
-             "%d unresolved, %d not checked", nrow, at, count[JAM_V_PASS],
-             count[JAM_V_FAIL], count[JAM_V_UNRESOLVED], count[JAM_V_NOT_CHECKED]);
+             "%d unresolved, %d not checked%s", nrow, at, count[JAM_V_PASS],
+             count[JAM_V_FAIL], count[JAM_V_UNRESOLVED], count[JAM_V_NOT_CHECKED], miss);
     return JAM_OK;
 }
 
 /* Inverse-variance weighted mean of the kept rows that have a value and an
  * error; the error is scaled by sqrt(chi2/dof) when the rows scatter more
- * than their errors (Birge ratio > 1). */
+ * than their errors (Birge ratio > 1).  A row whose fit had no data (its
+ * outcome says so) does not count; every other row left out (refused or
+ * undetermined fit, no value, no error) is named, and when fewer than half
+ * the rows with data are used, the mean cannot speak for them: UNRESOLVED. */
 static jam_status judge_wmean(const jam_target *t, const jam_tsv_table *tb, const char *tpath,
                               const expr *e, int cmu, jam_verify_result *res)
 {
     double sw = 0, swx = 0;
-    int used = 0;
+    int used = 0, ndata = 0, nleft = 0;
+    char left_mu[96] = "", first_why[320] = "";
     jam_status st;
     for (int pass = 0; pass < 2; pass++) {
         double mean = pass ? swx / sw : 0, chi2 = 0;
@@ -299,30 +356,68 @@ static jam_status judge_wmean(const jam_target *t, const jam_tsv_table *tb, cons
             int outcome;
             if ((st = row_outcome(tb, tpath, t, e, r, &outcome)))
                 return st;
-            if (outcome != JAM_OUTCOME_OK && outcome != JAM_OUTCOME_LAW_REJECTED)
+            if (outcome == JAM_OUTCOME_NO_DATA || outcome == JAM_OUTCOME_UNTESTED)
                 continue;
             double x = expr_value(tb, e, r), s = expr_error(tb, e, r);
-            if (!isfinite(x) || !isfinite(s) || s <= 0)
-                continue;
+            int usable = (outcome == JAM_OUTCOME_OK || outcome == JAM_OUTCOME_LAW_REJECTED) &&
+                         isfinite(x) && isfinite(s) && s > 0;
             if (pass == 0) {
+                ndata++;
+                if (!usable) {
+                    if (nleft++ == 0) {   /* its reason, as the row's own verdict says */
+                        jam_judgement j1;
+                        if ((st = judge_row(t, tb, tpath, e, r, &j1)))
+                            return st;
+                        int zero_error = (outcome == JAM_OUTCOME_OK ||
+                                          outcome == JAM_OUTCOME_LAW_REJECTED) &&
+                                         isfinite(x) && isfinite(s);
+                        const char *why = zero_error ? "error <= 0: no weight" : j1.reason;
+                        if (cmu >= 0)
+                            snprintf(first_why, sizeof first_why, "mu = %g: %.280s",
+                                     jam_tsv_table_get(tb, r, cmu), why);
+                        else
+                            snprintf(first_why, sizeof first_why, "row %d: %.280s", r + 1, why);
+                    }
+                    list_mu(left_mu, sizeof left_mu, tb, cmu, r);
+                    continue;
+                }
                 sw += 1.0 / (s * s);
                 swx += x / (s * s);
                 used++;
-            } else {
+            } else if (usable) {
                 chi2 += (x - mean) * (x - mean) / (s * s);
             }
         }
+        if (pass == 0 && ndata == 0) {
+            jam_verdict_not_checked(&res->j, "no row with data (each fit's outcome: no "
+                                    "data)");
+            return JAM_OK;
+        }
         if (pass == 0 && used == 0) {
-            jam_verdict_not_checked(&res->j, "no row with a value and an error > 0");
+            jam_verdict_judge(t->value, t->tol, NAN, NAN, &res->j);
+            snprintf(res->j.reason, sizeof res->j.reason, "none of the %d rows with data "
+                     "has a value and an error > 0, the first: %s", ndata, first_why);
+            snprintf(res->rows, sizeof res->rows, "weighted mean of 0 of %d rows", ndata);
             return JAM_OK;
         }
         if (pass == 1) {
             double birge = used > 1 && chi2 / (used - 1) > 1 ? sqrt(chi2 / (used - 1)) : 1;
             jam_verdict_judge(t->value, t->tol, mean, birge / sqrt(sw), &res->j);
+            size_t n = strlen(res->j.reason);
+            if (2 * used < ndata) {
+                res->j.v = JAM_V_UNRESOLVED;
+                snprintf(res->j.reason, sizeof res->j.reason, "only %d of %d rows with "
+                         "data have a value (fewer than half), the first left out: %s",
+                         used, ndata, first_why);
+            } else if (nleft) {
+                snprintf(res->j.reason + n, sizeof res->j.reason - n, "; %d of %d rows "
+                         "left out, the first: %s", nleft, ndata, first_why);
+            }
             snprintf(res->rows, sizeof res->rows, "weighted mean of %d of %d rows, "
-                     "chi2/dof %.3g%s", used, tb->nrows,
+                     "chi2/dof %.3g%s%s%s", used, ndata,
                      used > 1 ? chi2 / (used - 1) : NAN,
-                     birge > 1 ? " (error scaled by its root)" : "");
+                     birge > 1 ? " (error scaled by its root)" : "",
+                     nleft ? "; left out mu = " : "", left_mu);
         }
     }
     return JAM_OK;
@@ -361,6 +456,7 @@ jam_status jam_verify_evaluate(const jam_target *t, const jam_tsv_table *tb, con
         return r >= 0 ? judge_row(t, tb, tpath, &e, r, &res->j) : JAM_OK;
     }
     case JAM_SELECT_WMEAN:
+        if (cmu < 0) cmu = jam_tsv_table_col(tb, "mu");   /* names the rows left out */
         return judge_wmean(t, tb, tpath, &e, cmu, res);
     case JAM_SELECT_ALL:
         if (cmu < 0) cmu = jam_tsv_table_col(tb, "mu");

@@ -11,7 +11,10 @@
  * extreme that matches several rows, or an outcome column holding no
  * outcome code is JAM_ERR_INPUT naming target, table and column; a table
  * that was not given or holds no row in range is NOT CHECKED, with the
- * reason. */
+ * reason.  A value missing where the fit had data is UNRESOLVED with the
+ * reason its column records ("<col> mu=<mu>: ..."), else its fit's; 'all'
+ * and 'wmean' judge every kept row and count those without a value
+ * (paper_targets/README.md). */
 #ifndef JAM_VERIFY_H
 #define JAM_VERIFY_H
 

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # verify.sh — jam_verify on synthetic tables (tests/e2e/lib/synth.sh): every
 # path of the verdict rule (paper_targets/README.md) — pass, fail with a small
-# and with a large error, unresolved, refused by the law, no data — the
-# marginal line per mu, Student-t and Birge errors, other fit ranges shown,
-# the summary line and the exit codes.
+# and with a large error, unresolved, refused by the law, no data, no value
+# where there are data — the marginal line per mu (rows without a value
+# counted), the weighted mean over mu (rows left out named, below half
+# unresolved), Student-t and Birge errors, other fit ranges shown, the
+# summary line and the exit codes.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -79,7 +81,8 @@ has unres 'but e = 0\.03 > t = 0\.02'
 case_z00 e_eq_t    3.975  0.020 0 PASS         # e = t is sharp enough
 case_z00 no_err    3.975  nan   0 UNRESOLVED
 has no_err 'no error bar'
-case_z00 no_value  nan    0.01  0 "NOT CHECKED"
+case_z00 no_value  nan    0.01  0 UNRESOLVED   # data, no number: not "no data"
+has no_value '^z00 .*UNRESOLVED +no value: no reason recorded$'
 run unres_strict 1 --strict --targets "$tmp/one.tsv" --muscale "$tmp/m_unres.tsv"
 
 # 3. outcomes of the fits: refused by the law is a FAIL with its reason,
@@ -97,6 +100,9 @@ has refused '^b .*FAIL +fit refused, the data contradict its law: phi_pR0 vs mu:
 case_b undetermined -2 0 UNRESOLVED
 case_b nodata 0 0 "NOT CHECKED"
 case_b untested 3 0 "NOT CHECKED"
+case_b ok_no_value 1 0 UNRESOLVED            # an ok fit that left no number
+has ok_no_value '^b .*UNRESOLVED +no value: phi_pR0 vs mu: series is not monotonic'
+run ok_no_value_strict 1 --strict --targets "$tmp/b.tsv" --muscale "$tmp/mb_ok_no_value.tsv"
 { printf 'b\tb_se\tb_fit\n0.7\t0.05\t7\n'; } > "$tmp/mb_bad.tsv"
 run bad_outcome 3 --targets "$tmp/b.tsv" --muscale "$tmp/mb_bad.tsv"
 #    a p -> 0 law rejected on every range: judged, and said
@@ -117,6 +123,47 @@ has ml_large '^marginal_line .*PASS .*worst of 5 rows'
 setcol "$d/zero.tsv" "$f/z3.tsv" dml0_se 0.2 '$1 == 0.01'
 run ml_unres 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z3.tsv" --muscale "$d/muscale.tsv"
 has ml_unres '^marginal_line .*UNRESOLVED .*worst of 5 rows at mu = 0\.01; 4 pass, 0 fail, 1 unresolved'
+
+#    a value missing where the fits had data: every row judged, the count
+#    said (4 of 5 without a value and the fifth passing once gave PASS)
+small='$1 > 0 && $1 < 0.05'
+setcol "$d/zero.tsv" "$f/z4.tsv" dml0 nan "$small"
+run ml_nan 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z4.tsv" --muscale "$d/muscale.tsv"
+has ml_nan '^marginal_line .*UNRESOLVED +4 of 5 rows without a value \(mu = 0\.001, 0\.00316228, 0\.01, 0\.0316228\); the first: no value: no reason recorded \[worst of 5 rows at mu = 0\.1; 1 pass, 0 fail, 4 unresolved, 0 not checked; 4 without a value\]'
+has ml_nan "^verify: $((n - 1)) passed, 0 failed, 1 unresolved, 0 not checked$"
+setcol "$f/z4.tsv" "$f/z5.tsv" dml_fit 0 "$small"          # the fits say no data there
+run ml_nodata 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z5.tsv" --muscale "$d/muscale.tsv"
+has ml_nodata '^marginal_line .*UNRESOLVED +4 of 5 rows .*1 pass, 0 fail, 0 unresolved, 4 not checked; 4 without a value\]'
+setcol "$f/z5.tsv" "$f/z6.tsv" dml0 0.5 '$1 == 0.1'         # the fifth fails: FAIL
+run ml_nan_fail 1 --targets "$T" --points "$d/points.tsv" --zero "$f/z6.tsv" --muscale "$d/muscale.tsv"
+has ml_nan_fail '^marginal_line .*FAIL .*worst of 5 rows at mu = 0\.1; 0 pass, 1 fail'
+setcol "$d/zero.tsv" "$f/z7a.tsv" dml0 nan '$1 > 0 && $1 <= 0.1'
+setcol "$f/z7a.tsv" "$f/z7.tsv" dml_fit 0 '$1 > 0 && $1 <= 0.1'   # no row has data
+run ml_none 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z7.tsv" --muscale "$d/muscale.tsv"
+has ml_none '^marginal_line .*NOT CHECKED .*0 pass, 0 fail, 0 unresolved, 5 not checked; 5 without'
+
+#    the weighted mean over mu: rows left out are named; below half the rows
+#    with data it is UNRESOLVED (10 of 11 refused once judged the one left);
+#    a free exponent at the edge of its range says so in zero.tsv
+edge="lowest 6 pressures: free-exponent fit: chi2 keeps falling towards the edge beta = 0.02 of [0.02, 5]: the data do not select an exponent"
+wm() {   # NAME AWK-CONDITION: phi_mR_beta_free NaN, with the reason, where it holds
+    setcol "$d/zero.tsv" "$f/w1.tsv" phi_mR_beta_free nan "$2"
+    { awk -F'\t' -v why="$edge" '/^#/ || !h { if (!/^#/) h = 1; next }
+          { if ('"$2"') print "# phi_mR_beta_free mu=" $1 ": " why }' "$d/zero.tsv"
+      cat "$f/w1.tsv"; } > "$f/w_$1.tsv"
+    run "$1" 0 --targets "$T" --points "$d/points.tsv" --zero "$f/w_$1.tsv" --muscale "$d/muscale.tsv"
+}
+wm wm_one '$1 != 1'                                   # 1 of 13 rows with a value
+has wm_one '^phi_mR_p_exponent .*UNRESOLVED +only 1 of 13 rows with data have a value \(fewer than half\), the first left out: mu = 0\.001: no value: lowest 6 pressures: free-exponent fit: chi2 keeps falling towards the edge'
+has wm_one '^phi_mR_p_exponent .*\[weighted mean of 1 of 13 rows, chi2/dof nan; left out mu = 0\.001, '
+wm wm_below '$1 < 1.5'                                # 7 of 13 left out: 6 used
+has wm_below '^phi_mR_p_exponent .*UNRESOLVED +only 6 of 13 rows'
+wm wm_half '$1 < 0.2'                                 # 5 of 13 left out: 8 used, judged
+has wm_half '^phi_mR_p_exponent .*PASS .*e <= t; 5 of 13 rows left out, the first: mu = 0\.001: no value: lowest 6 pressures'
+has wm_half '^phi_mR_p_exponent .*\[weighted mean of 8 of 13 rows, .*; left out mu = 0\.001, 0\.00316228, 0\.01, 0\.0316228, 0\.1\]'
+setcol "$f/w_wm_one.tsv" "$f/w_nd.tsv" phi_mR_fit 0 '$1 != 1'   # no data there: not counted
+run wm_nodata 0 --targets "$T" --points "$d/points.tsv" --zero "$f/w_nd.tsv" --muscale "$d/muscale.tsv"
+has wm_nodata '^phi_mR_p_exponent .*PASS .*\[weighted mean of 1 of 1 rows'
 
 # 5. no data: no small mu, no low p, no table; and several failures counted
 u=$tmp/nc; mkdir -p "$u"

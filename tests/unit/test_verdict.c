@@ -33,9 +33,10 @@ static void test_rule(void **state)
     /* a huge error bar can still not hide a miss beyond it */
     assert_int_equal(v_of(3.975, 0.020, 5.0, 0.4), JAM_V_FAIL);
     assert_int_equal(v_of(3.975, 0.020, 4.5, 0.4), JAM_V_UNRESOLVED);
-    /* no error bar: cannot tell; no value: not checked */
+    /* no error bar, or no value where the scene has data: cannot tell
+     * (NOT CHECKED is only for a scene without data, said by the caller) */
     assert_int_equal(v_of(3.975, 0.020, 3.975, NAN), JAM_V_UNRESOLVED);
-    assert_int_equal(v_of(3.975, 0.020, NAN, 0.01), JAM_V_NOT_CHECKED);
+    assert_int_equal(v_of(3.975, 0.020, NAN, 0.01), JAM_V_UNRESOLVED);
     jam_judgement j;
     jam_verdict_judge(1.0, 0.1, 1.3, 0.1, &j);
     assert_float_equal(j.sigma, sqrt(0.02), 1e-15);
@@ -62,6 +63,16 @@ static void test_outcomes(void **state)
     assert_non_null(strstr(j.reason, "note: bent"));
     jam_verdict_judge_outcome(0.7, 0.1, 0.72, 0.01, JAM_OUTCOME_OK, NULL, &j);
     assert_int_equal(j.v, JAM_V_PASS);
+    /* a fit that had data and left no number: unresolved, with its reason */
+    jam_verdict_judge_outcome(0.7, 0.1, NAN, 0.01, JAM_OUTCOME_OK, "ran to the edge", &j);
+    assert_int_equal(j.v, JAM_V_UNRESOLVED);
+    assert_string_equal(j.reason, "no value: ran to the edge");
+    assert_true(isnan(j.x) && isnan(j.dz));
+    jam_verdict_judge_outcome(0.7, 0.1, NAN, NAN, JAM_OUTCOME_LAW_REJECTED, "bent", &j);
+    assert_int_equal(j.v, JAM_V_UNRESOLVED);
+    assert_string_equal(j.reason, "no value (law rejected on every range): bent");
+    jam_verdict_judge_outcome(0.7, 0.1, NAN, 0.01, JAM_OUTCOME_OK, "", &j);
+    assert_string_equal(j.reason, "no value: no reason recorded");
 }
 
 static void test_t_factor(void **state)

@@ -2,8 +2,9 @@
  * (src/lib/verify.h): the value (a column, A - B), the error (quadrature,
  * larger of two, Student-t factor), the fit's outcome and its recorded
  * reason, each select rule (row, extreme mu and p, all, weighted mean with
- * the Birge ratio), the NOT CHECKED cases, the errors of bad input, the
- * --alt argument and the TSV table. */
+ * the Birge ratio), a value missing where there are data (one row, some rows
+ * of "all", rows left out of a weighted mean), the NOT CHECKED cases, the
+ * errors of bad input, the --alt argument and the TSV table. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -166,6 +167,86 @@ static void test_all_rows(void **state)
     assert_int_equal(r.j.v, JAM_V_NOT_CHECKED);
 }
 
+/* Every row is judged: 4 of 5 rows without a value and the fifth passing
+ * once gave PASS. */
+static void test_all_rows_missing(void **state)
+{
+    (void)state;
+    const char *names[] = {"mu", "x", "x_se", "x_fit"};
+    double v[] = {0.001, NAN, 0.01, JAM_OUTCOME_OK,
+                  0.00316, NAN, 0.01, JAM_OUTCOME_OK,
+                  0.01, NAN, 0.01, JAM_OUTCOME_OK,
+                  0.0316, NAN, 0.01, JAM_OUTCOME_OK,
+                  0.1, 0.01, 0.01, JAM_OUTCOME_OK};
+    char *com[] = {(char *)"x_fit mu=0.001: lowest 6 of 6 pressures"};
+    jam_tsv_table tb = table(4, names, 5, v, 1, com);
+    jam_verify_result r;
+    jam_target t = target("x", "x_se", "x_fit", "all,mu>0,mu<=0.1", 0, 0.05);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_close(r.j.x, 0.01, 0);    /* the row with a value is shown */
+    assert_string_equal(r.j.reason, "4 of 5 rows without a value (mu = 0.001, 0.00316, 0.01, "
+                                    "0.0316); the first: no value: lowest 6 of 6 pressures");
+    assert_string_equal(r.rows, "worst of 5 rows at mu = 0.1; 1 pass, 0 fail, 4 unresolved, "
+                                "0 not checked; 4 without a value");
+    /* the same rows with fits that had no data: still unresolved */
+    for (int k = 0; k < 4; k++) v[4 * k + 3] = JAM_OUTCOME_NO_DATA;
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_non_null(strstr(r.rows, "1 pass, 0 fail, 0 unresolved, 4 not checked; 4 without"));
+    /* no row with data: NOT CHECKED (the scene's) */
+    v[17] = NAN;
+    v[19] = JAM_OUTCOME_NO_DATA;
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_NOT_CHECKED);
+    /* a failing row still fails the target, whatever the others lack */
+    v[17] = 1.0;
+    v[19] = JAM_OUTCOME_OK;
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_FAIL);
+    assert_close(r.j.x, 1.0, 0);
+    /* a refused fit is a failing row without a value */
+    v[17] = 0.01;
+    v[3] = JAM_OUTCOME_REFUSED;
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_FAIL);
+    assert_non_null(strstr(r.rows, "worst of 5 rows at mu = 0.001; 1 pass, 1 fail"));
+}
+
+/* A value missing where its fit is ok: UNRESOLVED with the reason its
+ * column records, else its fit's; NOT CHECKED only for no data. */
+static void test_no_value(void **state)
+{
+    (void)state;
+    const char *names[] = {"mu", "x", "x_se", "x_fit"};
+    double v[] = {0.1, NAN, 0.01, JAM_OUTCOME_OK};
+    char *com[] = {(char *)"x_fit mu=0.1: lowest 6 of 6 pressures",
+                   (char *)"x mu=0.1: chi2 keeps falling towards the edge"};
+    jam_tsv_table tb = table(4, names, 1, v, 2, com);
+    jam_verify_result r;
+    jam_target t = target("x", "x_se", "x_fit", "row", 1.0, 0.1);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_string_equal(r.j.reason, "no value: chi2 keeps falling towards the edge");
+    tb = table(4, names, 1, v, 1, com);   /* the column says nothing: the fit's */
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_string_equal(r.j.reason, "no value: lowest 6 of 6 pressures");
+    /* A - B with B missing: B's reason */
+    const char *n2[] = {"mu", "a", "b", "x_se", "x_fit"};
+    double v2[] = {0.1, 1.0, NAN, 0.01, JAM_OUTCOME_OK};
+    char *com2[] = {(char *)"a mu=0.1: not this", (char *)"b mu=0.1: this one"};
+    tb = table(5, n2, 1, v2, 2, com2);
+    t = target("a-b", "x_se", "x_fit", "row", 1.0, 0.1);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_string_equal(r.j.reason, "no value: this one");
+    /* no outcome column (points.tsv) */
+    tb = table(4, names, 1, v, 0, NULL);
+    t = target("x", "x_se", "-", "row", 1.0, 0.1);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_string_equal(r.j.reason, "no value: no reason recorded");
+}
+
 /* Weighted mean of 1 +- 0.1 and 2 +- 0.1: 1.5 +- 0.1/sqrt(2); chi2 =
  * 2 (0.5/0.1)^2 = 50 on 1 dof, so the error is scaled by sqrt(50): 0.5. */
 static void test_weighted_mean(void **state)
@@ -184,10 +265,89 @@ static void test_weighted_mean(void **state)
     v[4] = 1.1;
     assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
     assert_close(r.j.e, 0.1 / sqrt(2), 1e-15);
+    assert_non_null(strstr(r.rows, "; left out mu = 10, 100"));
+    /* rows with data but no usable value: unresolved, not "no data" */
     t = target("x", "x_se", "-", "wmean,mu>=10", 1.5, 1.0);
     assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_string_equal(r.j.reason, "none of the 2 rows with data has a value and an error "
+                                    "> 0, the first: mu = 10: no value: no reason recorded");
+}
+
+/* A zero table of N rows (mu, x, x_se, x_fit), row k at mu = 0.001 10^(k/2):
+ * x = 0.33 + 0.01 (k mod 2) +- 0.02, fit ok; MISSING rows get x = NaN,
+ * with the reason the free-exponent fit records. */
+enum { NW = 11 };
+static double wv[NW * 4];
+static char wcom_text[NW][96], *wcom[NW];
+static jam_tsv_table wmean_table(int missing, int no_data)
+{
+    static const char *names[] = {"mu", "x", "x_se", "x_fit"};
+    int nc = 0;
+    for (int k = 0; k < NW; k++) {
+        double *row = wv + 4 * k;
+        row[0] = 0.001 * pow(10, k / 2.0);
+        row[1] = 0.33 + 0.01 * (k % 2);
+        row[2] = 0.02;
+        row[3] = JAM_OUTCOME_OK;
+        if (k < missing) {
+            row[1] = NAN;
+            snprintf(wcom_text[nc], sizeof wcom_text[nc], "x mu=%.10g: runs to the edge "
+                     "beta = 0.02", row[0]);
+            wcom[nc] = wcom_text[nc];
+            nc++;
+        } else if (k < missing + no_data) {
+            row[1] = row[2] = NAN;
+            row[3] = JAM_OUTCOME_NO_DATA;
+        }
+    }
+    return table(4, names, NW, wv, nc, wcom);
+}
+
+/* The weighted mean names the rows it leaves out, and below half the rows
+ * with data it does not judge: 10 of 11 refused once judged 1 row. */
+static void test_weighted_mean_left_out(void **state)
+{
+    (void)state;
+    jam_verify_result r;
+    jam_target t = target("x", "x_se", "x_fit", "wmean", 1.0 / 3, 0.075);
+    jam_tsv_table tb = wmean_table(10, 0);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_close(r.j.x, 0.33, 1e-15);   /* shown, not judged */
+    assert_string_equal(r.j.reason, "only 1 of 11 rows with data have a value (fewer than "
+                                    "half), the first left out: mu = 0.001: no value: "
+                                    "runs to the edge beta = 0.02");
+    assert_non_null(strstr(r.rows, "weighted mean of 1 of 11 rows"));
+    /* 6 of 11 left out: still below half */
+    tb = wmean_table(6, 0);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_UNRESOLVED);
+    assert_non_null(strstr(r.j.reason, "only 5 of 11 rows"));
+    /* 5 of 11 left out: judged on the 6, and the 5 named */
+    tb = wmean_table(5, 0);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_PASS);
+    assert_non_null(strstr(r.j.reason, "e <= t; 5 of 11 rows left out, the first: mu = "
+                                       "0.001: no value: runs to the edge"));
+    assert_non_null(strstr(r.rows, "weighted mean of 6 of 11 rows, chi2/dof "));
+    assert_non_null(strstr(r.rows, "; left out mu = 0.001, 0.00316228, 0.01, 0.0316228, "
+                                   "0.1"));
+    /* rows whose fit had no data do not count: 1 of 1 is a whole mean */
+    tb = wmean_table(0, 10);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_int_equal(r.j.v, JAM_V_PASS);
+    assert_non_null(strstr(r.rows, "weighted mean of 1 of 1 rows"));
+    /* no row with data at all: the scene's, NOT CHECKED */
+    tb = wmean_table(0, NW);
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
     assert_int_equal(r.j.v, JAM_V_NOT_CHECKED);
-    assert_non_null(strstr(r.j.reason, "no row with a value and an error > 0"));
+    /* a value with an error of 0 cannot be weighted: left out, said */
+    tb = wmean_table(0, 0);
+    wv[2] = 0;
+    assert_int_equal(jam_verify_evaluate(&t, &tb, "z.tsv", &r), JAM_OK);
+    assert_non_null(strstr(r.j.reason, "1 of 11 rows left out, the first: mu = 0.001: "
+                                       "error <= 0: no weight"));
 }
 
 static void test_not_checked_and_bad_columns(void **state)
@@ -313,7 +473,10 @@ int main(void)
         cmocka_unit_test(test_outcome),
         cmocka_unit_test(test_extreme),
         cmocka_unit_test(test_all_rows),
+        cmocka_unit_test(test_all_rows_missing),
+        cmocka_unit_test(test_no_value),
         cmocka_unit_test(test_weighted_mean),
+        cmocka_unit_test(test_weighted_mean_left_out),
         cmocka_unit_test(test_not_checked_and_bad_columns),
         cmocka_unit_test(test_alt_argument),
         cmocka_unit_test(test_table),
