@@ -10,6 +10,9 @@
 #   confirm  N = 1000, the paper's six pressures, the same mu: the default
 #            and the literal protocol (MARGINAL_CONFIRM), each with its own
 #            p -> 0 limit (zero.tsv), paired with marginal_n1000_default
+#   size     (MARGINAL_SIZE=1) N = 2000 and 4000, mu = 0.1, p = 2e-5, 16
+#            realizations, default and literal, paired by N with
+#            marginal_n<N>_default
 # -> $(DATA)/marginal/<scene>.tsv: jam_protocol_table of the scene against its
 #    reference (the reference's rows first, then the scene's, with the paired
 #    differences), <scene>_zero.tsv for the confirm scenes;
@@ -24,12 +27,14 @@ MARGINAL_SCREEN    := marginal_rescale0 marginal_dash marginal_accel marginal_da
                       marginal_literal marginal_literal_z0p5
 MARGINAL_CONFIRM_REF := marginal_n1000_default
 MARGINAL_CONFIRM   := marginal_n1000_literal
+MARGINAL_SIZE_N    := $(if $(filter 1,$(MARGINAL_SIZE)),2000 4000)
 # every scene once, each reference before its variants, in the order the
 # sub-makes run in: what the decision needs first (the default and the
 # literal protocol, screened, then confirmed at N = 1000), then each change
 # alone
 MARGINAL_SCENES    := $(MARGINAL_REF) marginal_literal $(MARGINAL_CONFIRM_REF) $(MARGINAL_CONFIRM) \
-                      $(filter-out marginal_literal,$(MARGINAL_SCREEN))
+                      $(filter-out marginal_literal,$(MARGINAL_SCREEN)) \
+                      $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_default marginal_n$(n)_literal)
 MARGINAL_DIR       := $(DATA)/marginal
 
 .PHONY: marginal marginal-plan marginal-always
@@ -58,7 +63,10 @@ $(foreach s,$(MARGINAL_SCREEN),$(eval $(call marginal_pair,$(s),$(MARGINAL_REF),
 $(foreach s,$(MARGINAL_CONFIRM),$(eval $(call marginal_pair,$(s),$(MARGINAL_CONFIRM_REF),--zero $(MARGINAL_DIR)/$(s)_zero.tsv)))
 $(foreach s,$(MARGINAL_CONFIRM),$(eval $(MARGINAL_DIR)/$(s)_zero.tsv: | $(MARGINAL_DIR)/$(s).tsv))
 
-MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM),$(MARGINAL_DIR)/$(s).tsv)
+$(foreach n,$(MARGINAL_SIZE_N),$(eval $(call marginal_pair,marginal_n$(n)_literal,marginal_n$(n)_default,)))
+
+MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM) $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_literal),\
+                    $(MARGINAL_DIR)/$(s).tsv)
 $(MARGINAL_DIR)/marginal.tsv: $(MARGINAL_PAIRS) pipeline/marginal_table.sh
 	pipeline/marginal_table.sh $@ $(MARGINAL_PAIRS)
 
