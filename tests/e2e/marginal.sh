@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# marginal.sh — `make marginal` (pipeline/marginal.mk) end to end on small
+# copies of the marginal_* scenes (n, mu, p, realizations and the stopping
+# hold replaced; each scene's own protocol keys stay): every variant's rows
+# in marginal.tsv, and each row checked against numbers computed here from
+# the scenes' realizations.tsv — the variant's mean d = z - 3 - n_m and the
+# paired difference from its reference realization by realization.  Then a
+# second run does nothing, and marginal_table.sh refuses a table whose
+# columns differ (exit 3, nothing written).  KEEP=DIR keeps the data.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+BUILD=${BUILD:-build}
+case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+W=${KEEP:-$tmp/w}
+S=$tmp/scenes
+mkdir -p "$W" "$S"
+fails=0
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+
+for f in "$root"/pipeline/scenes/marginal_*.scene; do
+    sed -e 's/^n = .*/n = 48/' -e 's/^realizations = .*/realizations = 2/' \
+        -e 's/^p_list = .*/p_list = 1e-3 3e-4 1e-4/' -e 's/^mu_list = .*/mu_list = 0.1/' "$f" > "$S/$(basename "$f")"
+    echo "hold_steps = 500" >> "$S/$(basename "$f")"
+done
+mk() { make --no-print-directory -C "$root" BUILD="$BUILD" DATA="$W" MARGINAL_SCENE_DIR="$S" "$@"; }
+if mk -j2 marginal > "$tmp/run.log" 2>&1; then ok "make marginal"; else bad "make marginal"; tail -20 "$tmp/run.log"; exit 1; fi
+M=$W/marginal/marginal.tsv
+variants="marginal_rescale0 marginal_dash marginal_accel marginal_dash_accel marginal_dragoff marginal_literal marginal_literal_z0p5 marginal_n1000_literal"
+rows=$(grep -v '^#' "$M" | tail -n +2 | wc -l)
+[ "$rows" -eq 24 ] && ok "marginal.tsv: 8 variants x 3 points" || bad "marginal.tsv has $rows rows, not 24"
+
+# per_real SCENE: "mu p realization d" from its realizations.tsv
+per_real() {
+    grep -v '^#' "$W/$1/realizations.tsv" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["converged"] == 1 { printf "%s %s %s %.17g\n", $c["mu"] + 0, $c["p_target"] + 0, $c["realization"] + 0, $c["z"] - 3 - $c["n_m"] }'
+}
+for v in $variants; do
+    ref=marginal_default
+    [ "$v" = marginal_n1000_literal ] && ref=marginal_n1000_default
+    per_real "$v" > "$tmp/v"; per_real "$ref" > "$tmp/r"
+    # expected: mean d of the variant, mean of the paired differences
+    want=$(awk 'NR == FNR { r[$1 " " $2 " " $3] = $4; next }
+                { k = $1 " " $2; s[k] += $4; n[k]++; if (($1 " " $2 " " $3) in r) { dd[k] += $4 - r[$1 " " $2 " " $3]; np[k]++ } }
+                END { for (k in s) printf "%s %.10g %.10g\n", k, s[k] / n[k], dd[k] / np[k] }' "$tmp/r" "$tmp/v" | sort)
+    got=$(grep -v '^#' "$M" | awk -F'\t' -v v="$v" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+                $1 == v { printf "%s %s %.10g %.10g\n", $c["mu"] + 0, $c["p_target"] + 0, $c["d"], $c["dd"] }' | sort)
+    if [ -n "$want" ] && [ "$want" = "$got" ]; then ok "$v: d and paired dd as computed from realizations.tsv"
+    else bad "$v: marginal.tsv rows differ from realizations.tsv"; echo "want: $want"; echo "got:  $got"; fi
+done
+
+out=$(mk -j2 marginal 2>&1)
+[ -z "$out" ] && ok "second run prints nothing" || { bad "second run did something"; echo "$out" | head; }
+
+# a table with other columns is refused, nothing written
+grep -v '^#' "$W/marginal/marginal_dash.tsv" | cut -f1-5 > "$tmp/cut.tsv"
+"$root/pipeline/marginal_table.sh" "$tmp/out.tsv" "$W/marginal/marginal_dash.tsv" "$tmp/cut.tsv" 2> "$tmp/err"
+rc=$?
+[ $rc -eq 3 ] && [ ! -e "$tmp/out.tsv" ] && [ ! -e "$tmp/out.tsv.tmp" ] && grep -q "cut.tsv" "$tmp/err" \
+    && ok "differing columns: exit 3 naming the table, nothing written" || bad "differing columns: rc $rc"
+[ $fails -eq 0 ] && echo "marginal.sh: all passed" || echo "marginal.sh: $fails failed"
+[ $fails -eq 0 ]
