@@ -20,27 +20,31 @@ header=
     for t in "$@"; do echo "# inputs: $(basename "$t")"; done
     echo "# col scene: -, the variant's study scene (its reference: the first dir of its table)"
     grep '^# col ' "$1"
+    echo "# col ref_cpu_s: s, the reference's mean CPU per packing at the same (mu, p)"
+    echo "# col cpu_ratio: 1, cpu_s / ref_cpu_s"
 } > "$out.tmp"
 for t in "$@"; do
     [ -f "$t" ] || die "$t: no such table"
     h=$(grep -v '^#' "$t" | head -1)
     [ -n "$h" ] || die "$t: no header line"
-    if [ -z "$header" ]; then header=$h; printf 'scene\t%s\n' "$h" >> "$out.tmp"; fi
+    if [ -z "$header" ]; then header=$h; printf 'scene\t%s\tref_cpu_s\tcpu_ratio\n' "$h" >> "$out.tmp"; fi
     [ "$h" = "$header" ] || die "$t: its columns differ from $1's"
     scene=$(basename "$t" .tsv)
     grep -v '^#' "$t" | awk -F'\t' -v OFS='\t' -v scene="$scene" -v t="$t" '
         NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
-                  if (!("mu" in c) || !("p_target" in c) || !("n_pairs" in c) || !("n_real" in c)) bad = "no mu, p_target, n_pairs or n_real column"
+                  if (!("mu" in c) || !("p_target" in c) || !("n_pairs" in c) || !("n_real" in c) || !("cpu_s" in c)) bad = "no mu, p_target, n_pairs, n_real or cpu_s column"
                   for (i = 1; i <= NF; i++) if ($i ~ /^d(d|z|n_m|phi_pR)/ && $i !~ /_se$/) dcols[++nd] = i
                   next }
         { key = $c["mu"] SUBSEP $c["p_target"]; n[key]++
           isref = ($c["n_pairs"] == $c["n_real"])
           for (k = 1; k <= nd; k++) if ($dcols[k] + 0 != 0) isref = 0
-          if (isref && !(key in refseen)) { refseen[key] = 1; next }
+          if (isref && !(key in refseen)) { refseen[key] = 1; refcpu[key] = $c["cpu_s"]; next }
           row[key] = $0; order[++m] = key }
         END { if (bad != "") { print t ": " bad > "/dev/stderr"; exit 3 }
               for (key in n) if (n[key] != 2 || !(key in refseen) || !(key in row)) {
                   print t ": a point without exactly one reference row and one variant row" > "/dev/stderr"; exit 3 }
-              for (k = 1; k <= m; k++) print scene, row[order[k]] }' >> "$out.tmp" || die "$t: not a table of one variant against its reference"
+              for (k = 1; k <= m; k++) { key = order[k]; split(row[key], f, "\t")
+                  ratio = (refcpu[key] + 0 > 0 && f[c["cpu_s"]] != "nan") ? sprintf("%.6g", f[c["cpu_s"]] / refcpu[key]) : "nan"
+                  print scene, row[key], refcpu[key], ratio } }' >> "$out.tmp" || die "$t: not a table of one variant against its reference"
 done
 mv "$out.tmp" "$out"
