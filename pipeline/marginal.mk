@@ -7,7 +7,7 @@
 #            combined (MARGINAL_SCREEN); all share the default seed, so every
 #            variant is paired with marginal_default realization by
 #            realization
-#   confirm  N = 1000, the paper's six pressures, the same mu: the default
+#   confirm  N = 1000, the paper's six pressures, mu = 0.1: the default
 #            and the literal protocol (MARGINAL_CONFIRM), each with its own
 #            p -> 0 limit (zero.tsv), paired with marginal_n1000_default
 #   size     (MARGINAL_SIZE=1) N = 2000 and 4000, mu = 0.1, p = 2e-5, 16
