@@ -3,7 +3,8 @@
 # several scenes side by side, the README's table (a renderer of `make docs`, pipeline/docs.mk):
 # target, the paper's v ± t, then per scene "x ± e VERDICT" ("NOT CHECKED"
 # where the scene has no data), targets in the first table's order; below,
-# each scene's counts as `make verify` prints them.  Columns of VERIFY.tsv:
+# each scene's counts as `make verify` prints them (a target shown, not
+# counted, column counted = no, is marked "(shown)" and in no count).  Columns of VERIFY.tsv:
 # pipeline/FORMATS.md section 6a (pipeline/verify_table.sh renders one).
 # Run from the repository root.  Exit: 0 ok, 2 usage (or no such table),
 # 3 a column missing.
@@ -24,8 +25,10 @@ FNR == 1 { f++; h = 0 }
      next }
 { t = $c["name"]
   if (f == 1) { order[++nt] = t; paper[t] = $c["value"] " ± " $c["tol"] }
-  cell[f, t] = $c["verdict"] == "NOT CHECKED" ? "NOT CHECKED" : sprintf("%.4g ± %.2g %s", $c["x"], $c["e"], $c["verdict"])
-  count[f, $c["verdict"]]++ }
+  shown = ("counted" in c) && $c["counted"] == "no"
+  cell[f, t] = ($c["verdict"] == "NOT CHECKED" ? "NOT CHECKED" : sprintf("%.4g ± %.2g %s", $c["x"], $c["e"], $c["verdict"])) \
+               (shown ? " (shown)" : "")
+  if (!shown) count[f, $c["verdict"]]++ }
 END {
     if (bad) exit 3
     printf "| target | paper |"; for (j = 1; j <= f; j++) printf " %s |", name[j]

@@ -3,6 +3,8 @@
 # (build/<scene>/verify.tsv, pipeline/FORMATS.md §6a) as a Markdown table for
 # the docs: target, the paper's v ± t, ours x ± e, Δ/σ, verdict, and (unless
 # --short) the values under the other p -> 0 ranges when the table has them.
+# A target shown, not counted (column counted = no) is marked so and left
+# out of the summary line.
 set -eu
 short=0
 [ "${1:-}" = "--short" ] && { short=1; shift; }
@@ -19,12 +21,13 @@ function num(x, e) { return x == "nan" ? "—" : sprintf("%.4g ± %.2g", x, e) }
      for (k = 1; k <= nalt; k++) printf "---|"
      printf "\n"; next }
 { dz = $c["delta_over_sigma"] == "nan" ? "—" : sprintf("%.2f", $c["delta_over_sigma"])
-  printf "| %s | %s ± %s (%s) | %s | %s | %s |", $c["name"], $c["value"], $c["tol"], $c["tol_by"],
-         num($c["x"], $c["e"]), dz, $c["verdict"]
+  shown = ("counted" in c) && $c["counted"] == "no"
+  printf "| %s | %s ± %s (%s) | %s | %s | %s%s |", $c["name"], $c["value"], $c["tol"], $c["tol_by"],
+         num($c["x"], $c["e"]), dz, $c["verdict"], shown ? " (shown, not counted)" : ""
   for (k = 1; k <= nalt; k++) {
       v = $c[alt[k] "_verdict"]
       printf " %s |", v == "-" ? "" : num($c[alt[k] "_x"], $c[alt[k] "_e"]) " " v }
   printf "\n"
-  n[$c["verdict"]]++ }
+  if (!shown) n[$c["verdict"]]++ }
 END { printf "\nverify: %d passed, %d failed, %d unresolved, %d not checked\n",
       n["PASS"], n["FAIL"], n["UNRESOLVED"], n["NOT CHECKED"] }' "$1"

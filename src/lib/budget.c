@@ -113,7 +113,7 @@ jam_status jam_budget_verify_read(const char *path, jam_budget_verify *v)
     if (!f) return JAM_FAIL(JAM_ERR_INPUT, "%s: cannot open: %s", path, strerror(errno));
     static const char *const want[] = {"name", "tol", "x", "e", "all_x", "p5e-4_x"};
     enum { NW = sizeof want / sizeof *want };
-    int col[NW], ncols = 0;
+    int col[NW], ncols = 0, col_counted = -1;
     char *line = NULL, *field[VMAXCOL];
     size_t cap = 0;
     long lineno = 0;
@@ -136,6 +136,8 @@ jam_status jam_budget_verify_read(const char *path, jam_budget_verify *v)
                     if (strcmp(field[c], want[w]) == 0) col[w] = c;
                 if (col[w] < 0) st = JAM_FAIL(JAM_ERR_INPUT, "%s: required column '%s' is missing", path, want[w]);
             }
+            for (int c = 0; c < nf; c++)
+                if (strcmp(field[c], "counted") == 0) col_counted = c;
             continue;
         }
         if (nf != ncols) {
@@ -143,6 +145,8 @@ jam_status jam_budget_verify_read(const char *path, jam_budget_verify *v)
                           nf, ncols);
             break;
         }
+        /* a verdict shown, not counted (another counting rule) is no headline */
+        if (col_counted >= 0 && strcmp(field[col_counted], "no") == 0) continue;
         jam_budget_headline *g = realloc(v->h, (size_t)(v->n + 1) * sizeof *g);
         if (!g) {
             st = JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);

@@ -107,7 +107,7 @@ typedef struct {
 } jam_budget_verify;
 /* A missing file, a missing column (name tol x e all_x p5e-4_x), a ragged
  * row or a field that is no number ("nan" is one) is JAM_ERR_INPUT naming
- * the file. */
+ * the file.  Rows with counted = no (shown, not counted) are skipped. */
 jam_status jam_budget_verify_read(const char *path, jam_budget_verify *v);
 void jam_budget_verify_free(jam_budget_verify *v);
 

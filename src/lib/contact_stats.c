@@ -11,9 +11,13 @@
 #include <hdf5.h>
 
 #include "h5util.h"
+#include "jump_fit.h"
 
-const double jam_contact_stats_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
-const char *const jam_contact_stats_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4"};
+const double jam_contact_stats_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4, 1e-2, 3e-2};
+const char *const jam_contact_stats_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4", "1e-2",
+                                                             "3e-2"};
+const char *const jam_contact_stats_rule_name[JAM_CS_NRULE] = {"e1e-8", "e1e-6", "e1e-4",
+                                                               "e1e-2", "e3e-2", "jump"};
 
 /* Rounding when the simulator truncates F_t to mu F_n (and the final length
  * rescale) can put m a few ulps above 1; beyond this it is a real violation
@@ -251,6 +255,17 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
             st->n_over_cone++;
     }
     st->n_m = st->n_i > 0 ? (double)st->n_m_nm / st->n_i : NAN;
+    for (int e = 0; e < JAM_CS_NEPS; e++)
+        st->n_m_rule[e] = st->n_i > 0 ? (double)st->n_m_count[e] / st->n_i : NAN;
+    jam_jump_fit jf;
+    if ((s = jam_jump_fit_run(st->m, st->n_c, &jf)) != JAM_OK) {
+        jam_contact_stats_free(st);
+        return s;
+    }
+    st->jump = jf.jump;
+    snprintf(st->jump_why, sizeof st->jump_why, "%s", jf.why ? jf.why : "");
+    /* (z/2) jump = (N_c/N_i) jump: the jump as contacts per particle */
+    st->n_m_rule[JAM_CS_RULE_JUMP] = st->z / 2 * st->jump;
 
     /* Step 7. */
     if (st->n_i > 0) {
@@ -277,7 +292,8 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
 const char *const jam_contact_stats_col_name[JAM_CS_NCOLS] = {
     "mu", "p_target", "realization", "converged", "N", "N_i", "N_c",
     "N_rattlers", "z", "n_m", "rattler_fraction", "phi_pR", "phi_mR",
-    "pressure", "mean_fn", "N_m_1e-8", "N_m_1e-6", "N_m_1e-4"};
+    "pressure", "mean_fn", "N_m_1e-8", "N_m_1e-6", "N_m_1e-4", "N_m_1e-2", "N_m_3e-2",
+    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump", "jump"};
 
 const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS] = {
     "1, Coulomb friction coefficient",
@@ -298,7 +314,17 @@ const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS] = {
     "E<d>^2, mean normal force <F_n> over the N_c network contacts",
     "1, network contacts with m = |F_t|/(mu F_n) >= 1 - 1e-8 (0 if mu = 0)",
     "1, network contacts with m >= 1 - 1e-6 (0 if mu = 0)",
-    "1, network contacts with m >= 1 - 1e-4 (0 if mu = 0)"};
+    "1, network contacts with m >= 1 - 1e-4 (0 if mu = 0)",
+    "1, network contacts with m >= 1 - 1e-2 (0 if mu = 0)",
+    "1, network contacts with m >= 1 - 3e-2 (0 if mu = 0)",
+    "1, n_m by the rule m >= 1 - 1e-8: N_m_1e-8 / N_i",
+    "1, n_m by the rule m >= 1 - 1e-6: N_m_1e-6 / N_i (the counted rule at the default nm_eps)",
+    "1, n_m by the rule m >= 1 - 1e-4: N_m_1e-4 / N_i",
+    "1, n_m by the rule m >= 1 - 1e-2: N_m_1e-2 / N_i",
+    "1, n_m by the rule m >= 1 - 3e-2: N_m_3e-2 / N_i",
+    "1, n_m by the extrapolated jump: (z/2) jump (nan where jump is)",
+    "1, jump of C(m) at m = 1: 1 - C_fit(1-), C_fit the least-squares line through C on "
+        "the grid m = 0.2, 0.205, ..., 0.9 (nan at mu = 0 or with < 10 contacts there)"};
 
 void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS])
 {
@@ -306,7 +332,9 @@ void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]
         st->mu, st->p_target, (double)st->realization, st->converged, st->n,
         st->n_i, st->n_c, st->n_rattlers, st->z, st->n_m, st->rattler_fraction,
         st->phi_pR, st->phi_mR, st->pressure, st->mean_fn,
-        st->n_m_count[0], st->n_m_count[1], st->n_m_count[2]};
+        st->n_m_count[0], st->n_m_count[1], st->n_m_count[2], st->n_m_count[3],
+        st->n_m_count[4], st->n_m_rule[0], st->n_m_rule[1], st->n_m_rule[2], st->n_m_rule[3],
+        st->n_m_rule[4], st->n_m_rule[5], st->jump};
     memcpy(row, v, sizeof v);
 }
 
@@ -404,6 +432,7 @@ static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *i
     TRY(jam_h5_attr_int(diag, "N_m_nm_eps", st->n_m_nm));
     TRY(jam_h5_attr_int(diag, "n_over_cone", st->n_over_cone));
     TRY(jam_h5_attr_dbl(diag, "max_m", st->max_m));
+    TRY(jam_h5_attr_str(diag, "jump_reason", st->jump_why));
     TRY(jam_h5_attr_dbl(diag, "iso_bound", st->iso_bound));
     TRY(jam_h5_attr_dbl(diag, "iso_margin", st->iso_margin));
     TRY(jam_h5_attr_int(diag, "iso_ok", st->iso_ok));
@@ -500,6 +529,9 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     st->mean_fn = row[14];
     for (int e = 0; e < JAM_CS_NEPS; e++)
         TRY(as_count(row[15 + e], jam_contact_stats_col_name[15 + e], &st->n_m_count[e]));
+    for (int k = 0; k < JAM_CS_NRULE; k++)
+        st->n_m_rule[k] = row[15 + JAM_CS_NEPS + k];
+    st->jump = row[15 + JAM_CS_NEPS + JAM_CS_NRULE];
     if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0) {
         s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
                      st->n, st->n_i, st->n_rattlers);
@@ -523,6 +555,7 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     TRY(jam_h5_get_attr_int(diag, "n_over_cone", &v));
     st->n_over_cone = (int)v;
     TRY(jam_h5_get_attr_dbl(diag, "max_m", &st->max_m));
+    TRY(jam_h5_get_attr_str(diag, "jump_reason", st->jump_why, sizeof st->jump_why));
     TRY(jam_h5_get_attr_dbl(diag, "iso_bound", &st->iso_bound));
     TRY(jam_h5_get_attr_dbl(diag, "iso_margin", &st->iso_margin));
     TRY(jam_h5_get_attr_int(diag, "iso_ok", &v));

@@ -11,7 +11,11 @@
  *   4. network = contacts between non-rattlers: N_i, N_c, z = 2 N_c / N_i;
  *   5. phi_pR = sum_all pi R^2 / L^2, phi_mR = sum_non-rattlers pi R^2 / L^2;
  *   6. mobilisation m = |F_t| / (mu F_n) of every network contact, N_m(eps) =
- *      #{m >= 1 - eps}, n_m = N_m(nm_eps) / N_i = (z/2)(1 - C(1-));
+ *      #{m >= 1 - eps}, n_m = N_m(nm_eps) / N_i = (z/2)(1 - C(1-)); besides
+ *      the counted n_m, every counting rule of jam_contact_stats_rule_name:
+ *      n_m at each eps of jam_contact_stats_eps and n_m_jump = (z/2) jump,
+ *      the jump of C(m) at m = 1 extrapolated from 0.2 <= m <= 0.9
+ *      (jump_fit.h);
  *   7. generalised isostaticity check (2D): z >= z_iso, z_iso = 3 + n_m
  *      (frictional) or 4 (mu = 0), up to the exact periodic-box slack and
  *      iso_tol: in a periodic box the 2 global translations are not
@@ -19,7 +23,8 @@
  *      (frictional: 2N_c - N_m >= 3N_i - 2) or s = 4/N_i (mu = 0:
  *      N_c >= 2N_i - 2).  A failed check is a flag, not an error.
  * With mu = 0 the mobilisation is undefined: m and F_t/(mu <F_n>) are NaN,
- * N_m = n_m = 0 and mobilisation_defined = 0. */
+ * N_m = n_m = 0 (every eps rule too), the jump and n_m_jump are NaN, and
+ * mobilisation_defined = 0. */
 #ifndef JAM_CONTACT_STATS_H
 #define JAM_CONTACT_STATS_H
 
@@ -29,13 +34,26 @@
 #include "status.h"
 
 #define JAM_STATS_FORMAT "jam-stats"
-#define JAM_STATS_VERSION 1
+/* 2: the counting rules (N_m at 1e-2 and 3e-2, n_m per rule, the jump) */
+#define JAM_STATS_VERSION 2
 
 /* The fixed list of "fully mobilised" tolerances whose counts N_m are
- * reported, to show that the jump at m = 1 does not depend on eps. */
-#define JAM_CS_NEPS 3
-extern const double jam_contact_stats_eps[JAM_CS_NEPS];          /* 1e-8, 1e-6, 1e-4 */
+ * reported: how much the count at m = 1 depends on eps, from the rounding
+ * of the cone (1e-8) to the excess just below it (1e-2, 3e-2). */
+#define JAM_CS_NEPS 5
+extern const double jam_contact_stats_eps[JAM_CS_NEPS];  /* 1e-8 1e-6 1e-4 1e-2 3e-2 */
 extern const char *const jam_contact_stats_eps_name[JAM_CS_NEPS]; /* "1e-8", ...      */
+
+/* The counting rules of n_m: rule k < JAM_CS_NEPS counts m >= 1 - eps_k,
+ * rule JAM_CS_RULE_JUMP is (z/2) times the extrapolated jump (jump_fit.h).
+ * Names "e1e-8" ... "e3e-2", "jump": table columns n_m_<rule>, and d_<rule>
+ * or dml_<rule> for z - 3 - n_m_<rule>.  The counted n_m is the rule of
+ * nm_eps (1e-6 by default, rule JAM_CS_RULE_COUNTED; paper_targets/README.md
+ * says why); the others are shown, not counted. */
+#define JAM_CS_NRULE (JAM_CS_NEPS + 1)
+#define JAM_CS_RULE_JUMP JAM_CS_NEPS
+#define JAM_CS_RULE_COUNTED 1
+extern const char *const jam_contact_stats_rule_name[JAM_CS_NRULE];
 
 typedef struct {
     double weak_cut;  /* broken if F_n < weak_cut * <F_n>_all; default 1e-3 */
@@ -74,6 +92,9 @@ typedef struct {
     int n_m_count[JAM_CS_NEPS];/* N_m at jam_contact_stats_eps[k]                       */
     int n_m_nm;                /* N_m at par.nm_eps                          */
     double n_m;                /* n_m_nm / n_i                               */
+    double n_m_rule[JAM_CS_NRULE]; /* n_m by each counting rule (above)      */
+    double jump;               /* 1 - C_fit(1-) (jump_fit.h); NaN: jump_why  */
+    char jump_why[96];         /* "" or why the jump is NaN                  */
     int n_over_cone;           /* network contacts with m > 1 + 1e-9         */
     double max_m;              /* largest m (NaN if undefined or none)       */
     /* step 7 */
@@ -99,7 +120,7 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
 void jam_contact_stats_free(jam_contact_stats *st);
 
 /* The per-packing table row of FORMATS.md §2 (also the /scalars names). */
-#define JAM_CS_NCOLS 18
+#define JAM_CS_NCOLS (20 + JAM_CS_NRULE + 1)
 extern const char *const jam_contact_stats_col_name[JAM_CS_NCOLS];
 extern const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS];
 void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]);

@@ -1,6 +1,7 @@
 /* extrapolate.c — the zero-pressure table (extrapolate.h). */
 #include "extrapolate.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -14,17 +15,56 @@
 
 #define NMEAS JAM_EXTRAPOLATE_NMEAS
 #define NX JAM_EXTRAPOLATE_NX
-const char *const jam_extrapolate_x_name[NX] = {"z", "n_m", "phi_pR", "phi_mR", "dml"};
+const char *const jam_extrapolate_x_name[NX] = {
+    "z", "n_m", "phi_pR", "phi_mR", "dml",
+    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump",
+    "dml_e1e-8", "dml_e1e-6", "dml_e1e-4", "dml_e1e-2", "dml_e3e-2", "dml_jump"};
 #define xname jam_extrapolate_x_name
+#define NRULE JAM_EXTRAPOLATE_NRULE
 static const char *const xmeaning[NX] = {
     "contact number of the rattler-free network",
     "fully mobilised contacts per non-rattler",
     "packing fraction, rattlers included",
     "packing fraction, rattlers excluded",
-    "distance to the marginal line z - 3 - n_m, per packing"};
-/* Exponents in p (paper Fig. 3d-f and text; docs/MODEL.md). */
-static const double beta_hertz[NX] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 1.0 / 3};
-static const double beta_linear[NX] = {0.5, 0.5, 0.5, 0.5, 0.5};
+    "distance to the marginal line z - 3 - n_m, per packing",
+    "n_m counting m >= 1 - 1e-8", "n_m counting m >= 1 - 1e-6", "n_m counting m >= 1 - 1e-4",
+    "n_m counting m >= 1 - 1e-2", "n_m counting m >= 1 - 3e-2",
+    "n_m by the extrapolated jump of C(m) at m = 1",
+    "z - 3 - n_m_e1e-8, per packing", "z - 3 - n_m_e1e-6, per packing",
+    "z - 3 - n_m_e1e-4, per packing", "z - 3 - n_m_e1e-2, per packing",
+    "z - 3 - n_m_e3e-2, per packing", "z - 3 - n_m_jump, per packing"};
+/* Exponents in p (paper Fig. 3d-f and text; docs/MODEL.md): every n_m and
+ * every distance to the line goes as z does. */
+static const double beta_hertz[NX] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 1.0 / 3,
+                                      1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3,
+                                      1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3};
+
+/* The measured columns: z n_m phi_pR phi_mR, then the rules' n_m. */
+static const char *meas_name(int k)
+{
+    return k < 4 ? xname[k] : xname[JAM_EX_RULE_NM + k - 4];
+}
+
+/* Quantity x of a packing: a measured column k (*nm = -1), or z - 3 -
+ * measured column *nm (the distances to the line). */
+static int meas_of(int x, int *nm)
+{
+    *nm = -1;
+    if (x < JAM_EX_DML) return x;
+    if (x == JAM_EX_DML) { *nm = JAM_EX_NM; return JAM_EX_Z; }
+    if (x < JAM_EX_RULE_DML) return 4 + x - JAM_EX_RULE_NM;
+    *nm = 4 + x - JAM_EX_RULE_DML;
+    return JAM_EX_Z;
+}
+
+static int is_rule(int x) { return x >= JAM_EX_RULE_NM; }
+
+void jam_extrapolate_col_name(char *buf, size_t n, const char *x, const char *suffix)
+{
+    size_t len = strlen(x);
+    int sep = len > 0 && isdigit((unsigned char)x[len - 1]) && isdigit((unsigned char)suffix[0]);
+    snprintf(buf, n, "%s%s%s", x, sep ? "_" : "", suffix);
+}
 
 #define Z975 JAM_STUDENT_T_Z975
 
@@ -155,7 +195,8 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
             if (same_value(jam_tsv_table_get(rt, r, in->r_mu), mu) &&
                 same_value(jam_tsv_table_get(rt, r, in->r_p), g->p[j]) &&
                 jam_tsv_table_get(rt, r, in->r_conv) != 0) {
-                for (int x = 0; x < NMEAS; x++)
+                /* the rules may be NaN (jam_extrapolate_mu says why) */
+                for (int x = 0; x < 4; x++)
                     if (!isfinite(jam_tsv_table_get(rt, r, in->r_x[x])))
                         return JAM_FAIL(JAM_ERR_INPUT,
                                         "%s: data row %d (mu = %g, p_target = %g, "
@@ -172,9 +213,31 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
 static double real_value(const jam_extrapolate_input *in, int r, int x)
 {
     const jam_tsv_table *rt = &in->rt;
-    if (x < NMEAS) return jam_tsv_table_get(rt, r, in->r_x[x]);
-    return jam_tsv_table_get(rt, r, in->r_x[JAM_EX_Z]) - 3.0 -
-           jam_tsv_table_get(rt, r, in->r_x[JAM_EX_NM]);
+    int nm, k = meas_of(x, &nm);
+    double v = jam_tsv_table_get(rt, r, in->r_x[k]);
+    return nm < 0 ? v : v - 3.0 - jam_tsv_table_get(rt, r, in->r_x[nm]);
+}
+
+/* Why a counting rule cannot be extrapolated at this mu (NULL: it can):
+ * its column is absent, or a converged realization has no value. */
+static const char *rule_missing(const jam_extrapolate_input *in, const jam_extrapolate_group *g,
+                                int x, char *buf, size_t n)
+{
+    int nm, k = meas_of(x, &nm);
+    int col = nm < 0 ? k : nm;
+    if (in->r_x[col] < 0) {
+        snprintf(buf, n, "%s has no column %s (made before the counting rules)",
+                 in->reals_path, meas_name(col));
+        return buf;
+    }
+    for (int j = 0; j < g->np; j++)
+        for (int q = 0; q < g->nr[j]; q++)
+            if (!isfinite(real_value(in, g->rrow[j][q], x))) {
+                snprintf(buf, n, "%s is nan in a converged realization at p = %.10g "
+                         "(jam_extract says why)", meas_name(col), g->p[j]);
+                return buf;
+            }
+    return NULL;
 }
 
 /* The exponent fitted freely on the range the rule chose: means with errors
@@ -214,6 +277,8 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
     double *vals = NULL, **y = NULL;
     if (st) goto done;
     const int np = g.np;
+    double beta_linear[NX];
+    for (int x = 0; x < NX; x++) beta_linear[x] = 0.5;
     const double *beta = o->linear ? beta_linear : beta_hertz;
     row[0] = mu;
     row[1] = np;
@@ -228,6 +293,14 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
     }
     for (int x = 0; x < NX; x++) {
         double *out = row + 2 + x * NPERX;
+        char why[400];
+        if (is_rule(x) && rule_missing(in, &g, x, why, sizeof why)) {
+            out[JAM_EX_S_BETA] = beta[x];
+            out[JAM_EX_S_FIT] = JAM_P0_NO_DATA;
+            out[JAM_EX_S_NP] = 0;
+            jam_tsv_comment(w, "%s_fit mu=%.10g: no data: %s", xname[x], mu, why);
+            continue;
+        }
         double *v = vals;
         for (int j = 0; j < np; j++) {
             y[j] = v;
@@ -282,7 +355,7 @@ jam_status jam_extrapolate_input_read(const char *points, const char *reals,
         (st = jam_tsv_table_require_col(rt, reals, "p_target", &in->r_p)) ||
         (st = jam_tsv_table_require_col(rt, reals, "converged", &in->r_conv)))
         goto done;
-    for (int x = 0; x < NMEAS; x++) {
+    for (int x = 0; x < 4; x++) {
         /* X_se is not used, but a point table without it is not one */
         char se_name[64];
         int c_se;
@@ -292,6 +365,8 @@ jam_status jam_extrapolate_input_read(const char *points, const char *reals,
             (st = jam_tsv_table_require_col(rt, reals, xname[x], &in->r_x[x])))
             goto done;
     }
+    for (int k = 4; k < NMEAS; k++)
+        in->r_x[k] = jam_tsv_table_col(rt, meas_name(k));
     if (pt->nrows == 0) {
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: no points", points);
         goto done;
@@ -352,6 +427,9 @@ static void write_comments(jam_tsv_writer *w, const jam_extrapolate_input *in,
                         JAM_P0_ACCEPT_P);
     if (isfinite(o->p_max)) jam_tsv_comment(w, "p_max: %.10g", o->p_max);
     else jam_tsv_comment(w, "p_max: inf (all pressures are candidates)");
+    jam_tsv_comment(w, "counting rules: n_m_<rule> and dml_<rule> = z - 3 - n_m_<rule> per "
+                    "packing, rule e<eps> (m >= 1 - eps) or jump (docs/MODEL.md, 'Definitions'); "
+                    "X0 is written X_0 where X ends in a digit (n_m_e1e-2_0)");
     jam_tsv_comment(w, "beta_free: exponent fitted freely on the range used, searched "
                     "in [%g, %g]", JAM_EXTRAPOLATE_BETA_FREE_LO, JAM_EXTRAPOLATE_BETA_FREE_HI);
 }
@@ -376,7 +454,9 @@ jam_status jam_extrapolate_write(const char *points, const char *reals,
     for (int x = 0; x < NX; x++)
         for (int k = 0; k < NPERX; k++) {
             int c = jam_extrapolate_col(x, k);
-            if (asprintf(&names[c], "%s%s", xname[x], perx[k].suffix) < 0) names[c] = NULL;
+            char cname[128];
+            jam_extrapolate_col_name(cname, sizeof cname, xname[x], perx[k].suffix);
+            names[c] = strdup(cname);
             char fmt[400];
             snprintf(fmt, sizeof fmt, "%s", perx[k].doc);
             /* each doc names X once or twice; the meaning goes with X0 */

@@ -17,14 +17,32 @@
 #ifndef JAM_EXTRAPOLATE_H
 #define JAM_EXTRAPOLATE_H
 
+#include <stddef.h>
+
 #include "status.h"
 #include "tsv.h"
 
-/* The extrapolated quantities: four measured per packing, then dml. */
-#define JAM_EXTRAPOLATE_NMEAS 4
-#define JAM_EXTRAPOLATE_NX 5
-enum { JAM_EX_Z, JAM_EX_NM, JAM_EX_PHIP, JAM_EX_PHIM, JAM_EX_DML };
+/* The extrapolated quantities: four measured per packing, then dml; then
+ * n_m by every counting rule of contact_stats.h (n_m_e1e-8 ... n_m_jump)
+ * and the distance to the marginal line by each (dml_e1e-8 ... dml_jump,
+ * z - 3 - n_m_<rule> per packing), from JAM_EX_RULE_NM and JAM_EX_RULE_DML
+ * on.  The rule columns are optional in the realization table (tables made
+ * before the rules): without one, its fits are "no data", with the reason;
+ * a rule value that is NaN in a converged realization (the jump at mu = 0 or
+ * with too few contacts) makes that mu's fit "no data" likewise, where the
+ * other quantities refuse a NaN. */
+#define JAM_EXTRAPOLATE_NRULE 6
+#define JAM_EXTRAPOLATE_NMEAS (4 + JAM_EXTRAPOLATE_NRULE)
+#define JAM_EXTRAPOLATE_NX (5 + 2 * JAM_EXTRAPOLATE_NRULE)
+enum { JAM_EX_Z, JAM_EX_NM, JAM_EX_PHIP, JAM_EX_PHIM, JAM_EX_DML, JAM_EX_RULE_NM,
+       JAM_EX_RULE_DML = JAM_EX_RULE_NM + JAM_EXTRAPOLATE_NRULE };
 extern const char *const jam_extrapolate_x_name[JAM_EXTRAPOLATE_NX];
+
+/* The column of quantity X with suffix SUFFIX ("0", "0_se", "_amp", ...):
+ * X SUFFIX, with a '_' between where X ends in a digit and SUFFIX begins
+ * with one, so that n_m_e1e-2 + "0" reads n_m_e1e-2_0, never n_m_e1e-20.
+ * Writes at most n bytes into buf. */
+void jam_extrapolate_col_name(char *buf, size_t n, const char *x, const char *suffix);
 
 #define JAM_EXTRAPOLATE_DEFAULT_SEED 20070101UL   /* fixed: reproducible */
 #define JAM_EXTRAPOLATE_BETA_FREE_LO 0.02          /* search range of beta_free */
@@ -47,7 +65,8 @@ typedef struct {
     const char *points_path, *reals_path;
     jam_tsv_table pt, rt;
     int p_mu, p_p, p_nreal;                       /* point table columns       */
-    int r_mu, r_p, r_conv, r_x[JAM_EXTRAPOLATE_NMEAS];   /* realization table  */
+    int r_mu, r_p, r_conv, r_x[JAM_EXTRAPOLATE_NMEAS];   /* realization table
+                                                    (-1: a rule column absent) */
 } jam_extrapolate_input;
 
 /* Read both tables and find their columns (mu, p_target, n_real and X, X_se

@@ -13,7 +13,10 @@
 #include "contact_stats.h"
 
 const char *const jam_point_stats_x_name[JAM_PS_NX] = {
-    "z", "n_m", "phi_pR", "phi_mR", "rattler_fraction", "pressure"};
+    "z", "n_m", "phi_pR", "phi_mR", "rattler_fraction", "pressure",
+    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump"};
+/* the rule columns follow the rules of contact_stats.h one to one */
+_Static_assert(JAM_PS_NX - JAM_PS_X_RULE0 == JAM_CS_NRULE, "one column per counting rule");
 
 const char *const jam_point_stats_x_doc[JAM_PS_NX] = {
     "1, contact number 2 N_c / N_i",
@@ -21,7 +24,14 @@ const char *const jam_point_stats_x_doc[JAM_PS_NX] = {
     "1, packing fraction with rattlers",
     "1, packing fraction without rattlers",
     "1, rattler fraction 1 - N_i/N",
-    "E<d>, measured pressure"};
+    "E<d>, measured pressure",
+    "1, n_m counting m >= 1 - 1e-8",
+    "1, n_m counting m >= 1 - 1e-6 (the counted rule at the default nm_eps)",
+    "1, n_m counting m >= 1 - 1e-4",
+    "1, n_m counting m >= 1 - 1e-2",
+    "1, n_m counting m >= 1 - 3e-2",
+    "1, n_m by the extrapolated jump of C(m) at m = 1, (z/2) jump (nan if any "
+        "realization's jump is)"};
 
 jam_point_stats_params jam_point_stats_defaults(void)
 {
@@ -208,6 +218,8 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
         pt->n_real++;
         double v[JAM_PS_NX] = {st->z, st->n_m, st->phi_pR, st->phi_mR,
                                st->rattler_fraction, st->pressure};
+        for (int k = 0; k < JAM_CS_NRULE; k++)
+            v[JAM_PS_X_RULE0 + k] = st->n_m_rule[k];
         for (int j = 0; j < JAM_PS_NX; j++)
             xbuf[(size_t)j * n + r] = v[j];
         if (pt->mobilisation_defined)

@@ -27,8 +27,12 @@ typedef struct {
 
 jam_point_stats_params jam_point_stats_defaults(void);
 
-/* The aggregated scalars, in POINT.tsv order. */
-#define JAM_PS_NX 6
+/* The aggregated scalars, in POINT.tsv order: z n_m phi_pR phi_mR
+ * rattler_fraction pressure, then n_m by every counting rule of
+ * contact_stats.h (n_m_e1e-8 ... n_m_e3e-2, n_m_jump) from index
+ * JAM_PS_X_RULE0 on. */
+#define JAM_PS_X_RULE0 6
+#define JAM_PS_NX (JAM_PS_X_RULE0 + 6)
 extern const char *const jam_point_stats_x_name[JAM_PS_NX];
 extern const char *const jam_point_stats_x_doc[JAM_PS_NX];   /* "unit, meaning" */
 

@@ -111,7 +111,7 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
     size_t cap = 0;
     ssize_t len;
     long lineno = 0;
-    int col[JAM_TF_N], have_header = 0, ncols = 0, cap_t = 0;
+    int col[JAM_TF_N], col_counted = -1, have_header = 0, ncols = 0, cap_t = 0;
     jam_status st = JAM_OK;
     while ((len = getline(&line, &cap, f)) != -1) {
         lineno++;
@@ -140,6 +140,10 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
             }
             if (st)
                 break;
+            col_counted = -1;
+            for (int j = 0; j < nf; j++)
+                if (strcmp(field[j], "counted") == 0)
+                    col_counted = j;
             ncols = nf;
             have_header = 1;
             continue;
@@ -171,6 +175,15 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
         }
         if (st)
             break;
+        if (col_counted >= 0) {
+            const char *c = field[col_counted];
+            if (strcmp(c, "yes") != 0 && strcmp(c, "no") != 0) {
+                st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: counted '%s' is neither 'yes' nor 'no'",
+                              path, lineno, c);
+                break;
+            }
+            t->shown_only = strcmp(c, "no") == 0;
+        }
         if (t->f[JAM_TF_NAME][0] == '\0') {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty name", path, lineno);
             break;

@@ -35,6 +35,11 @@ enum { JAM_MU_GT, JAM_MU_GE, JAM_MU_LT, JAM_MU_LE };
 typedef struct {
     char *f[JAM_TF_N];     /* the fields as written                     */
     long line;             /* line number in the targets file           */
+    /* the optional column `counted`: yes (0 here, also when the file has
+     * no such column) or no (1: the verdict is shown, not counted, e.g.
+     * marginal_line under a counting rule other than the counted one); a
+     * target built in code (zeroed) is counted */
+    int shown_only;
     double value, tol;
     int table;             /* JAM_TABLE_*                               */
     jam_target_select sel;
@@ -57,8 +62,8 @@ typedef struct {
  * JAM_ERR_IO: cannot open or read; JAM_ERR_INPUT: no header row, a missing
  * header column, a row with another number of fields, an empty name, a
  * value or tol that is no number (tol must be > 0), tol_by not paper/ours,
- * an unknown table, a bad select, an empty column/error/status field, no
- * targets; JAM_ERR_NOMEM. */
+ * an unknown table, a bad select, an empty column/error/status field, a
+ * `counted` that is neither yes nor no, no targets; JAM_ERR_NOMEM. */
 jam_status jam_targets_read(const char *path, jam_target_list *tl);
 void jam_targets_free(jam_target_list *tl);
 

@@ -332,6 +332,7 @@ jam_status jam_verify_evaluate(const jam_target *t, const jam_tsv_table *tb, con
                            jam_verify_result *res)
 {
     memset(res, 0, sizeof *res);
+    res->shown_only = t->shown_only;
     if (!tb) {
         jam_verdict_not_checked(&res->j, "no %s table given (%s)", jam_targets_table_name[t->table],
                                 jam_targets_table_option[t->table]);
@@ -389,7 +390,8 @@ static void print_line(FILE *out, const jam_target *t, int i, const jam_verify_r
     fprintf(out, "%-18s %-16s %-6s %-20s %6s  %-11s  %s", t->f[JAM_TF_NAME], paper,
             t->f[JAM_TF_TOL_BY], ours, dz, jam_verdict_name(res->j.v), res->j.reason);
     if (res->rows[0]) fprintf(out, " [%s]", res->rows);
-    if (res->j.v == JAM_V_FAIL) fprintf(out, " hint: %s", t->f[JAM_TF_HINT]);
+    if (t->shown_only) fprintf(out, "  (shown, not counted)");
+    else if (res->j.v == JAM_V_FAIL) fprintf(out, " hint: %s", t->f[JAM_TF_HINT]);
     fputc('\n', out);
     if (t->table == JAM_TABLE_POINTS || nalt == 0) return;
     fprintf(out, "%-18s", "");
@@ -416,7 +418,8 @@ void jam_verify_print(FILE *out, const jam_target_list *tl, const jam_verify_res
 void jam_verify_count(int n, const jam_verify_result *res, int count[4])
 {
     for (int v = 0; v < 4; v++) count[v] = 0;
-    for (int i = 0; i < n; i++) count[res[i].j.v]++;
+    for (int i = 0; i < n; i++)
+        if (!res[i].shown_only) count[res[i].j.v]++;
 }
 
 /* The verdict table as TSV: text columns, tab-free reasons. */
@@ -438,7 +441,8 @@ jam_status jam_verify_write_tsv(const char *path, const jam_target_list *tl,
     /* text columns: the header and rows are written here, the writer only
      * provides the temporary, the comments and the commit */
     FILE *f = w.f;
-    fprintf(f, "name\tvalue\ttol\ttol_by\tx\te\tdelta_over_sigma\tverdict\treason\trows");
+    fprintf(f, "name\tvalue\ttol\ttol_by\tx\te\tdelta_over_sigma\tverdict\treason\trows\t"
+            "counted");
     for (int a = 0; a < nalt; a++)
         fprintf(f, "\t%s_x\t%s_e\t%s_verdict", alt[a].label, alt[a].label, alt[a].label);
     fputc('\n', f);
@@ -451,6 +455,7 @@ jam_status jam_verify_write_tsv(const char *path, const jam_target_list *tl,
         tsv_text(f, j->reason);
         fputc('\t', f);
         tsv_text(f, res[i].rows);
+        fputs(t->shown_only ? "\tno" : "\tyes", f);
         for (int a = 0; a < nalt; a++) {
             const jam_judgement *aj = &ares[a][i].j;
             if (t->table == JAM_TABLE_POINTS)

@@ -25,6 +25,7 @@
 typedef struct {
     jam_judgement j;
     char rows[200];       /* which rows it used                           */
+    int shown_only;       /* the target's shown_only (targets.h)          */
 } jam_verify_result;
 
 /* One target on its table TB, read from TPATH (named in messages); TB NULL:
@@ -57,17 +58,20 @@ jam_status jam_verify_evaluate_all(const jam_target_list *tl, const jam_verify_t
 /* The verdict table: the header line, then per target its line and, for
  * the zero and muscale targets, the values of the NALT other ranges
  * (ares[a][i]: target i on set alt[a]) as a second line, shown, not
- * counted. */
+ * counted.  A target that is not counted ends its line with "(shown, not
+ * counted)" and prints no hint. */
 void jam_verify_print(FILE *out, const jam_target_list *tl, const jam_verify_result *res,
                       int nalt, const jam_verify_tables *alt,
                       const jam_verify_result *const *ares);
-/* The same as TSV at PATH (atomic): text columns, tab-free reasons. */
+/* The same as TSV at PATH (atomic): text columns, tab-free reasons, and
+ * `counted` (yes/no) after `rows`. */
 jam_status jam_verify_write_tsv(const char *path, const jam_target_list *tl,
                                 const jam_verify_result *res, int nalt,
                                 const jam_verify_tables *alt,
                                 const jam_verify_result *const *ares);
 /* The summary line "verify: N passed, M failed, K unresolved, J not
- * checked" of res[0..n-1]; count[v] the targets of verdict v. */
+ * checked" of res[0..n-1]; count[v] the counted targets of verdict v (a
+ * target shown, not counted, is in no count). */
 void jam_verify_count(int n, const jam_verify_result *res, int count[4]);
 
 #endif

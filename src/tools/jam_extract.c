@@ -29,7 +29,9 @@ static const char *usage_text =
     "broken; particles with fewer than ZMIN contacts to non-removed particles\n"
     "are removed repeatedly until nothing changes (rattlers); then N_i, N_c,\n"
     "z = 2N_c/N_i, n_m, phi_pR, phi_mR and the mobilisation m = |F_t|/(mu F_n)\n"
-    "of every network contact (undefined at mu = 0: N_m = n_m = 0).\n"
+    "of every network contact (undefined at mu = 0: N_m = n_m = 0), and n_m\n"
+    "by every counting rule: m >= 1 - eps for eps = 1e-8 1e-6 1e-4 1e-2 3e-2,\n"
+    "and the jump of C(m) at m = 1 extrapolated from 0.2 <= m <= 0.9.\n"
     "  -o, --output STATS.h5   jam-stats HDF5 file (required; atomic)\n"
     "  -t, --tsv STATS.tsv     one-row table, columns of FORMATS.md 2 (atomic)\n"
     "  -r, --realization R     realization index, an integer >= 0 (default:\n"
@@ -58,6 +60,9 @@ static void warnings(const char *in, const jam_contact_stats *st)
     if (!st->mobilisation_defined)
         fprintf(stderr, "jam_extract: note: %s: mu = 0, mobilisation m is "
                 "undefined: N_m = n_m = 0, m and ft_mu_norm are nan\n", in);
+    if (st->mobilisation_defined && st->jump_why[0])
+        fprintf(stderr, "jam_extract: note: %s: jump of C(m) at m = 1 undefined "
+                "(jump, n_m_jump nan): %s\n", in, st->jump_why);
     if (st->n_over_cone > 0)
         fprintf(stderr, "jam_extract: warning: %s: %d network contacts have "
                 "m > 1 (max m = %.12g): Coulomb condition violated\n",
@@ -84,6 +89,10 @@ static jam_status write_tsv(jam_tsv_writer *w, const char *path, const char *in,
     jam_tsv_comment(w, "z_min: %d (iterative rattler removal)", st->par.z_min);
     jam_tsv_comment(w, "nm_eps: %.10g (n_m counts m >= 1 - nm_eps)", st->par.nm_eps);
     jam_tsv_comment(w, "iso_tol: %.10g", st->par.iso_tol);
+    jam_tsv_comment(w, "counting rules: n_m_e<eps> counts m >= 1 - eps; n_m_jump = (z/2) jump, "
+                    "jump extrapolated from C on 0.2 <= m <= 0.9 (docs/MODEL.md, 'Definitions')");
+    if (st->jump_why[0])
+        jam_tsv_comment(w, "jump: nan: %s", st->jump_why);
     jam_tsv_columns(w, JAM_CS_NCOLS, jam_contact_stats_col_name, jam_contact_stats_col_doc);
     double row[JAM_CS_NCOLS];
     jam_contact_stats_row(st, row);

@@ -43,7 +43,10 @@ setcol() {
 
 d=$tmp/pass; synth "$d"
 ALL=(--points "$d/points.tsv" --zero "$d/zero.tsv" --muscale "$d/muscale.tsv")
-n=$(grep -vc '^#' "$T"); n=$((n - 1))      # targets = rows minus the header
+# counted targets (the marginal line under the other counting rules is shown, not counted)
+n=$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+               $c["counted"] == "yes" { k++ } END { print k }' "$T")
+nall=$(grep -vc '^#' "$T"); nall=$((nall - 1))   # every target row
 
 # 1. everything passes; the table goes to --tsv too
 run pass 0 --targets "$T" "${ALL[@]}" --tsv "$tmp/verify.tsv"
@@ -52,7 +55,7 @@ for t in z00 phi00 zinf phiinf a b c e rattlers_small_mu rattlers_large_mu n_m_s
          marginal_line z_p_exponent phi_pR_p_exponent phi_mR_p_exponent; do verdict pass "$t" PASS; done
 has pass "^z00 +3\.975 ± 0\.020 +paper +3\.975 ± 0\.008 +0\.00 +PASS "
 has pass "^rattlers_large_mu .*\[mu = 1000, p = 5e-06\]"
-if [ "$(grep -vc '^#' "$tmp/verify.tsv")" -eq $((n + 1)) ] &&
+if [ "$(grep -vc '^#' "$tmp/verify.tsv")" -eq $((nall + 1)) ] &&
    grep -q "^z00	3.975	0.020	paper	3.975	0.008	0	PASS	" "$tmp/verify.tsv"
 then ok "verify.tsv: header and $n rows"; else bad "verify.tsv"; cat "$tmp/verify.tsv"; fi
 # one fact, one target: the text's z(mu<<1), z(mu>>1) are z00, zinf
@@ -117,6 +120,27 @@ has ml_large '^marginal_line .*PASS .*worst of 5 rows'
 setcol "$d/zero.tsv" "$f/z3.tsv" dml0_se 0.2 '$1 == 0.01'
 run ml_unres 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z3.tsv" --muscale "$d/muscale.tsv"
 has ml_unres '^marginal_line .*UNRESOLVED .*worst of 5 rows at mu = 0\.01; 4 pass, 0 fail, 1 unresolved'
+
+# 4b. the marginal line under every other counting rule: shown, not counted; a
+#     shown row that fails changes neither the summary nor the exit status
+for r in e1e-8 e1e-4 e1e-2 e3e-2 jump; do
+    has pass "^marginal_line_$r +0 ± 0\.05 +ours .*PASS .*\(shown, not counted\)$"
+done
+setcol "$d/zero.tsv" "$f/z4.tsv" dml_jump0 0.5 '$1 == 0.01'
+run rule_fail 0 --targets "$T" --points "$d/points.tsv" --zero "$f/z4.tsv" --muscale "$d/muscale.tsv" \
+    --tsv "$tmp/rule.tsv"
+has rule_fail '^marginal_line_jump .*FAIL .*worst of 5 rows at mu = 0\.01.*\(shown, not counted\)$'
+has rule_fail '^marginal_line +0 ± 0\.05 +ours .*PASS '
+has rule_fail "^verify: $n passed, 0 failed, 0 unresolved, 0 not checked$"
+if awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        $c["name"] == "marginal_line_jump" { j = $c["verdict"] "/" $c["counted"] }
+        $c["name"] == "marginal_line" { m = $c["verdict"] "/" $c["counted"] }
+        END { exit !(j == "FAIL/no" && m == "PASS/yes") }' "$tmp/rule.tsv"
+then ok "verify.tsv: counted yes/no per target"; else bad "verify.tsv counted column"; cat "$tmp/rule.tsv"; fi
+printf '%s\n' "name	value	tol	tol_by	table	column	error	status	select	where	hint	counted" \
+    "z00	3.975	0.020	paper	muscale	z00	z00_se	-	row	test	-	maybe" > "$tmp/t_cnt.tsv"
+run bad_counted 3 --targets "$tmp/t_cnt.tsv"
+has bad_counted "counted 'maybe' is neither 'yes' nor 'no'"
 
 # 5. no data: no small mu, no low p, no table; and several failures counted
 u=$tmp/nc; mkdir -p "$u"

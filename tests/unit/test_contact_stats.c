@@ -299,6 +299,7 @@ static void test_mobilisation_counts(void **state)
     assert_int_equal(st.n_m_count[0], 3);    /* eps = 1e-8 */
     assert_int_equal(st.n_m_count[1], 5);    /* eps = 1e-6 */
     assert_int_equal(st.n_m_count[2], 9);    /* eps = 1e-4 */
+    assert_int_equal(st.n_m_count[4], 15);   /* eps = 3e-2: 0.99 too */
     assert_int_equal(st.n_m_nm, 5);
     assert_close(st.n_m, 5.0 / 36, 1e-15);
     assert_int_equal(st.n_over_cone, 0);
@@ -316,6 +317,62 @@ static void test_mobilisation_counts(void **state)
     st = analyse(&pk, jam_contact_stats_defaults());
     assert_int_equal(st.n_over_cone, 1);
     assert_int_equal(st.n_m_count[0], 4);
+    jam_contact_stats_free(&st);
+    jam_packing_free(&pk);
+}
+
+/* Every counting rule on a packing with a known answer: a 30 x 30 lattice
+ * (N_i = 900, N_c = 1800, z = 4) whose contacts hold a flat part (1200
+ * contacts at m = (i + 1/2)/1200, so that C is exactly linear on the grid of
+ * the jump, C = (2/3) m below the window's end), 500 at the cone and an
+ * excess of 100 at m = 0.995, just below it. */
+static void test_counting_rules(void **state)
+{
+    (void)state;
+    jam_packing pk;
+    square(&pk, 30, 0, 0, MU);
+    assert_int_equal(pk.nc, 1800);
+    for (int c = 0; c < pk.nc; c++) {
+        double m = c < 1200 ? (c + 0.5) / 1200 : c < 1700 ? 1.0 : 0.995;
+        pk.ft[c] = (c % 2 ? -1 : 1) * m * pk.mu * pk.fn[c];
+    }
+    jam_contact_stats st = analyse(&pk, jam_contact_stats_defaults());
+    assert_int_equal(st.n_i, 900);
+    assert_close(st.z, 4.0, 0);
+    /* m >= 1 - eps: the cone alone up to 1e-4; 1e-2 adds the excess and the
+     * flat contacts above 0.99 (12), 3e-2 those above 0.97 (36) */
+    const int want[JAM_CS_NEPS] = {500, 500, 500, 612, 636};
+    for (int e = 0; e < JAM_CS_NEPS; e++) {
+        assert_int_equal(st.n_m_count[e], want[e]);
+        assert_close(st.n_m_rule[e], want[e] / 900.0, 1e-15);
+    }
+    assert_close(st.n_m, 500 / 900.0, 1e-15);
+    assert_true(st.n_m_rule[JAM_CS_RULE_COUNTED] == st.n_m);   /* the default nm_eps */
+    /* jump = 1 - (2/3): the cone and the excess; n_m_jump = (z/2) jump = 600/900 */
+    assert_close(st.jump, 1.0 / 3, 1e-12);
+    assert_close(st.n_m_rule[JAM_CS_RULE_JUMP], 600 / 900.0, 1e-12);
+    assert_string_equal(st.jump_why, "");
+    double row[JAM_CS_NCOLS];
+    jam_contact_stats_row(&st, row);
+    for (int k = 0; k < JAM_CS_NRULE; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "n_m_%s", jam_contact_stats_rule_name[k]);
+        int c = -1;
+        for (int j = 0; j < JAM_CS_NCOLS; j++)
+            if (!strcmp(jam_contact_stats_col_name[j], name)) c = j;
+        assert_true(c >= 0);
+        assert_true(row[c] == st.n_m_rule[k]);
+    }
+    assert_string_equal(jam_contact_stats_col_name[JAM_CS_NCOLS - 1], "jump");
+    assert_true(row[JAM_CS_NCOLS - 1] == st.jump);
+    jam_contact_stats_free(&st);
+    /* too few contacts in 0.2 <= m <= 0.9 for the line: NaN, with the reason */
+    for (int c = 0; c < pk.nc; c++)
+        pk.ft[c] = (c < 9 ? 0.5 : c < 900 ? 0.1 : 1.0) * pk.mu * pk.fn[c];
+    st = analyse(&pk, jam_contact_stats_defaults());
+    assert_true(isnan(st.jump) && isnan(st.n_m_rule[JAM_CS_RULE_JUMP]));
+    assert_non_null(strstr(st.jump_why, "fewer than 10"));
+    assert_int_equal(st.n_m_count[0], 900);   /* the eps rules are unaffected */
     jam_contact_stats_free(&st);
     jam_packing_free(&pk);
 }
@@ -371,6 +428,10 @@ static void test_mu_zero(void **state)
     for (int e = 0; e < JAM_CS_NEPS; e++)
         assert_int_equal(st.n_m_count[e], 0);
     assert_true(st.n_m == 0.0);
+    for (int e = 0; e < JAM_CS_NEPS; e++)
+        assert_true(st.n_m_rule[e] == 0.0);
+    assert_true(isnan(st.jump) && isnan(st.n_m_rule[JAM_CS_RULE_JUMP]));
+    assert_non_null(strstr(st.jump_why, "mu = 0"));
     assert_true(isnan(st.m[0]) && isnan(st.ft_mu_norm[0]));
     assert_true(!isnan(st.fn_norm[0]));
     assert_true(st.iso_bound == 4.0);          /* frictionless: z >= 2d */
@@ -504,6 +565,10 @@ static void test_stats_roundtrip(void **state)
                 rd.p_target == st.p_target && rd.mean_fn_all == st.mean_fn_all);
     for (int e = 0; e < JAM_CS_NEPS; e++)
         assert_int_equal(rd.n_m_count[e], st.n_m_count[e]);
+    for (int k = 0; k < JAM_CS_NRULE; k++)
+        assert_true(rd.n_m_rule[k] == st.n_m_rule[k]);
+    assert_true(isfinite(st.jump) && rd.jump == st.jump);
+    assert_string_equal(rd.jump_why, st.jump_why);
     assert_true(rd.par.weak_cut == 1e-3 && rd.par.z_min == 2 && rd.par.nm_eps == 1e-6);
     assert_int_equal(rd.mobilisation_defined, 1);
     assert_int_equal(rd.iso_ok, st.iso_ok);
@@ -570,20 +635,20 @@ static void test_stats_bad_files(void **state)
     fclose(f);
     expect_refused(p, JAM_ERR_INPUT, "text");
 
-    /* wrong version: rewrite @format_version in a copy */
-    snprintf(p, sizeof p, "%s/v2.h5", dir);
+    /* wrong version (1: before the counting rules): rewrite @format_version in a copy */
+    snprintf(p, sizeof p, "%s/v1.h5", dir);
     f = fopen(p, "wb");
     fwrite(b, 1, (size_t)len, f);
     fclose(f);
     hid_t h = H5Fopen(p, H5F_ACC_RDWR, H5P_DEFAULT);
     assert_true(h >= 0);
     hid_t a = H5Aopen(h, "format_version", H5P_DEFAULT);
-    long two = 2;
-    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &two) >= 0);
+    long one = 1;
+    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &one) >= 0);
     H5Aclose(a);
     H5Fclose(h);
-    expect_refused(p, JAM_ERR_INPUT, "version 2");
-    assert_non_null(strstr(jam_last_error(), "version 2"));
+    expect_refused(p, JAM_ERR_INPUT, "version 1");
+    assert_non_null(strstr(jam_last_error(), "version 1 is not supported (this code reads 2)"));
 
     /* a valid HDF5 file of another format (a packing) */
     snprintf(p, sizeof p, "%s/packing.h5", dir);
@@ -802,6 +867,7 @@ int main(void)
         cmocka_unit_test(test_weak_cut),
         cmocka_unit_test(test_weak_mean_before_removal),
         cmocka_unit_test(test_mobilisation_counts),
+        cmocka_unit_test(test_counting_rules),
         cmocka_unit_test(test_nm_equals_cm_jump),
         cmocka_unit_test(test_mu_zero),
         cmocka_unit_test(test_iso_flag),

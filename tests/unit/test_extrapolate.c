@@ -38,13 +38,26 @@ static const double X0[4] = {4.0, 0.5, 0.84, 0.80}, AMP[4] = {30.0, 2.0, 5.0, 3.
 static const double BETA[4] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3};
 static double law(int x, double p) { return X0[x] + AMP[x] * pow(p, BETA[x]); }
 
+/* The counting rules' n_m: rule k is n_m + RULE_STEP k (the jump the last). */
+#define NRULE JAM_EXTRAPOLATE_NRULE
+#define RULE_STEP 0.0125
+static const char rule_head[] =
+    "\tn_m_e1e-8\tn_m_e1e-6\tn_m_e1e-4\tn_m_e1e-2\tn_m_e3e-2\tn_m_jump";
+
 /* NP pressures at each of two mu (0.1 and 1), two converged realizations
- * at law +- d each, and one unconverged realization far off the law. */
-static void write_scene(int np, const double *p)
+ * at law +- d each, and one unconverged realization far off the law.
+ * RULES: 0 no rule columns (a table made before them), 1 the rule columns,
+ * 2 the same with n_m_jump NaN at mu = 1 (the jump undefined there). */
+static void write_scene_rules(int np, const double *p, int rules)
 {
-    char pt[4096] = "", rt[8192] = "", line[512];
+    char pt[4096] = "", rt[16384] = "", line[1024];
     strcat(pt, point_head);
     strcat(rt, real_head);
+    if (rules) {
+        rt[strlen(rt) - 1] = '\0';   /* the rule columns go before the newline */
+        strcat(rt, rule_head);
+        strcat(rt, "\n");
+    }
     const double mus[2] = {1.0, 0.1};   /* not sorted: the tool sorts */
     for (int m = 0; m < 2; m++)
         for (int j = np - 1; j >= 0; j--) {
@@ -53,15 +66,25 @@ static void write_scene(int np, const double *p)
             strcat(pt, line);
             for (int r = 0; r < 3; r++) {
                 double d = r == 0 ? 0.01 : r == 1 ? -0.01 : 5.0;
-                snprintf(line, sizeof line, "%g\t%g\t%d\t%.17g\t%.17g\t%.17g\t%.17g\n", mus[m],
+                snprintf(line, sizeof line, "%g\t%g\t%d\t%.17g\t%.17g\t%.17g\t%.17g", mus[m],
                          p[j], r < 2, law(0, p[j]) + d, law(1, p[j]) + d,
                          law(2, p[j]) + d / 100, law(3, p[j]) + d / 100);
                 strcat(rt, line);
+                for (int k = 0; rules && k < NRULE; k++) {
+                    if (rules == 2 && k == NRULE - 1 && mus[m] == 1.0)
+                        snprintf(line, sizeof line, "\tnan");
+                    else
+                        snprintf(line, sizeof line, "\t%.17g", law(1, p[j]) + RULE_STEP * k + d);
+                    strcat(rt, line);
+                }
+                strcat(rt, "\n");
             }
         }
     write_text(points, pt);
     write_text(reals, rt);
 }
+
+static void write_scene(int np, const double *p) { write_scene_rules(np, p, 0); }
 
 static int setup_files(void **state)
 {
@@ -194,7 +217,7 @@ static void test_whole_table(void **state)
     assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
     assert_int_equal(t.ncols, JAM_EXTRAPOLATE_NCOL);
     assert_int_equal(t.nrows, 2);
-    assert_int_equal(jam_tsv_table_col(&t, "dml_beta_free_se"), JAM_EXTRAPOLATE_NCOL - 1);
+    assert_int_equal(jam_tsv_table_col(&t, "dml_jump_beta_free_se"), JAM_EXTRAPOLATE_NCOL - 1);
     int c = jam_tsv_table_col(&t, "z0");
     assert_close(jam_tsv_table_get(&t, 1, c), X0[0], 1e-8);
     int reasons = 0;
@@ -209,6 +232,79 @@ static void test_whole_table(void **state)
     assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_ERR_IO);
     assert_int_equal(count_entries(), before);
     snprintf(reals, sizeof reals, "%s/realizations.tsv", dir);
+}
+
+/* X0 is X_0 where X ends in a digit: n_m_e1e-2_0, never n_m_e1e-20. */
+static void test_col_names(void **state)
+{
+    (void)state;
+    char b[64];
+    jam_extrapolate_col_name(b, sizeof b, "n_m_e1e-2", "0");
+    assert_string_equal(b, "n_m_e1e-2_0");
+    jam_extrapolate_col_name(b, sizeof b, "dml_e3e-2", "0_se");
+    assert_string_equal(b, "dml_e3e-2_0_se");
+    jam_extrapolate_col_name(b, sizeof b, "dml_e3e-2", "_fit");
+    assert_string_equal(b, "dml_e3e-2_fit");
+    jam_extrapolate_col_name(b, sizeof b, "n_m_jump", "0");
+    assert_string_equal(b, "n_m_jump0");
+    jam_extrapolate_col_name(b, sizeof b, "z", "0_se");
+    assert_string_equal(b, "z0_se");
+}
+
+/* Every counting rule through the p -> 0 table, read back by header name:
+ * n_m_<rule>0 on its law (n_m's plus RULE_STEP k) and dml_<rule>0 = z0 - 3 -
+ * n_m_<rule>0; a rule that is NaN at one mu (the jump) is "no data" there
+ * with its reason, and so is every rule of a table without the columns. */
+static void test_counting_rules(void **state)
+{
+    (void)state;
+    write_scene_rules(4, P4, 2);
+    char out[512];
+    snprintf(out, sizeof out, "%s/zero.tsv", dir);
+    jam_extrapolate_params par = jam_extrapolate_defaults();
+    par.boot = 20;
+    assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_OK);
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
+    assert_int_equal(t.nrows, 2);   /* mu = 0.1, 1 */
+    for (int k = 0; k < NRULE; k++) {
+        const char *x = jam_extrapolate_x_name[JAM_EX_RULE_NM + k];
+        const char *d = jam_extrapolate_x_name[JAM_EX_RULE_DML + k];
+        char c0[64], cd[64], cf[64];
+        jam_extrapolate_col_name(c0, sizeof c0, x, "0");
+        jam_extrapolate_col_name(cd, sizeof cd, d, "0");
+        snprintf(cf, sizeof cf, "%s_fit", d);
+        int a = jam_tsv_table_col(&t, c0), b = jam_tsv_table_col(&t, cd), f = jam_tsv_table_col(&t, cf);
+        assert_true(a >= 0 && b >= 0 && f >= 0);
+        assert_close(jam_tsv_table_get(&t, 0, a), X0[1] + RULE_STEP * k, 1e-8);
+        assert_close(jam_tsv_table_get(&t, 0, b), X0[0] - 3 - X0[1] - RULE_STEP * k, 1e-8);
+        int jump_at_1 = k == NRULE - 1;
+        assert_close(jam_tsv_table_get(&t, 1, f), jump_at_1 ? JAM_P0_NO_DATA : JAM_P0_OK, 0);
+        assert_true(jump_at_1 ? isnan(jam_tsv_table_get(&t, 1, b))
+                              : fabs(jam_tsv_table_get(&t, 1, b) - (X0[0] - 3 - X0[1] -
+                                                                    RULE_STEP * k)) < 1e-8);
+    }
+    /* the counted dml is untouched by the rules */
+    assert_close(jam_tsv_table_get(&t, 1, jam_tsv_table_col(&t, "dml0")), X0[0] - 3 - X0[1], 1e-8);
+    int said = 0;
+    for (int k = 0; k < t.ncomments; k++)
+        said += strstr(t.comment[k], "dml_jump_fit mu=1: no data: n_m_jump is nan") != NULL;
+    assert_int_equal(said, 1);
+    jam_tsv_table_free(&t);
+
+    write_scene_rules(4, P4, 0);
+    assert_int_equal(jam_extrapolate_write(points, reals, &par, out), JAM_OK);
+    assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
+    int f = jam_tsv_table_col(&t, "dml_e1e-2_fit");
+    assert_close(jam_tsv_table_get(&t, 0, f), JAM_P0_NO_DATA, 0);
+    assert_true(isnan(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "dml_e1e-2_0"))));
+    said = 0;
+    for (int k = 0; k < t.ncomments; k++)
+        said += strstr(t.comment[k], "no column n_m_e1e-2 (made before the counting rules)") != NULL;
+    assert_int_equal(said, 4);   /* n_m_e1e-2 and dml_e1e-2 at two mu */
+    assert_close(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "dml0")), X0[0] - 3 - X0[1], 1e-8);
+    jam_tsv_table_free(&t);
+    unlink(out);
 }
 
 /* Tables that cannot be from one run, refused with a message. */
@@ -271,6 +367,8 @@ int main(void)
         cmocka_unit_test(test_no_data_row),
         cmocka_unit_test(test_seed_streams),
         cmocka_unit_test(test_whole_table),
+        cmocka_unit_test(test_col_names),
+        cmocka_unit_test(test_counting_rules),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, setup_files, teardown_files);

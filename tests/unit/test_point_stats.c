@@ -18,6 +18,7 @@
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include <gsl/gsl_statistics_double.h>
 #include <hdf5.h>
 
 #include "contact_stats.h"
@@ -487,7 +488,7 @@ static void test_aggregate_cli(void **state)
     jam_tsv_table t;
     assert_int_equal(jam_tsv_table_read(po, &t), JAM_OK);
     assert_int_equal(t.nrows, 1);
-    assert_int_equal(t.ncols, 28);
+    assert_int_equal(t.ncols, 4 + 4 * JAM_PS_NX);
     const char *want[] = {"mu", "p_target", "n_real", "n_dropped", "z", "z_se", "z_lo",
                           "z_hi", "n_m", "n_m_se", "n_m_lo", "n_m_hi", "phi_pR"};
     for (size_t k = 0; k < sizeof want / sizeof *want; k++)
@@ -498,6 +499,22 @@ static void test_aggregate_cli(void **state)
     for (int r = 0; r < NREAL; r++)
         nm += ref[r].n_m;
     assert_close(jam_tsv_table_get(&t, 0, 8), nm / NREAL, 1e-9);
+    /* every counting rule, read back by its header name: the mean over the
+     * converged realizations and its standard error */
+    for (int k = 0; k < JAM_CS_NRULE; k++) {
+        char name[64], se[80];
+        snprintf(name, sizeof name, "n_m_%s", jam_contact_stats_rule_name[k]);
+        snprintf(se, sizeof se, "%s_se", name);
+        int c = jam_tsv_table_col(&t, name), cse = jam_tsv_table_col(&t, se);
+        assert_true(c >= 0 && cse >= 0);
+        double x[NREAL], mean = 0;
+        for (int r = 0; r < NREAL; r++)
+            mean += (x[r] = ref[r].n_m_rule[k]) / NREAL;
+        assert_true(isfinite(mean));
+        assert_close(jam_tsv_table_get(&t, 0, c), mean, 1e-9);
+        assert_close(jam_tsv_table_get(&t, 0, cse),
+                     gsl_stats_sd(x, 1, NREAL) / sqrt((double)NREAL), 1e-9);
+    }
     int dropped_line = 0, seed_line = 0;
     for (int k = 0; k < t.ncomments; k++) {
         dropped_line |= strstr(t.comment[k], "dropped: ") == t.comment[k];

@@ -87,6 +87,27 @@ static void test_columns_by_name(void **state)
     jam_targets_free(&tl);
 }
 
+/* The optional column counted: no marks a target shown, not counted;
+ * without the column every target is counted. */
+static void test_counted(void **state)
+{
+    (void)state;
+    const char *p = write_file("counted.tsv",
+        "name\tvalue\ttol\ttol_by\ttable\tcolumn\terror\tstatus\tselect\twhere\thint\tcounted\n",
+        "m\t0\t0.05\tours\tzero\tdml0\tdml0_se\tdml_fit\tall\tw\th\tyes\n"
+        "m_jump\t0\t0.05\tours\tzero\tdml_jump0\tdml_jump0_se\tdml_jump_fit\tall\tw\th\tno\n");
+    jam_target_list tl;
+    assert_int_equal(jam_targets_read(p, &tl), JAM_OK);
+    assert_int_equal(tl.n, 2);
+    assert_int_equal(tl.t[0].shown_only, 0);
+    assert_int_equal(tl.t[1].shown_only, 1);
+    jam_targets_free(&tl);
+    p = write_file("uncounted.tsv", header, "m\t0\t0.05\tours\tzero\tdml0\t-\t-\tall\tw\th\n");
+    assert_int_equal(jam_targets_read(p, &tl), JAM_OK);
+    assert_int_equal(tl.t[0].shown_only, 0);
+    jam_targets_free(&tl);
+}
+
 static void test_select(void **state)
 {
     (void)state;
@@ -165,6 +186,9 @@ static void test_refused(void **state)
             "select 'first'");
     refused(header, "n\t1\t0.1\tpaper\tzero\tc\t\t-\trow\tw\th\n", JAM_ERR_INPUT,
             "empty column, error or status");
+    refused("name\tvalue\ttol\ttol_by\ttable\tcolumn\terror\tstatus\tselect\twhere\thint\tcounted\n",
+            "n\t1\t0.1\tpaper\tzero\tc\t-\t-\trow\tw\th\tshown\n", JAM_ERR_INPUT,
+            ":2: counted 'shown' is neither 'yes' nor 'no'");
     /* a good row before a bad one: the good one is freed too */
     char two[256];
     snprintf(two, sizeof two, "%sm\t1\t0.1\tpaper\tzero\t\t-\t-\trow\tw\th\n", ok);
@@ -182,6 +206,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_good_file),
         cmocka_unit_test(test_columns_by_name),
+        cmocka_unit_test(test_counted),
         cmocka_unit_test(test_select),
         cmocka_unit_test(test_row_kept),
         cmocka_unit_test(test_refused),

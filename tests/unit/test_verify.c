@@ -252,6 +252,8 @@ static void test_table(void **state)
     tg[1].table = JAM_TABLE_POINTS;
     jam_target_list tl = {tg, 2};
     jam_verify_result res[2], alt_res[2];
+    memset(res, 0, sizeof res);
+    memset(alt_res, 0, sizeof alt_res);
     jam_verdict_judge(1.0, 0.1, 1.05, 0.02, &res[0].j);
     jam_verdict_judge(1.0, 0.1, 2.0, 0.02, &res[1].j);
     jam_verdict_judge(1.0, 0.1, 1.5, 0.3, &alt_res[0].j);
@@ -270,12 +272,12 @@ static void test_table(void **state)
         if (line[0] == '#') continue;
         if (row == 0)
             assert_string_equal(line, "name\tvalue\ttol\ttol_by\tx\te\tdelta_over_sigma\t"
-                                      "verdict\treason\trows\tall_x\tall_e\tall_verdict\n");
+                                      "verdict\treason\trows\tcounted\tall_x\tall_e\tall_verdict\n");
         if (row == 1)
             assert_non_null(strstr(line, "first\tv\tt\tours\t1.05\t0.02\t"));
         if (row == 1)
             assert_non_null(strstr(line, "\tPASS\t|x - v| = 0.05 <= 2 sigma = 0.204, e <= t"
-                                         "\tmu = 1\t1.5\t0.3\tUNRESOLVED\n"));
+                                         "\tmu = 1\tyes\t1.5\t0.3\tUNRESOLVED\n"));
         if (row == 2)   /* a points target: no other range */
             assert_non_null(strstr(line, "\tFAIL\t") && strstr(line, "\tnan\tnan\t-\n"));
         row++;
@@ -306,6 +308,65 @@ static void test_table(void **state)
     assert_int_equal(count[JAM_V_UNRESOLVED] + count[JAM_V_NOT_CHECKED], 0);
 }
 
+/* The marginal line under another counting rule: a target shown, not
+ * counted, is judged and printed like any other, marked, without a hint,
+ * written with counted = no, and in no count. */
+static void test_shown_only(void **state)
+{
+    (void)state;
+    const char *names[] = {"mu", "x", "x_se", "y", "y_se"};
+    double v[] = {0.01, 0.01, 0.01, 0.5, 0.01,
+                  0.1, 0.02, 0.01, 0.6, 0.01};
+    jam_tsv_table tb = table(5, names, 2, v, 0, NULL);
+    jam_target tg[2] = {target("x", "x_se", "-", "all,mu<=0.1", 0, 0.05),
+                        target("y", "y_se", "-", "all,mu<=0.1", 0, 0.05)};
+    tg[0].f[JAM_TF_NAME] = (char *)"line";
+    tg[1].f[JAM_TF_NAME] = (char *)"line_jump";
+    tg[1].shown_only = 1;
+    jam_target_list tl = {tg, 2};
+    jam_verify_result res[2];
+    for (int i = 0; i < 2; i++)
+        assert_int_equal(jam_verify_evaluate(&tg[i], &tb, "z.tsv", &res[i]), JAM_OK);
+    assert_int_equal(res[0].j.v, JAM_V_PASS);
+    assert_int_equal(res[1].j.v, JAM_V_FAIL);   /* judged all the same */
+    int count[4];
+    jam_verify_count(2, res, count);
+    assert_int_equal(count[JAM_V_PASS], 1);
+    assert_int_equal(count[JAM_V_FAIL] + count[JAM_V_UNRESOLVED] + count[JAM_V_NOT_CHECKED], 0);
+
+    char path[512], line[1024];
+    snprintf(path, sizeof path, "%s/shown.out", dir);
+    FILE *f = fopen(path, "w+");
+    assert_non_null(f);
+    jam_verify_print(f, &tl, res, 0, NULL, NULL);
+    rewind(f);
+    assert_non_null(fgets(line, sizeof line, f));      /* header */
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(strstr(line, "line ") && strstr(line, " PASS "));
+    assert_null(strstr(line, "not counted"));
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(strstr(line, "line_jump ") && strstr(line, " FAIL "));
+    assert_non_null(strstr(line, "]  (shown, not counted)\n"));
+    assert_null(strstr(line, "hint:"));
+    fclose(f);
+    unlink(path);
+
+    snprintf(path, sizeof path, "%s/shown.tsv", dir);
+    assert_int_equal(jam_verify_write_tsv(path, &tl, res, 0, NULL, NULL), JAM_OK);
+    f = fopen(path, "r");
+    assert_non_null(f);
+    int row = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#') continue;
+        if (row == 1) assert_non_null(strstr(line, "\tPASS\t") && strstr(line, "\tyes\n"));
+        if (row == 2) assert_non_null(strstr(line, "\tFAIL\t") && strstr(line, "\tno\n"));
+        row++;
+    }
+    fclose(f);
+    assert_int_equal(row, 3);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -317,6 +378,7 @@ int main(void)
         cmocka_unit_test(test_not_checked_and_bad_columns),
         cmocka_unit_test(test_alt_argument),
         cmocka_unit_test(test_table),
+        cmocka_unit_test(test_shown_only),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -20,9 +20,11 @@ synth() {
         h = "mu\tp_target\tn_real\tn_dropped"
         for (k = 1; k <= nx; k++) h = h "\t" XN[k] "\t" XN[k] "_se\t" XN[k] "_lo\t" XN[k] "_hi"
         hdr(d "/points.tsv", h)
-        h = "mu\tn_p"; split("z n_m phi_pR phi_mR dml", Y, " ")
-        for (k = 1; k <= 5; k++) { y = Y[k]
-            h = h "\t" y "0\t" y "0_se\t" y "0_se_fit\t" y "0_se_boot\t" y "_amp\t" y "_amp_se\t" y "_beta\t" y "_np\t" y "_p_hi\t" y "_dof\t" y "_lof_p\t" y "_fit\t" y "_beta_free\t" y "_beta_free_se" }
+        # the distance to the line by every counting rule too (synthetic: all equal to dml);
+        # X0 is X_0 where X ends in a digit (FORMATS.md section 5)
+        h = "mu\tn_p"; ny = split("z n_m phi_pR phi_mR dml dml_e1e-8 dml_e1e-4 dml_e1e-2 dml_e3e-2 dml_jump", Y, " ")
+        for (k = 1; k <= ny; k++) { y = Y[k]; y0 = y (y ~ /[0-9]$/ ? "_0" : "0")
+            h = h "\t" y0 "\t" y0 "_se\t" y0 "_se_fit\t" y0 "_se_boot\t" y "_amp\t" y "_amp_se\t" y "_beta\t" y "_np\t" y "_p_hi\t" y "_dof\t" y "_lof_p\t" y "_fit\t" y "_beta_free\t" y "_beta_free_se" }
         hdr(d "/zero.tsv", h)
         i = 0
         for (j = 0; j < nmu; j++) {
@@ -47,8 +49,9 @@ synth() {
             M["z"] = 3.2; M["n_m"] = -1.5 * nm0; M["phi_pR"] = 0.9; M["phi_mR"] = 0.25; M["dml"] = 3.2 + 1.5 * nm0
             B["z"] = 1/3; B["n_m"] = 1/3; B["phi_pR"] = 2/3; B["phi_mR"] = 1/3; B["dml"] = 1/3
             E["z"] = 0.005; E["n_m"] = 0.005; E["phi_pR"] = 0.0003; E["phi_mR"] = 0.0003; E["dml"] = 0.007
+            for (k = 6; k <= ny; k++) { A[Y[k]] = A["dml"]; M[Y[k]] = M["dml"]; B[Y[k]] = B["dml"]; E[Y[k]] = E["dml"] }
             line = mu OFS np
-            for (k = 1; k <= 5; k++) { y = Y[k]
+            for (k = 1; k <= ny; k++) { y = Y[k]
                 line = line OFS A[y] OFS E[y] OFS E[y] OFS 0.8 * E[y] OFS M[y] OFS 0.05 * (M[y] < 0 ? -M[y] : M[y]) \
                        OFS B[y] OFS np OFS P[1] OFS 30 * np - 2 OFS 0.5 OFS 1 OFS B[y] + nz(j + 7*k, 0.03) OFS 0.04 }
             print line > (d "/zero.tsv")
