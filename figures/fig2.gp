@@ -4,7 +4,10 @@
 #       paper: 0.001, 0.32, 1), one small panel each, with the Coulomb cone
 #       |F_t/mu| = F_n;
 #   (b) the cumulative distribution C(m) of the mobilisation m = |F_t|/(mu F_n)
-#       for mu = 10^0, 10^-0.5, ..., 10^-3.
+#       for mu = 10^0, 10^-0.5, ..., 10^-3; beside it, the density P(m) on a
+#       log scale for 0.95 <= m < 1 (the fully mobilised bin left out): the
+#       excess just below the cone, which the counting rules of docs/MODEL.md
+#       ('Definitions') count or not.
 #
 # usage:  gnuplot -c figures/fig2.gp OUTBASE "MU:SC.tsv MU:SC.tsv ..." "MU:CM.tsv ..." [P]
 #   OUTBASE  writes OUTBASE.pdf and OUTBASE.png
@@ -12,7 +15,7 @@
 #            jam_aggregate (FORMATS.md §3: columns fn ft_mu); one panel each,
 #            in the order given (1 to 4 entries)
 #   ARG3     space-separated list of MU:FILE, FILE a C(m) table CM.tsv
-#            (FORMATS.md §3: columns m C); one curve each
+#            (FORMATS.md §3: columns m C P); one curve each
 #   P        optional: the pressure, printed in the title (e.g. 2e-5)
 # MU is the friction coefficient as a number (labels only: the tables do not
 # carry it).  File names must not contain spaces.
@@ -74,7 +77,7 @@ do for [pass = 1:2] {
     }
     # (b) C(m)
     reset
-    set lmargin at screen 0.12; set rmargin at screen 0.94
+    set lmargin at screen 0.12; set rmargin at screen 0.64
     set bmargin at screen 0.11; set tmargin at screen 0.48
     set xrange [0:1.02]; set yrange [0:1.0]
     set xtics 0.2; set ytics 0.2; set mxtics 2; set mytics 2
@@ -83,6 +86,22 @@ do for [pass = 1:2] {
     set key top left spacing 1.1 samplen 2 font ",8"
     plot for [i = 1:NCM] spec_file(word(CMLIST, i)) using (column("m")):(column("C")) \
              with lines lw 1.2 lc rgb mucol(CMMU[i]) title "μ = ".mulab(CMMU[i])
+    # (b) near the cone: P(m) per bin (m is the bin's upper edge, so fsteps
+    # draws each bin over its own width); the bin of the fully mobilised
+    # contacts (m = 1, width nm_eps) is the jump itself and is left out.
+    # A fixed range: empty bins have no logarithm, and the flat part and an
+    # excess of a few times it fit in it.
+    reset
+    set lmargin at screen 0.76; set rmargin at screen 0.96
+    set bmargin at screen 0.11; set tmargin at screen 0.48
+    set xrange [0.95:1]; set logscale y; set yrange [0.1:30]
+    set xtics 0.95, 0.02, 0.99 format "%.2f" font ",8"; set mxtics 2; set ytics font ",8"
+    set xlabel "m" offset 0, 0.6 font ",8"
+    set label 1 "P(m)" at graph 0.5, 0.92 center font ",8" front
+    set key off
+    plot for [i = 1:NCM] spec_file(word(CMLIST, i)) \
+             using (column("m")):(column("m") < 1 ? column("P") : NaN) \
+             with fsteps lw 1.0 lc rgb mucol(CMMU[i])
     unset multiplot
     set output
 }

@@ -11,26 +11,41 @@
 
 #include <gsl/gsl_statistics_double.h>
 
+#include "extrapolate.h"
 #include "status.h"
 #include "tsv.h"
 #include "version.h"
 
 #define NQ JAM_PROTOCOL_TABLE_NQ
-static const char *const qname[NQ] = {"d", "z", "n_m", "phi_pR"};
+static const char *const qname[NQ] = {"d", "z", "n_m", "phi_pR", "d_e1e-8", "d_e1e-6",
+                                      "d_e1e-4", "d_e1e-2", "d_e3e-2", "d_jump"};
 static const char *const qdoc[NQ] = {
     "1, distance to the marginal line z - 3 - n_m (per packing)",
     "1, contact number of the rattler-free network",
     "1, fully mobilised contacts per non-rattler (N_m/N_i)",
-    "1, packing fraction, rattlers included"};
-/* the same quantities in zero.tsv (jam_extrapolate), d there is "dml" */
-static const char *const qzero[NQ] = {"dml", "z", "n_m", "phi_pR"};
+    "1, packing fraction, rattlers included",
+    "1, z - 3 - n_m_e1e-8 (per packing; nan for tables made before the counting rules)",
+    "1, z - 3 - n_m_e1e-6 (per packing; d at the default nm_eps)",
+    "1, z - 3 - n_m_e1e-4 (per packing)",
+    "1, z - 3 - n_m_e1e-2 (per packing)",
+    "1, z - 3 - n_m_e3e-2 (per packing)",
+    "1, z - 3 - n_m_jump, n_m by the extrapolated jump of C(m) (per packing)"};
+/* the same quantities in zero.tsv (jam_extrapolate), d there is "dml"; the
+ * counting rules' columns are optional there */
+static const char *const qzero[NQ] = {"dml", "z", "n_m", "phi_pR", "dml_e1e-8", "dml_e1e-6",
+                                      "dml_e1e-4", "dml_e1e-2", "dml_e3e-2", "dml_jump"};
+#define QRULE0 4   /* the first counting-rule quantity */
 
-/* the realizations.tsv columns a packing's quantities come from (d: z - 3 - n_m) */
-static const char *const qcols[] = {"z", "n_m", "phi_pR"};
-#define NQCOLS 3
+/* the realizations.tsv columns a packing's quantities come from (d: z - 3 -
+ * n_m; d_<rule>: z - 3 - n_m_<rule>, optional: older tables lack them) */
+static const char *const qcols[] = {"z", "n_m", "phi_pR", "?n_m_e1e-8", "?n_m_e1e-6",
+                                    "?n_m_e1e-4", "?n_m_e1e-2", "?n_m_e3e-2", "?n_m_jump"};
+#define NQCOLS JAM_PROTOCOL_TABLE_NV
+_Static_assert(sizeof qcols / sizeof *qcols == NQCOLS, "one column per value");
 
 double jam_protocol_table_quantity(const jam_study_realization *x, int q)
 {
+    if (q >= QRULE0) return x->v[0] - 3 - x->v[3 + q - QRULE0];
     return q == 0 ? x->v[0] - 3 - x->v[1] : x->v[q - 1];
 }
 
@@ -231,6 +246,12 @@ static int cmp_zero_rows(const void *a, const void *b)
     return (x[0] > y[0]) - (x[0] < y[0]);
 }
 
+/* a value of an optional column: NaN where the table has none (col -1) */
+static double cell(const jam_tsv_table *t, int r, int col)
+{
+    return col < 0 ? NAN : jam_tsv_table_get(t, r, col);
+}
+
 #define NZF 4
 #define NZCOLS (NZF + 4 * NQ + 2)
 jam_status jam_protocol_table_write_zero(const char *out, const jam_protocol_table_scene *sc, int ns)
@@ -246,11 +267,16 @@ jam_status jam_protocol_table_write_zero(const char *out, const jam_protocol_tab
         nread++;
         st = jam_tsv_table_require_col(&t[i], path[i], "mu", &col[i][0]);
         for (int q = 0; q < NQ && !st; q++) {
-            char name[64];
-            snprintf(name, sizeof name, "%s0", qzero[q]);
+            char name[64], se[64];
+            jam_extrapolate_col_name(name, sizeof name, qzero[q], "0");
+            jam_extrapolate_col_name(se, sizeof se, qzero[q], "0_se");
+            if (q >= QRULE0) {   /* optional: -1, NaN below */
+                col[i][1 + 2 * q] = jam_tsv_table_col(&t[i], name);
+                col[i][2 + 2 * q] = jam_tsv_table_col(&t[i], se);
+                continue;
+            }
             st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][1 + 2 * q]);
-            snprintf(name, sizeof name, "%s0_se", qzero[q]);
-            if (!st) st = jam_tsv_table_require_col(&t[i], path[i], name, &col[i][2 + 2 * q]);
+            if (!st) st = jam_tsv_table_require_col(&t[i], path[i], se, &col[i][2 + 2 * q]);
         }
         if (!st) st = jam_tsv_table_require_col(&t[i], path[i], "dml_fit", &col[i][1 + 2 * NQ]);
     }
@@ -258,22 +284,24 @@ jam_status jam_protocol_table_write_zero(const char *out, const jam_protocol_tab
     static const char *const zf[NZF] = {"N", "inv_N", "mu", "d_fit"};
     static const char *const zfd[NZF] = {"1, number of grains", "1, 1/N", "1, Coulomb friction coefficient",
                                          "1, dml_fit of zero.tsv: 1 ok, 2 law rejected, 3 untested, 0 no data"};
-    char nbuf[4 * NQ][32], dbuf[4 * NQ][160];
+    char nbuf[4 * NQ][40], dbuf[4 * NQ][160];
     for (int k = 0; k < NZF; k++) {
         names[k] = zf[k];
         docs[k] = zfd[k];
     }
     int k = NZF;
     for (int q = 0; q < NQ; q++) {
-        const char *fmt_n[4] = {"%s0", "%s0_se", "d%s0", "d%s0_se"};
+        const char *fmt_n[4] = {"%s", "%s_se", "d%s", "d%s_se"};
         const char *fmt_d[4] = {"1, p -> 0 limit of %s (zero.tsv, jam_extrapolate)",
-                                "1, its error (zero.tsv's %s0_se)",
-                                "1, %s0 minus the reference's at the same mu",
-                                "1, its error (quadrature of the %s0_se)"};
+                                "1, its error (zero.tsv's %s_se)",
+                                "1, %s minus the reference's at the same mu",
+                                "1, its error (quadrature of the %s_se)"};
+        char x0[32];   /* X0, or X_0 where X ends in a digit (d_e1e-2_0) */
+        jam_extrapolate_col_name(x0, sizeof x0, qname[q], "0");
         for (int m = 0; m < 4; m++, k++) {
             int b = 4 * q + m;
-            snprintf(nbuf[b], sizeof nbuf[b], fmt_n[m], qname[q]);
-            snprintf(dbuf[b], sizeof dbuf[b], fmt_d[m], qname[q]);
+            snprintf(nbuf[b], sizeof nbuf[b], fmt_n[m], x0);
+            snprintf(dbuf[b], sizeof dbuf[b], fmt_d[m], x0);
             names[k] = nbuf[b];
             docs[k] = dbuf[b];
         }
@@ -303,13 +331,13 @@ jam_status jam_protocol_table_write_zero(const char *out, const jam_protocol_tab
                 row[2] = mu;
                 row[3] = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * NQ]);
                 for (int q = 0; q < NQ; q++) {
-                    double x0 = jam_tsv_table_get(&t[i], r, col[i][1 + 2 * q]);
-                    double se = jam_tsv_table_get(&t[i], r, col[i][2 + 2 * q]);
+                    double x0 = cell(&t[i], r, col[i][1 + 2 * q]);
+                    double se = cell(&t[i], r, col[i][2 + 2 * q]);
                     double *o = row + NZF + 4 * q;
                     o[0] = x0;
                     o[1] = se;
-                    o[2] = rr < 0 ? NAN : x0 - jam_tsv_table_get(&t[0], rr, col[0][1 + 2 * q]);
-                    o[3] = rr < 0 ? NAN : hypot(se, jam_tsv_table_get(&t[0], rr, col[0][2 + 2 * q]));
+                    o[2] = rr < 0 ? NAN : x0 - cell(&t[0], rr, col[0][1 + 2 * q]);
+                    o[3] = rr < 0 ? NAN : hypot(se, cell(&t[0], rr, col[0][2 + 2 * q]));
                 }
                 row[NZCOLS - 2] = sc[i].omega0;
                 row[NZCOLS - 1] = sc[i].damp_final;

@@ -29,8 +29,11 @@
 #include "status.h"
 #include "study.h"
 
-/* the quantities of a packing: d, z, n_m, phi_pR */
-#define JAM_PROTOCOL_TABLE_NQ 4
+/* the quantities of a packing: d, z, n_m, phi_pR, then d by every
+ * counting rule of n_m (contact_stats.h): d_e1e-8 d_e1e-6 d_e1e-4 d_e1e-2
+ * d_e3e-2 d_jump = z - 3 - n_m_<rule> (NaN where the realization table has
+ * no such column: made before the rules) */
+#define JAM_PROTOCOL_TABLE_NQ 10
 /* A main-table row: N, inv_N, omega0, damp_initial, damp_final, mu,
  * p_target, n_real, n_dropped (JAM_PROTOCOL_TABLE_NFIX columns); then per
  * quantity q its mean and standard error (NFIX + 2q, NFIX + 2q + 1);
@@ -55,8 +58,11 @@ typedef struct {
     double n, omega0, damp_initial, damp_final;   /* its protocol            */
 } jam_protocol_table_scene;
 
+/* The realization columns read (x->v): z n_m phi_pR n_m_e1e-8 n_m_e1e-6
+ * n_m_e1e-4 n_m_e1e-2 n_m_e3e-2 n_m_jump. */
+#define JAM_PROTOCOL_TABLE_NV 9
 /* Quantity q of a realization read by jam_protocol_table_scene_read:
- * q = 0 d = z - 3 - n_m, 1 z, 2 n_m, 3 phi_pR. */
+ * q = 0 d = z - 3 - n_m, 1 z, 2 n_m, 3 phi_pR, 4 ... 9 d_<rule>. */
 double jam_protocol_table_quantity(const jam_study_realization *x, int q);
 
 /* DIR = DATA/NAME: the scene through study.h, its protocol from the stamps

@@ -108,7 +108,10 @@ static jam_status read_realizations(const char *path, int ncols, const char *con
     int cf[NFIXED], *cc = calloc((size_t)ncols + 1, sizeof *cc);
     if (!cc) st = nomem(path);
     for (int k = 0; !st && k < NFIXED; k++) st = jam_tsv_table_require_col(&t, path, fixed[k], &cf[k]);
-    for (int k = 0; !st && k < ncols; k++) st = jam_tsv_table_require_col(&t, path, cols[k], &cc[k]);
+    /* "?NAME": an optional column (NaN where the table has none) */
+    for (int k = 0; !st && k < ncols; k++)
+        if (cols[k][0] == '?') cc[k] = jam_tsv_table_col(&t, cols[k] + 1);
+        else st = jam_tsv_table_require_col(&t, path, cols[k], &cc[k]);
     for (int i = 0; !st && i < t.ncomments; i++)
         if (strncmp(t.comment[i], "code_version:", 13) == 0 ||
             strncmp(t.comment[i], "input_code_version:", 19) == 0)
@@ -138,7 +141,7 @@ static jam_status read_realizations(const char *path, int ncols, const char *con
         re->r = r;
         re->converged = jam_tsv_table_get(&t, row, cf[CONV]) != 0;
         re->v = v;
-        for (int k = 0; k < ncols; k++) v[k] = jam_tsv_table_get(&t, row, cc[k]);
+        for (int k = 0; k < ncols; k++) v[k] = cc[k] < 0 ? NAN : jam_tsv_table_get(&t, row, cc[k]);
     }
     free(cc);
     jam_tsv_table_free(&t);

@@ -47,7 +47,8 @@ typedef struct {
 
 /* Read scene NAME under DIR.  cols: the realizations.tsv columns to keep
  * (beyond mu, p_target, realization and converged, which are always
- * required); each must exist.  A missing or empty input, a missing column or
+ * required); each must exist, except one written "?NAME", which is NaN
+ * where the table has no column NAME (a table older than it).  A missing or empty input, a missing column or
  * a realization listed twice at one point is JAM_ERR_INPUT naming the file. */
 jam_status jam_study_scene_read(const char *dir, const char *name, int ncols,
                                 const char *const *cols, jam_study_scene *s);

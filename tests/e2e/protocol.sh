@@ -52,7 +52,12 @@ for f in rate.tsv drag.tsv size.tsv size_zero.tsv rate_trend.tsv drag_trend.tsv 
     [ -s "$P/$f" ] && ok "$f made" || bad "$f missing"
 done
 cols=$(awk '/^#/ { next } { print; exit }' "$P/rate.tsv" 2>/dev/null)
-want="N inv_N omega0 damp_initial damp_final mu p_target n_real n_dropped d d_se z z_se n_m n_m_se phi_pR phi_pR_se n_pairs dd dd_se dz dz_se dn_m dn_m_se dphi_pR dphi_pR_se n_real_needed cpu_s"
+rules="e1e-8 e1e-6 e1e-4 e1e-2 e3e-2 jump"
+want="N inv_N omega0 damp_initial damp_final mu p_target n_real n_dropped d d_se z z_se n_m n_m_se phi_pR phi_pR_se"
+for r in $rules; do want="$want d_$r d_${r}_se"; done
+want="$want n_pairs dd dd_se dz dz_se dn_m dn_m_se dphi_pR dphi_pR_se"
+for r in $rules; do want="$want dd_$r dd_${r}_se"; done
+want="$want n_real_needed cpu_s"
 [ "$cols" = "$(tr ' ' '\t' <<< "$want")" ] && ok "rate.tsv has the study's columns" || bad "rate.tsv columns: $cols"
 
 # get FILE COL [FILTER_COL VALUE]...: the value of COL in the one row that matches
@@ -65,11 +70,11 @@ get() {
 }
 near() { awk -v g="$1" -v w="$2" -v t="${3:-1e-8}" 'BEGIN { d = g - w; exit !(g != "" && g !~ /rows/ && (d < 0 ? -d : d) <= t) }'; }
 # paired: d per realization of both scenes (converged in both), mean and s.e. of the differences
-paired() {   # paired VARIANT REF P: "mean se npairs"
-    awk -F'\t' -v p="$3" '
+paired() {   # paired VARIANT REF P [NM]: "mean se npairs" of d = z - 3 - NM (default n_m)
+    awk -F'\t' -v p="$3" -v nm="${4:-n_m}" '
         /^#/ { next } !(FILENAME in h) { h[FILENAME] = 1; for (i = 1; i <= NF; i++) k[$i] = i; f++; next }
         $k["p_target"] + 0 != p + 0 || !$k["converged"] { next }
-        { d = $k["z"] - 3 - $k["n_m"]; if (f == 1) v[$k["realization"]] = d; else r[$k["realization"]] = d }
+        { d = $k["z"] - 3 - $k[nm]; if (f == 1) v[$k["realization"]] = d; else r[$k["realization"]] = d }
         END { for (i in v) if (i in r) { x[++n] = v[i] - r[i]; s += x[n] }
               m = s / n; for (i = 1; i <= n; i++) q += (x[i] - m) ^ 2
               printf "%.12g %.12g %d\n", m, (n > 1 ? sqrt(q / (n - 1) / n) : "nan"), n }' "$W/$1/realizations.tsv" "$W/$2/realizations.tsv"
@@ -80,6 +85,13 @@ gn=$(get "$P/rate.tsv" n_pairs omega0 0.006 p_target 1e-4)
 near "$got" "$m" && near "$gse" "$se" && [ "$gn" = "$n" ] &&
     ok "rate variant: paired dd = $got +- $gse over $gn pairs (computed here: $m +- $se)" ||
     bad "rate variant: dd $got +- $gse ($gn pairs), want $m +- $se ($n)"
+# d under the other counting rules: the same pairing, z - 3 - n_m_<rule>
+for r in e1e-2 jump; do
+    read -r m se n < <(paired protocol_rate0p006 protocol_default 1e-4 "n_m_$r")
+    got=$(get "$P/rate.tsv" "dd_$r" omega0 0.006 p_target 1e-4); gse=$(get "$P/rate.tsv" "dd_${r}_se" omega0 0.006 p_target 1e-4)
+    near "$got" "$m" && near "$gse" "$se" && ok "rate variant: paired dd_$r = $got +- $gse (computed here: $m +- $se)" ||
+        bad "rate variant: dd_$r $got +- $gse, want $m +- $se"
+done
 # one rate variant, one decade below the reference: d per decade = -dd
 gs=$(get "$P/rate_trend.tsv" d_slope p_target 1e-4)
 want=$(awk -v d="$got" 'BEGIN { printf "%.12g", -d }')

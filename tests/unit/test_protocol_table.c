@@ -27,10 +27,15 @@ enum { NFIX = JAM_PROTOCOL_TABLE_NFIX, NQ = JAM_PROTOCOL_TABLE_NQ };
 
 #define TOL 1e-12
 
-/* z, n_m, phi_pR of three realizations each; realization 2 of the variant
- * did not converge (its values must not count) */
-static double var_v[3][3] = {{4.0, 0.5, 0.84}, {4.2, 0.6, 0.85}, {9.0, 9.0, 9.0}};
-static double ref_v[2][3] = {{3.9, 0.5, 0.83}, {4.0, 0.7, 0.86}};
+/* z, n_m, phi_pR, then n_m by the counting rules e1e-8 ... e3e-2, jump
+ * (JAM_PROTOCOL_TABLE_NV values) of three realizations each; realization 2
+ * of the variant did not converge (its values must not count) */
+enum { NV = JAM_PROTOCOL_TABLE_NV };
+static double var_v[3][NV] = {{4.0, 0.5, 0.84, 0.5, 0.5, 0.5, 0.53, 0.56, 0.55},
+                              {4.2, 0.6, 0.85, 0.6, 0.6, 0.61, 0.62, 0.66, 0.75},
+                              {9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0}};
+static double ref_v[2][NV] = {{3.9, 0.5, 0.83, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5},
+                              {4.0, 0.7, 0.86, 0.7, 0.7, 0.7, 0.7, 0.7, NAN}};
 static jam_study_realization var_r[3] = {
     {.r = 0, .converged = 1, .v = var_v[0], .has_cost = 1, .cpu_s = 2},
     {.r = 1, .converged = 1, .v = var_v[1], .has_cost = 1, .cpu_s = 4},
@@ -54,6 +59,10 @@ static void test_quantity(void **state)
     assert_true(jam_protocol_table_quantity(&var_r[1], 1) == 4.2);
     assert_true(jam_protocol_table_quantity(&var_r[1], 2) == 0.6);
     assert_true(jam_protocol_table_quantity(&var_r[1], 3) == 0.85);
+    /* d by each counting rule: z - 3 - n_m_<rule> */
+    for (int q = 4; q < NQ; q++)
+        assert_true(fabs(jam_protocol_table_quantity(&var_r[1], q) -
+                         (4.2 - 3 - var_v[1][3 + q - 4])) < TOL);
 }
 
 static void test_paired_row(void **state)
@@ -74,6 +83,12 @@ static void test_paired_row(void **state)
     /* z: 0.1, 0.2: mean 0.15, s.e. 0.05; phi_pR: 0.01, -0.01: mean 0, s.e. 0.01 */
     assert_true(fabs(row[DIFF(1)] - 0.15) < TOL && fabs(row[DIFF_SE(1)] - 0.05) < TOL);
     assert_true(fabs(row[DIFF(3)]) < TOL && fabs(row[DIFF_SE(3)] - 0.01) < TOL);
+    /* d_jump: 1 - 0.55 = 0.45 and 1.2 - 0.75 = 0.45: mean 0.45, s.e. 0; paired
+     * with the reference's 0.4 and NaN (its jump undefined): NaN, said so */
+    assert_true(fabs(row[MEAN(9)] - 0.45) < TOL && fabs(row[SE(9)]) < TOL);
+    assert_true(isnan(row[DIFF(9)]));
+    /* d_e1e-2: 0.47, 0.58 against 0.4, 0.3: differences 0.07, 0.28 */
+    assert_true(fabs(row[DIFF(7)] - 0.175) < TOL && fabs(row[DIFF_SE(7)] - 0.105) < TOL);
     /* s.e.(d) 0.05 at 2 realizations: 2 (0.05 / 0.03)^2 = 5.56, so 6 for 0.03 */
     assert_true(row[NEEDED] == 6);
     assert_true(row[CPU] == 3);   /* (2 + 4) / 2; the unconverged one has no cost */
