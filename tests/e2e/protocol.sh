@@ -87,10 +87,10 @@ near "$got" "$m" && near "$gse" "$se" && [ "$gn" = "$n" ] &&
     bad "rate variant: dd $got +- $gse ($gn pairs), want $m +- $se ($n)"
 # d under the other counting rules: the same pairing, z - 3 - n_m_<rule>
 for r in e1e-2 jump; do
-    read -r m se n < <(paired protocol_rate0p006 protocol_default 1e-4 "n_m_$r")
-    got=$(get "$P/rate.tsv" "dd_$r" omega0 0.006 p_target 1e-4); gse=$(get "$P/rate.tsv" "dd_${r}_se" omega0 0.006 p_target 1e-4)
-    near "$got" "$m" && near "$gse" "$se" && ok "rate variant: paired dd_$r = $got +- $gse (computed here: $m +- $se)" ||
-        bad "rate variant: dd_$r $got +- $gse, want $m +- $se"
+    read -r rm rse _ < <(paired protocol_rate0p006 protocol_default 1e-4 "n_m_$r")
+    rgot=$(get "$P/rate.tsv" "dd_$r" omega0 0.006 p_target 1e-4); rgse=$(get "$P/rate.tsv" "dd_${r}_se" omega0 0.006 p_target 1e-4)
+    near "$rgot" "$rm" && near "$rgse" "$rse" && ok "rate variant: paired dd_$r = $rgot +- $rgse (computed here: $rm +- $rse)" ||
+        bad "rate variant: dd_$r $rgot +- $rgse, want $rm +- $rse"
 done
 # one rate variant, one decade below the reference: d per decade = -dd
 gs=$(get "$P/rate_trend.tsv" d_slope p_target 1e-4)

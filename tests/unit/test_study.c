@@ -147,6 +147,19 @@ static void test_read(void **state)
     jam_study_scene_free(&s);
 }
 
+/* "?NAME": an optional column, NaN where the table has none; one it has is
+ * read as a required one. */
+static void test_optional_column(void **state)
+{
+    (void)state;
+    jam_study_scene s;
+    const char *const opt[] = {"z", "?n_m_jump", "?n_m"};
+    assert_int_equal(jam_study_scene_read(root, "s", 3, opt, &s), JAM_OK);
+    const jam_study_realization *r0 = jam_study_realization_find(jam_study_point_find(&s, "0.1|2e-05"), 0);
+    assert_true(r0->v[0] == 3.8 && isnan(r0->v[1]) && r0->v[2] == 0.5);
+    jam_study_scene_free(&s);
+}
+
 static void expect_error(const char *scene, const char *msg)
 {
     jam_study_scene s;
@@ -175,6 +188,7 @@ int main(void)
         cmocka_unit_test(test_mean_se),
         cmocka_unit_test(test_key_order),
         cmocka_unit_test(test_read),
+        cmocka_unit_test(test_optional_column),
         cmocka_unit_test(test_errors),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
