@@ -39,10 +39,12 @@ static const double beta_hertz[NX] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 1.0 / 
                                       1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3,
                                       1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3};
 
-/* The measured columns: z n_m phi_pR phi_mR, then the rules' n_m. */
+/* The measured columns: z n_m phi_pR phi_mR (NBASE, required and finite
+ * in a converged realization), then the rules' n_m (optional, may be NaN). */
+#define NBASE JAM_EX_DML
 static const char *meas_name(int k)
 {
-    return k < 4 ? xname[k] : xname[JAM_EX_RULE_NM + k - 4];
+    return k < NBASE ? xname[k] : xname[JAM_EX_RULE_NM + k - NBASE];
 }
 
 /* Quantity x of a packing: a measured column k (*nm = -1), or z - 3 -
@@ -52,8 +54,8 @@ static int meas_of(int x, int *nm)
     *nm = -1;
     if (x < JAM_EX_DML) return x;
     if (x == JAM_EX_DML) { *nm = JAM_EX_NM; return JAM_EX_Z; }
-    if (x < JAM_EX_RULE_DML) return 4 + x - JAM_EX_RULE_NM;
-    *nm = 4 + x - JAM_EX_RULE_DML;
+    if (x < JAM_EX_RULE_DML) return NBASE + x - JAM_EX_RULE_NM;
+    *nm = NBASE + x - JAM_EX_RULE_DML;
     return JAM_EX_Z;
 }
 
@@ -196,7 +198,7 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
                 same_value(jam_tsv_table_get(rt, r, in->r_p), g->p[j]) &&
                 jam_tsv_table_get(rt, r, in->r_conv) != 0) {
                 /* the rules may be NaN (jam_extrapolate_mu says why) */
-                for (int x = 0; x < 4; x++)
+                for (int x = 0; x < NBASE; x++)
                     if (!isfinite(jam_tsv_table_get(rt, r, in->r_x[x])))
                         return JAM_FAIL(JAM_ERR_INPUT,
                                         "%s: data row %d (mu = %g, p_target = %g, "
@@ -355,7 +357,7 @@ jam_status jam_extrapolate_input_read(const char *points, const char *reals,
         (st = jam_tsv_table_require_col(rt, reals, "p_target", &in->r_p)) ||
         (st = jam_tsv_table_require_col(rt, reals, "converged", &in->r_conv)))
         goto done;
-    for (int x = 0; x < 4; x++) {
+    for (int x = 0; x < NBASE; x++) {
         /* X_se is not used, but a point table without it is not one */
         char se_name[64];
         int c_se;
@@ -365,7 +367,7 @@ jam_status jam_extrapolate_input_read(const char *points, const char *reals,
             (st = jam_tsv_table_require_col(rt, reals, xname[x], &in->r_x[x])))
             goto done;
     }
-    for (int k = 4; k < NMEAS; k++)
+    for (int k = NBASE; k < NMEAS; k++)
         in->r_x[k] = jam_tsv_table_col(rt, meas_name(k));
     if (pt->nrows == 0) {
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: no points", points);
