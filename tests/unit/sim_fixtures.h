@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "packing.h"
+#include "packing_content.h"
 #include "scene.h"
 #include "sim.h"
 
@@ -79,6 +80,31 @@ static inline jam_scene fx_small_protocol_scene(double mu, double p)
     sc.mu = mu;
     sc.p_target = p;
     return sc;
+}
+
+/* The seed of a scene's first realization at its own (mu, p_target). */
+static inline unsigned long fx_seed_of(const jam_scene *sc)
+{
+    return jam_scene_point_seed(sc, sc->mu, sc->p_target, 1);
+}
+
+/* Run to the stopping rule (which must hold before max_steps) and return
+ * the packing's content text (packing_content.h; the caller frees it). */
+static inline char *fx_content_of(jam_sim *s)
+{
+    while (!s->converged && s->step < s->sc.max_steps)
+        assert_ok(jam_sim_advance(s, 10000));
+    assert_true(s->converged);
+    jam_packing pk;
+    assert_ok(jam_sim_packing(s, &pk));
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    assert_ok(jam_packing_content_write(f, &pk));
+    fclose(f);
+    jam_packing_free(&pk);
+    return text;
 }
 
 /* Scene defaults with the damping the spec tests want: none, unless the

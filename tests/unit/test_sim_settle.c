@@ -9,7 +9,6 @@
  * refused by the scene check. */
 #include "sim_fixtures.h"
 
-#include "packing_content.h"
 #include "sim_checkpoint.h"
 
 
@@ -21,11 +20,6 @@ static jam_scene settle_scene(double damp, double dashpot)
     sc.settle_contact = dashpot;
     assert_ok(jam_scene_validate(&sc));
     return sc;
-}
-
-static unsigned long seed_of(const jam_scene *sc)
-{
-    return jam_scene_point_seed(sc, sc->mu, sc->p_target, 1);
 }
 
 /* Advance both in chunks until b enters stage 2; they must agree until then. */
@@ -44,8 +38,8 @@ static void test_enters_settle_after_hold(void **state)
     (void)state;
     jam_scene rsc = fx_small_protocol_scene(0.31, 1e-3), ssc = settle_scene(0.02, 0.2);
     jam_sim ref, b;
-    assert_ok(jam_sim_init_random(&ref, &rsc, seed_of(&rsc)));
-    assert_ok(jam_sim_init_random(&b, &ssc, seed_of(&ssc)));
+    assert_ok(jam_sim_init_random(&ref, &rsc, fx_seed_of(&rsc)));
+    assert_ok(jam_sim_init_random(&b, &ssc, fx_seed_of(&ssc)));
     assert_null(strstr(b.force_kernel, "dashpot"));
     lockstep_to_settle(&ref, &b);
     /* it switched because the pressure had held, and only then */
@@ -67,22 +61,6 @@ static void test_enters_settle_after_hold(void **state)
     jam_sim_free(&b);
 }
 
-static char *content_of(jam_sim *s)
-{
-    while (!s->converged && s->step < s->sc.max_steps)
-        assert_ok(jam_sim_advance(s, 10000));
-    assert_true(s->converged);
-    jam_packing pk;
-    assert_ok(jam_sim_packing(s, &pk));
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    assert_ok(jam_packing_content_write(f, &pk));
-    fclose(f);
-    jam_packing_free(&pk);
-    return text;
-}
-
 /* The stage machinery alone changes nothing: damp_settle = damp_final and
  * no dashpot give the reference packing's content exactly. */
 static void test_same_drag_same_packing(void **state)
@@ -91,9 +69,9 @@ static void test_same_drag_same_packing(void **state)
     jam_scene rsc = fx_small_protocol_scene(0.31, 1e-3);
     jam_scene ssc = settle_scene(rsc.damp_final, 0.0);
     jam_sim ref, b;
-    assert_ok(jam_sim_init_random(&ref, &rsc, seed_of(&rsc)));
-    assert_ok(jam_sim_init_random(&b, &ssc, seed_of(&ssc)));
-    char *ta = content_of(&ref), *tb = content_of(&b);
+    assert_ok(jam_sim_init_random(&ref, &rsc, fx_seed_of(&rsc)));
+    assert_ok(jam_sim_init_random(&b, &ssc, fx_seed_of(&ssc)));
+    char *ta = fx_content_of(&ref), *tb = fx_content_of(&b);
     assert_int_equal(b.stage, 2);
     assert_int_equal(ref.stage, 1);
     assert_string_equal(ta, tb);
@@ -110,12 +88,12 @@ static void test_checkpoint_in_settle_resumes(void **state)
     snprintf(ck, sizeof ck, "%s/settle.ckpt", fx_dir);
     jam_scene sc = settle_scene(0.02, 0.2);
     jam_sim a, b, ref;
-    assert_ok(jam_sim_init_random(&ref, &sc, seed_of(&sc)));
-    assert_ok(jam_sim_init_random(&a, &sc, seed_of(&sc)));
+    assert_ok(jam_sim_init_random(&ref, &sc, fx_seed_of(&sc)));
+    assert_ok(jam_sim_init_random(&a, &sc, fx_seed_of(&sc)));
     lockstep_to_settle(&ref, &a);
     assert_ok(jam_sim_advance(&a, 300));
     assert_ok(jam_sim_checkpoint_write(&a, ck, "settle"));
-    assert_ok(jam_sim_init_random(&b, &sc, seed_of(&sc)));
+    assert_ok(jam_sim_init_random(&b, &sc, fx_seed_of(&sc)));
     assert_null(strstr(b.force_kernel, "dashpot"));
     assert_ok(jam_sim_checkpoint_read(&b, &sc, ck, "settle"));
     assert_int_equal(b.stage, 2);
