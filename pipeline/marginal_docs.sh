@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# marginal_docs.sh KIND TABLE.tsv — a table of the marginal-line study
+# (pipeline/marginal.mk) as the Markdown of docs/STUDIES.md (a renderer of
+# `make docs`, pipeline/render_docs.sh).  Mean ± s.e. over converged
+# realizations; Δ: the paired difference from the scene's reference.
+#   screen  marginal.tsv: scene, μ, p, n, d (counted rule, m >= 1 - 1e-6),
+#           Δd, Δz, Δn_m, the CPU per packing against the reference
+#   rules   marginal.tsv: scene, μ, p, d and Δd under the rules 1e-6, 1e-4,
+#           1e-2 and the jump of C(m)
+#   zero    <scene>_zero.tsv (jam_protocol_table --zero): per protocol and μ
+#           the p -> 0 limits z₀ and d₀ under the same rules ("default":
+#           the reference's row, whose differences are 0)
+# Exit: 0 ok, 2 usage, 3 a column missing.
+set -euo pipefail
+case "${1:-}" in screen|rules|zero) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
+    || { echo "usage: marginal_docs.sh screen|rules|zero TABLE.tsv" >&2; exit 2; }
+awk -F'\t' -v kind="$1" -v file="$2" -v tool=marginal_docs.sh \
+    -f pipeline/docs_fmt.awk -f /dev/fd/3 "$2" 3<<'AWK'
+function name(s) { sub(/^marginal_/, "", s); return s }
+function both(x, se, dx, dse) { return pm(x, se, "%.3f") " (" dpm(dx, dse, "%.3f") ")" }
+/^#/ { next }
+!h {
+    for (i = 1; i <= NF; i++) c[$i] = i; h = 1
+    if (kind == "screen") {
+        need("scene mu p_target n_real n_dropped d d_se dd dd_se dz dz_se dn_m dn_m_se cpu_s cpu_ratio")
+        print "| scene | μ | p | n | d | Δd | Δz | Δn_m | CPU s | CPU ÷ ref |"
+        print "|---|---|---|---|---|---|---|---|---|---|"
+    } else if (kind == "rules") {
+        need("scene mu p_target d_e1e-6 d_e1e-6_se dd_e1e-6 dd_e1e-6_se d_e1e-4 d_e1e-4_se dd_e1e-4 dd_e1e-4_se d_e1e-2 d_e1e-2_se dd_e1e-2 dd_e1e-2_se d_jump d_jump_se dd_jump dd_jump_se")
+        print "| scene | μ | p | d, ε = 10⁻⁶ (counted) | d, ε = 10⁻⁴ | d, ε = 10⁻² | d, jump of C(m) |"
+        print "|---|---|---|---|---|---|---|"
+    } else {
+        need("N mu z0 z0_se dd0 dz0 d_e1e-6_0 d_e1e-6_0_se d_e1e-2_0 d_e1e-2_0_se d_jump0 d_jump0_se")
+        print "| protocol | N | μ | z₀ | d₀, ε = 10⁻⁶ (counted) | d₀, ε = 10⁻² | d₀, jump of C(m) |"
+        print "|---|---|---|---|---|---|---|"
+    }
+    next
+}
+kind == "screen" {
+    printf "| %s | %s | %s | %s | %s | %s | %s | %s | %.1f | %s |\n", name(v("scene")), num(v("mu")), num(v("p_target")),
+        v("n_real") (v("n_dropped") > 0 ? " of " v("n_real") + v("n_dropped") : ""), pm(v("d"), v("d_se"), "%.3f"),
+        dpm(v("dd"), v("dd_se"), "%.3f"), dpm(v("dz"), v("dz_se"), "%.3f"), dpm(v("dn_m"), v("dn_m_se"), "%.3f"),
+        v("cpu_s"), v("cpu_ratio") == "nan" ? "—" : sprintf("%.2f", v("cpu_ratio"))
+}
+kind == "rules" {
+    printf "| %s | %s | %s | %s | %s | %s | %s |\n", name(v("scene")), num(v("mu")), num(v("p_target")),
+        both(v("d_e1e-6"), v("d_e1e-6_se"), v("dd_e1e-6"), v("dd_e1e-6_se")),
+        both(v("d_e1e-4"), v("d_e1e-4_se"), v("dd_e1e-4"), v("dd_e1e-4_se")),
+        both(v("d_e1e-2"), v("d_e1e-2_se"), v("dd_e1e-2"), v("dd_e1e-2_se")),
+        both(v("d_jump"), v("d_jump_se"), v("dd_jump"), v("dd_jump_se"))
+}
+kind == "zero" {
+    ref = v("dd0") == 0 && v("dz0") == 0
+    printf "| %s | %d | %s | %s | %s | %s | %s |\n", ref ? "default" : "literal", v("N"), num(v("mu")),
+        pm(v("z0"), v("z0_se"), "%.3f"), pm(v("d_e1e-6_0"), v("d_e1e-6_0_se"), "%.3f"),
+        pm(v("d_e1e-2_0"), v("d_e1e-2_0_se"), "%.3f"), pm(v("d_jump0"), v("d_jump0_se"), "%.3f")
+}
+AWK
