@@ -3,7 +3,8 @@
 # (pipeline/marginal.mk): from each jam_protocol_table of one variant scene
 # against its reference (two rows per (mu, p), in the table's sort order,
 # which does not say which is whose), the variant's rows with the scene's
-# name in a first column.  The reference's row of a point is the one whose
+# name in a first column, and each reference's own rows once (named by the
+# table's "# reference:" line).  The reference's row of a point is the one whose
 # differences from the reference (every d* column) are exactly 0 and whose
 # n_pairs equals its n_real; where both rows are such (a variant identical
 # to its reference at that point), they are the same numbers and one is kept.
@@ -14,7 +15,7 @@ set -eu -o pipefail
 [ $# -ge 2 ] || { echo "usage: $0 OUT PAIR_TABLE..." >&2; exit 2; }
 out=$1; shift
 die() { echo "marginal_table.sh: $*" >&2; rm -f "$out.tmp"; exit 3; }
-header=
+header= refs=
 {
     echo "# tool: marginal_table.sh"
     for t in "$@"; do echo "# inputs: $(basename "$t")"; done
@@ -30,7 +31,11 @@ for t in "$@"; do
     if [ -z "$header" ]; then header=$h; printf 'scene\t%s\tref_cpu_s\tcpu_ratio\n' "$h" >> "$out.tmp"; fi
     [ "$h" = "$header" ] || die "$t: its columns differ from $1's"
     scene=$(basename "$t" .tsv)
-    grep -v '^#' "$t" | awk -F'\t' -v OFS='\t' -v scene="$scene" -v t="$t" '
+    ref=$(sed -n 's|^# reference: \(.*\)/realizations.tsv$|\1|p' "$t")
+    [ -n "$ref" ] || die "$t: no '# reference:' line"
+    ref=$(basename "$ref")
+    case " $refs " in *" $ref "*) keepref= ;; *) keepref=1; refs="$refs $ref" ;; esac
+    grep -v '^#' "$t" | awk -F'\t' -v OFS='\t' -v scene="$scene" -v t="$t" -v ref="$ref" -v keepref="$keepref" '
         NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
                   if (!("mu" in c) || !("p_target" in c) || !("n_pairs" in c) || !("n_real" in c) || !("cpu_s" in c)) bad = "no mu, p_target, n_pairs, n_real or cpu_s column"
                   for (i = 1; i <= NF; i++) if ($i ~ /^d(d|z|n_m|phi_pR)/ && $i !~ /_se$/) dcols[++nd] = i
@@ -38,11 +43,12 @@ for t in "$@"; do
         { key = $c["mu"] SUBSEP $c["p_target"]; n[key]++
           isref = ($c["n_pairs"] == $c["n_real"])
           for (k = 1; k <= nd; k++) if ($dcols[k] + 0 != 0) isref = 0
-          if (isref && !(key in refseen)) { refseen[key] = 1; refcpu[key] = $c["cpu_s"]; next }
+          if (isref && !(key in refseen)) { refseen[key] = 1; refcpu[key] = $c["cpu_s"]; refrow[key] = $0; next }
           row[key] = $0; order[++m] = key }
         END { if (bad != "") { print t ": " bad > "/dev/stderr"; exit 3 }
               for (key in n) if (n[key] != 2 || !(key in refseen) || !(key in row)) {
                   print t ": a point without exactly one reference row and one variant row" > "/dev/stderr"; exit 3 }
+              for (k = 1; keepref && k <= m; k++) print ref, refrow[order[k]], refcpu[order[k]], 1
               for (k = 1; k <= m; k++) { key = order[k]; split(row[key], f, "\t")
                   ratio = (refcpu[key] + 0 > 0 && f[c["cpu_s"]] != "nan") ? sprintf("%.6g", f[c["cpu_s"]] / refcpu[key]) : "nan"
                   print scene, row[key], refcpu[key], ratio } }' >> "$out.tmp" || die "$t: not a table of one variant against its reference"

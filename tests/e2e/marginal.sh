@@ -4,7 +4,8 @@
 # hold replaced; each scene's own protocol keys stay): every variant's rows
 # in marginal.tsv, and each row checked against numbers computed here from
 # the scenes' realizations.tsv — the variant's mean d = z - 3 - n_m and the
-# paired difference from its reference realization by realization.  Then a
+# paired difference from its reference realization by realization (each
+# reference's own rows once, with a difference of 0).  Then a
 # second run does nothing, and marginal_table.sh refuses a table whose
 # columns differ (exit 3, nothing written).  KEEP=DIR keeps the data.
 set -u
@@ -31,16 +32,16 @@ if mk -j2 marginal > "$tmp/run.log" 2>&1; then ok "make marginal"; else bad "mak
 M=$W/marginal/marginal.tsv
 variants="marginal_rescale0 marginal_dash marginal_accel marginal_dash_accel marginal_dragoff marginal_literal marginal_literal_z0p5 marginal_n1000_literal"
 rows=$(grep -v '^#' "$M" | tail -n +2 | wc -l)
-[ "$rows" -eq 24 ] && ok "marginal.tsv: 8 variants x 3 points" || bad "marginal.tsv has $rows rows, not 24"
+[ "$rows" -eq 30 ] && ok "marginal.tsv: 8 variants and 2 references x 3 points" || bad "marginal.tsv has $rows rows, not 30"
 
 # per_real SCENE: "mu p realization d" from its realizations.tsv
 per_real() {
     grep -v '^#' "$W/$1/realizations.tsv" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
         $c["converged"] == 1 { printf "%s %s %s %.17g\n", $c["mu"] + 0, $c["p_target"] + 0, $c["realization"] + 0, $c["z"] - 3 - $c["n_m"] }'
 }
-for v in $variants; do
+for v in $variants marginal_default marginal_n1000_default; do
     ref=marginal_default
-    [ "$v" = marginal_n1000_literal ] && ref=marginal_n1000_default
+    case $v in marginal_n1000_*) ref=marginal_n1000_default ;; esac
     per_real "$v" > "$tmp/v"; per_real "$ref" > "$tmp/r"
     # expected: mean d of the variant, mean of the paired differences
     want=$(awk 'NR == FNR { r[$1 " " $2 " " $3] = $4; next }
