@@ -70,7 +70,17 @@ MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM) $(foreach n
 $(MARGINAL_DIR)/marginal.tsv: $(MARGINAL_PAIRS) pipeline/marginal_table.sh
 	pipeline/marginal_table.sh $@ $(MARGINAL_PAIRS)
 
-MARGINAL_OUTPUTS := $(MARGINAL_DIR)/marginal.tsv $(MARGINAL_PAIRS) \
+# the figure: d per screen variant under three counting rules, a panel per
+# (p, mu) of the screen (MARGINAL_FIG_MUS, MARGINAL_FIG_PS: the test's own)
+MARGINAL_FIG_SCENES ?= default literal literal_z0p5 rescale0 dash accel dash_accel dragoff
+MARGINAL_FIG_MUS    ?= 0.01 0.1 0.316
+MARGINAL_FIG_PS     ?= 2e-5 5e-6
+$(MARGINAL_DIR)/marginal.pdf $(MARGINAL_DIR)/marginal.png &: figures/marginal.gp figures/common.gp $(MARGINAL_DIR)/marginal.tsv
+	pipeline/run_step.sh $(MARGINAL_DIR)/events.jsonl gnuplot $(MARGINAL_DIR)/marginal.pdf -- \
+	  gnuplot -c $< $(MARGINAL_DIR)/marginal $(MARGINAL_DIR)/marginal.tsv "$(MARGINAL_FIG_SCENES)" \
+	  "$(MARGINAL_FIG_MUS)" "$(MARGINAL_FIG_PS)"
+
+MARGINAL_OUTPUTS := $(MARGINAL_DIR)/marginal.tsv $(MARGINAL_DIR)/marginal.pdf $(MARGINAL_DIR)/marginal.png $(MARGINAL_PAIRS) \
                     $(foreach s,$(MARGINAL_CONFIRM),$(MARGINAL_DIR)/$(s)_zero.tsv)
 marginal: $(MARGINAL_OUTPUTS)
 
