@@ -316,43 +316,21 @@ void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]
 #define GROUP(var, loc, name) do { if ((var = jam_h5_group(loc, name)) < 0) { \
         s = JAM_FAIL(JAM_ERR_IO, "cannot create group %s", name); goto done; } } while (0)
 
-/* Prefix the pending message with the file name unless it names it already. */
-static jam_status in_file(jam_status s, const char *path)
+/* Each /scalars value is a one-element dataset (not a scalar dataspace):
+ * only a chunked dataset carries the checksum of jam_h5_write_dbl.  Named
+ * from the file's root, so that a message says scalars/NAME. */
+static jam_status write_scalar(hid_t file, const char *name, double v)
 {
-    if (s && s != JAM_ERR_NOMEM && strstr(jam_last_error(), path) == NULL) {
-        char msg[1024];
-        snprintf(msg, sizeof msg, "%s", jam_last_error());
-        JAM_FAIL(s, "%s: %s", path, msg);
-    }
-    return s;
+    char path[128];
+    snprintf(path, sizeof path, "scalars/%s", name);
+    return jam_h5_write_dbl(file, path, &v, 1, 1);
 }
 
-static jam_status write_scalar(hid_t loc, const char *name, double v)
+static jam_status read_scalar(hid_t file, const char *name, double *v)
 {
-    hid_t sp = H5Screate(H5S_SCALAR);
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_obj_track_times(dcpl, 0);
-    hid_t ds = H5Dcreate2(loc, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-    herr_t e = ds < 0 ? -1 : H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v);
-    if (ds >= 0)
-        H5Dclose(ds);
-    H5Pclose(dcpl);
-    H5Sclose(sp);
-    return e < 0 ? JAM_FAIL(JAM_ERR_IO, "cannot write dataset scalars/%s", name) : JAM_OK;
-}
-
-static jam_status read_scalar(hid_t loc, const char *name, double *v)
-{
-    hid_t ds = H5Dopen2(loc, name, H5P_DEFAULT);
-    if (ds < 0)
-        return JAM_FAIL(JAM_ERR_INPUT, "dataset scalars/%s missing", name);
-    hid_t sp = H5Dget_space(ds);
-    hssize_t np = H5Sget_simple_extent_npoints(sp);
-    H5Sclose(sp);
-    herr_t e = np == 1 ? H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : -1;
-    H5Dclose(ds);
-    return e < 0 ? JAM_FAIL(JAM_ERR_INPUT, "dataset scalars/%s is not a readable scalar", name)
-                 : JAM_OK;
+    char path[128];
+    snprintf(path, sizeof path, "scalars/%s", name);
+    return jam_h5_read_dbl(file, path, v, 1, 1);
 }
 
 static jam_status attr_dbl_array(hid_t loc, const char *name, const double *v, int n)
@@ -394,7 +372,7 @@ static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *i
     double row[JAM_CS_NCOLS];
     jam_contact_stats_row(st, row);
     for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(write_scalar(sc, jam_contact_stats_col_name[k], row[k]));
+        TRY(write_scalar(f, jam_contact_stats_col_name[k], row[k]));
 
     GROUP(diag, f, "diagnostics");
     TRY(jam_h5_attr_int(diag, "n_contacts_input", st->nc_all));
@@ -447,7 +425,7 @@ jam_status jam_contact_stats_write(const char *path, const jam_contact_stats *st
                         const char *input)
 {
     cs_body_ctx c = {st, input};
-    return in_file(jam_h5_write_atomic(path, "file", cs_body, &c), path);
+    return jam_h5_in_file(jam_h5_write_atomic(path, "file", cs_body, &c), path);
 }
 
 /* A count stored as a double must be a non-negative integer that fits. */
@@ -482,7 +460,7 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
         goto done;
     }
     for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(read_scalar(sc, jam_contact_stats_col_name[k], &row[k]));
+        TRY(read_scalar(f, jam_contact_stats_col_name[k], &row[k]));
     st->mu = row[0];
     st->p_target = row[1];
     st->realization = (long)row[2];
@@ -578,7 +556,7 @@ jam_status jam_contact_stats_read(const char *path, jam_contact_stats *st)
     H5Fclose(f);
     if (s)
         jam_contact_stats_free(st);
-    return in_file(s, path);
+    return jam_h5_in_file(s, path);
 }
 
 /* ---- mobilisation histogram ------------------------------------------ */

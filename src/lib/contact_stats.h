@@ -29,7 +29,7 @@
 #include "status.h"
 
 #define JAM_STATS_FORMAT "jam-stats"
-#define JAM_STATS_VERSION 1
+#define JAM_STATS_VERSION 2   /* 2: every dataset (/scalars too) with a Fletcher32 checksum */
 
 /* The fixed list of "fully mobilised" tolerances whose counts N_m are
  * reported, to show that the jump at m = 1 does not depend on eps. */

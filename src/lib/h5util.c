@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <stdio.h>
 #include <string.h>
 
 #include "atomic_file.h"
@@ -31,8 +32,11 @@ hid_t jam_h5_create(const char *path)
     hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
     H5Pset_obj_track_times(fcpl, 0);
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    /* Pinned bounds: the file layout does not drift with library defaults. */
-    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18);
+    /* Pinned bounds: the file layout does not drift with library defaults.
+     * The 1.10 format keeps a single-chunk dataset's chunk address, size and
+     * filter mask in its checksummed object header (1.8's chunk B-tree has
+     * no checksum), so with Fletcher32 on the data no byte goes unchecked. */
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110);
     hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, fapl);
     H5Pclose(fcpl);
     H5Pclose(fapl);
@@ -92,15 +96,29 @@ jam_status jam_h5_attr_int_array(hid_t loc, const char *name, const int *v, int 
     return write_attr(loc, name, H5T_NATIVE_INT, H5Screate_simple(1, &d, NULL), v);
 }
 
+/* Rows per chunk: one chunk holds a whole dataset of up to 65536 rows (a
+ * packing of that many grains), so a bigger one is not one huge buffer. */
+#define CHUNK_ROWS 65536
+
+/* Every dataset is chunked and carries HDF5's Fletcher32 checksum, so a
+ * changed payload byte is a read error; the object headers (attributes,
+ * layout) have their own checksums in this format.  An empty dataset has no
+ * chunk to check: its first dimension is extendible so it can be chunked
+ * (filtered) like the others. */
 static jam_status write_data(hid_t loc, const char *name, hid_t ftype,
                              hid_t mtype, const void *v, int rows, int cols)
 {
+    const int rank = cols > 1 ? 2 : 1;
     hsize_t d[2] = {(hsize_t)rows, (hsize_t)cols};
-    hid_t s = H5Screate_simple(cols > 1 ? 2 : 1, d, NULL);
+    hsize_t maxd[2] = {rows > 0 ? (hsize_t)rows : H5S_UNLIMITED, (hsize_t)cols};
+    hsize_t chunk[2] = {rows > CHUNK_ROWS ? CHUNK_ROWS : (rows > 0 ? (hsize_t)rows : 1),
+                        (hsize_t)cols};
+    hid_t s = H5Screate_simple(rank, d, maxd);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_obj_track_times(dcpl, 0);
-    hid_t ds = H5Dcreate2(loc, name, ftype, s, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-    herr_t e = ds < 0 ? -1 : (rows > 0 ? H5Dwrite(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : 0);
+    herr_t e = H5Pset_chunk(dcpl, rank, chunk) < 0 || H5Pset_fletcher32(dcpl) < 0 ? -1 : 0;
+    hid_t ds = e < 0 ? -1 : H5Dcreate2(loc, name, ftype, s, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    e = ds < 0 ? -1 : (rows > 0 ? H5Dwrite(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : 0);
     if (ds >= 0)
         H5Dclose(ds);
     H5Pclose(dcpl);
@@ -143,6 +161,21 @@ jam_status jam_h5_read_dims(hid_t loc, const char *name, int *rows, int *cols)
     return JAM_OK;
 }
 
+/* A value is trusted only when HDF5 checked it: the dataset must carry the
+ * Fletcher32 filter that write_data gives every dataset. */
+static int has_checksum(hid_t ds)
+{
+    hid_t dcpl = H5Dget_create_plist(ds);
+    if (dcpl < 0)
+        return 0;
+    unsigned flags = 0, conf = 0;
+    size_t nelem = 0;
+    int ok = H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelem, NULL, 0,
+                                  NULL, &conf) >= 0;
+    H5Pclose(dcpl);
+    return ok;
+}
+
 static jam_status read_data(hid_t loc, const char *name, hid_t mtype, void *v,
                             int rows, int cols)
 {
@@ -156,10 +189,15 @@ static jam_status read_data(hid_t loc, const char *name, hid_t mtype, void *v,
     if (rows == 0)
         return JAM_OK;
     hid_t ds = H5Dopen2(loc, name, H5P_DEFAULT);
+    if (!has_checksum(ds)) {
+        H5Dclose(ds);
+        return JAM_FAIL(JAM_ERR_INPUT, "dataset %s has no checksum (Fletcher32)", name);
+    }
     herr_t e = H5Dread(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
     H5Dclose(ds);
     if (e < 0)
-        return JAM_FAIL(JAM_ERR_INPUT, "dataset %s is unreadable (corrupt?)", name);
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "dataset %s is corrupt (checksum mismatch or unreadable)", name);
     return JAM_OK;
 }
 
@@ -221,6 +259,16 @@ jam_status jam_h5_get_attr_dbl(hid_t loc, const char *name, double *v)
     return get_attr(loc, name, H5T_NATIVE_DOUBLE, v);
 }
 
+jam_status jam_h5_in_file(jam_status s, const char *path)
+{
+    if (s && s != JAM_ERR_NOMEM && strstr(jam_last_error(), path) == NULL) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", jam_last_error());
+        JAM_FAIL(s, "%s: %s", path, msg);
+    }
+    return s;
+}
+
 jam_status jam_h5_write_format(hid_t file, const char *format, long version)
 {
     jam_status st = jam_h5_attr_str(file, "format", format);
@@ -244,6 +292,13 @@ jam_status jam_h5_check_format(hid_t file, const char *path, const char *format,
                         got, format);
     if (jam_h5_get_attr_int(file, "format_version", &v))
         return JAM_FAIL(JAM_ERR_INPUT, "%s: no format_version attribute", path);
+    /* An older file is refused too, not read without its guarantees (the
+     * checksums came with a version): making it again is the remedy. */
+    if (v < version)
+        return JAM_FAIL(JAM_ERR_INPUT,
+                        "%s: %s format version %ld is older than this code reads (%ld): "
+                        "make the file again with this code",
+                        path, format, v, version);
     if (v != version)
         return JAM_FAIL(JAM_ERR_INPUT,
                         "%s: %s format version %ld is not supported (this code reads %ld)",

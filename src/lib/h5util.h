@@ -42,6 +42,10 @@ typedef jam_status (*jam_h5_body_fn)(hid_t file, const void *ctx);
 jam_status jam_h5_write_atomic(const char *path, const char *what, jam_h5_body_fn body,
                                const void *ctx);
 
+/* Prefix the pending message of a failed read or write of PATH with PATH
+ * unless it names it already (out of memory is left as it is); returns s. */
+jam_status jam_h5_in_file(jam_status s, const char *path);
+
 /* Check @format and @format_version on the root; names what it found. */
 jam_status jam_h5_check_format(hid_t file, const char *path, const char *format,
                                long version);

@@ -318,12 +318,7 @@ done:
     if (g >= 0)
         H5Gclose(g);
     free(xy); free(v); free(pairs);
-    if (st && st != JAM_ERR_NOMEM && strstr(jam_last_error(), path) == NULL) {
-        char msg[1024];
-        snprintf(msg, sizeof msg, "%s", jam_last_error());
-        JAM_FAIL(st, "%s: %s", path, msg);
-    }
-    return st;
+    return jam_h5_in_file(st, path);
 }
 
 jam_status jam_packing_read(const char *path, jam_packing *pk)

@@ -12,7 +12,7 @@
 #include "status.h"
 
 #define JAM_PACKING_FORMAT "jam-packing"
-#define JAM_PACKING_VERSION 1
+#define JAM_PACKING_VERSION 2   /* 2: every dataset chunked with a Fletcher32 checksum */
 
 /* Free-form provenance: every scene parameter and run setting as text,
  * written as string attributes of /parameters, read back in file order. */

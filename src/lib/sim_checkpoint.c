@@ -11,7 +11,8 @@
 #include "sim_checkpoint.h"
 
 #define CKPT_FORMAT "jam-checkpoint"
-#define CKPT_VERSION 4   /* 2: a_prev stored with F_t; 3: the controller's p slope; 4: p_hold */
+#define CKPT_VERSION 5   /* 2: a_prev stored with F_t; 3: the controller's p slope; 4: p_hold;
+                            5: every dataset with a Fletcher32 checksum */
 
 #define TRY(expr) do { if ((st = (expr)) != JAM_OK) goto done; } while (0)
 
@@ -165,5 +166,5 @@ done:
     free(pairs);
     free(ft);
     H5Fclose(f);
-    return st;
+    return jam_h5_in_file(st, path);
 }

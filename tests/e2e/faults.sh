@@ -245,9 +245,12 @@ ext "an empty file" 3 "empty.h5: not an HDF5 file" "$root/in/empty.h5"
 ext "a directory" 3 "dir.h5" "$(mkdir -p "$root/in/dir.h5"; echo "$root/in/dir.h5")"
 if [ $have_cc = 1 ]; then
   M=$root/mkh5
-  $M version "$GOOD" "$root/in/v2.h5" 2
-  sim_from "format version 2" 3 "jam-packing format version 2 is not supported (this code reads 1)" --from "$root/in/v2.h5" --evaluate
-  ext "format version 2" 3 "jam-packing format version 2 is not supported (this code reads 1)" "$root/in/v2.h5"
+  $M version "$GOOD" "$root/in/v3.h5" 3
+  sim_from "format version 3" 3 "jam-packing format version 3 is not supported (this code reads 2)" --from "$root/in/v3.h5" --evaluate
+  ext "format version 3" 3 "jam-packing format version 3 is not supported (this code reads 2)" "$root/in/v3.h5"
+  # a file of before the checksums (version 1) is refused, not read unchecked
+  $M version "$GOOD" "$root/in/v1.h5" 1
+  ext "format version 1" 3 "v1.h5: jam-packing format version 1 is older than this code reads (2): make the file again" "$root/in/v1.h5"
   $M format "$GOOD" "$root/in/ck.h5" jam-checkpoint
   sim_from "another format" 3 "format is 'jam-checkpoint', expected 'jam-packing'" --from "$root/in/ck.h5" --evaluate
   ext "another format" 3 "format is 'jam-checkpoint', expected 'jam-packing'" "$root/in/ck.h5"

@@ -571,19 +571,19 @@ static void test_stats_bad_files(void **state)
     expect_refused(p, JAM_ERR_INPUT, "text");
 
     /* wrong version: rewrite @format_version in a copy */
-    snprintf(p, sizeof p, "%s/v2.h5", dir);
+    snprintf(p, sizeof p, "%s/v3.h5", dir);
     f = fopen(p, "wb");
     fwrite(b, 1, (size_t)len, f);
     fclose(f);
     hid_t h = H5Fopen(p, H5F_ACC_RDWR, H5P_DEFAULT);
     assert_true(h >= 0);
     hid_t a = H5Aopen(h, "format_version", H5P_DEFAULT);
-    long two = 2;
-    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &two) >= 0);
+    long three = 3;
+    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &three) >= 0);
     H5Aclose(a);
     H5Fclose(h);
-    expect_refused(p, JAM_ERR_INPUT, "version 2");
-    assert_non_null(strstr(jam_last_error(), "version 2"));
+    expect_refused(p, JAM_ERR_INPUT, "version 3");
+    assert_non_null(strstr(jam_last_error(), "version 3"));
 
     /* a valid HDF5 file of another format (a packing) */
     snprintf(p, sizeof p, "%s/packing.h5", dir);

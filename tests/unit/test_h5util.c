@@ -6,7 +6,10 @@
  * PATH as it was, naming the file; the checked readers refuse a missing
  * object, a wrong shape, a rank above 2, a string too long for the buffer,
  * an array read as a scalar, naming the object; the format check names
- * the file and what it found. */
+ * the file and what it found, and says an older version is to be made
+ * again; every dataset is chunked with a Fletcher32 checksum: one changed
+ * payload byte is a read error naming the dataset, and a dataset without
+ * the checksum is refused. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -199,6 +202,10 @@ static void test_format_check(void **state)
     snprintf(want, sizeof want, "%s: other-format format version 2 is not supported (this code "
                                 "reads 1)", path);
     assert_non_null(strstr(jam_last_error(), want));
+    assert_int_equal(jam_h5_check_format(f, path, "other-format", 3), JAM_ERR_INPUT);
+    snprintf(want, sizeof want, "%s: other-format format version 2 is older than this code "
+                                "reads (3): make the file again with this code", path);
+    assert_non_null(strstr(jam_last_error(), want));
     assert_int_equal(jam_h5_check_format(f, path, "other-format", 2), JAM_OK);
     hid_t g = jam_h5_group(f, "g");   /* read-only: cannot create */
     assert_true(g < 0);
@@ -215,6 +222,61 @@ static void test_format_check(void **state)
     H5Fclose(f);
 }
 
+/* A dataset written the old way: contiguous, no checksum. */
+static jam_status body_unchecked(hid_t file, const void *ctx)
+{
+    (void)ctx;
+    hsize_t d = 3;
+    hid_t sp = H5Screate_simple(1, &d, NULL);
+    hid_t ds = H5Dcreate2(file, "plain", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT);
+    herr_t e = H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &D[0][0]);
+    H5Dclose(ds);
+    H5Sclose(sp);
+    return e < 0 ? JAM_FAIL(JAM_ERR_IO, "plain") : jam_h5_write_dbl(file, "d", &D[0][0], 3, 2);
+}
+
+static void test_checksums(void **state)
+{
+    (void)state;
+    assert_int_equal(jam_h5_write_atomic(path, "test file", body_unchecked, NULL), JAM_OK);
+    hid_t f = jam_h5_open_read(path);
+    assert_true(f >= 0);
+    double d[3][2];
+    assert_int_equal(jam_h5_read_dbl(f, "plain", &d[0][0], 3, 1), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "dataset plain has no checksum (Fletcher32)"));
+    /* the written one: chunked, filtered; where its one chunk lies */
+    hid_t ds = H5Dopen2(f, "d", H5P_DEFAULT);
+    hid_t dcpl = H5Dget_create_plist(ds);
+    assert_int_equal(H5Pget_layout(dcpl), H5D_CHUNKED);
+    unsigned flags, conf;
+    size_t nelem = 0;
+    assert_true(H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelem, NULL, 0,
+                                     NULL, &conf) >= 0);
+    H5Pclose(dcpl);
+    hsize_t off[2] = {0, 0};
+    unsigned mask;
+    haddr_t addr;
+    hsize_t size;
+    assert_true(H5Dget_chunk_info_by_coord(ds, off, &mask, &addr, &size) >= 0);
+    assert_true(size == sizeof D + 4);   /* the payload and its 4-byte checksum */
+    H5Dclose(ds);
+    H5Fclose(f);
+    /* flip one bit of the payload's fifth byte: a read error, not a value */
+    FILE *fp = fopen(path, "r+b");
+    assert_non_null(fp);
+    assert_int_equal(fseek(fp, (long)addr + 4, SEEK_SET), 0);
+    int c = fgetc(fp);
+    assert_int_equal(fseek(fp, (long)addr + 4, SEEK_SET), 0);
+    fputc(c ^ 0x10, fp);
+    fclose(fp);
+    f = jam_h5_open_read(path);
+    assert_true(f >= 0);
+    assert_int_equal(jam_h5_read_dbl(f, "d", &d[0][0], 3, 2), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "dataset d is corrupt"));
+    H5Fclose(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -222,6 +284,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_same_bytes, own_setup, own_teardown),
         cmocka_unit_test_setup_teardown(test_failures_leave_nothing, own_setup, own_teardown),
         cmocka_unit_test_setup_teardown(test_format_check, own_setup, own_teardown),
+        cmocka_unit_test_setup_teardown(test_checksums, own_setup, own_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

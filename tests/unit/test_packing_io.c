@@ -1,4 +1,4 @@
-/* test_packing_io.c — the packing file (format jam-packing, version 1):
+/* test_packing_io.c — the packing file (format jam-packing, version 2):
  * write/read equality of every field and of the metadata (in order), the
  * same bytes for the same packing, no temp files left, an empty contact
  * list, and refusal — with a message naming the file and what was found —
@@ -212,7 +212,15 @@ static void test_refusals(void **state)
     assert_ok(jam_packing_write(p, &pk));
     set_root_attrs(p, JAM_PACKING_FORMAT, 7, 0);
     expect_refused(p, JAM_ERR_INPUT, "version 7");
-    assert_non_null(strstr(jam_last_error(), "reads 1"));
+    assert_non_null(strstr(jam_last_error(), "reads 2"));
+    /* a file of version 1 (before the checksums): refused, naming the file,
+     * its version and the remedy, not read without its checksums */
+    snprintf(p, sizeof p, "%s/v1.h5", fx_dir);
+    assert_ok(jam_packing_write(p, &pk));
+    set_root_attrs(p, JAM_PACKING_FORMAT, 1, 0);
+    expect_refused(p, JAM_ERR_INPUT, "version 1 is older");
+    assert_non_null(strstr(jam_last_error(), p));
+    assert_non_null(strstr(jam_last_error(), "make the file again"));
     /* no format attribute at all */
     snprintf(p, sizeof p, "%s/nofmt.h5", fx_dir);
     assert_ok(jam_packing_write(p, &pk));
