@@ -5,6 +5,8 @@ ifneq ($(origin CC),environment)
     CC := cc
   endif
 endif
+# The compiler, as the records of a run name it (pipeline/environment.sh).
+export JAM_CC := $(CC)
 PKGS    := hdf5 gsl
 # -ffp-contract=off: results must not depend on FMA contraction (same bytes).
 OPTFLAGS ?= -O2

@@ -6,11 +6,15 @@
 # names the commit, the code version of the tables and packings, and the
 # event logs the cost prediction came from ($PLAN_LOGS, relative to DATA);
 # $SCENE and $REALIZATIONS name the scene and how many of its realizations
-# the tables hold.
+# the tables hold; the environment (compiler, libraries, CPU) and whether
+# the work tree had uncommitted changes, which refuses the publish unless
+# ALLOW_DIRTY=1 (pipeline/environment.sh --publish).
+# Exit: 0 ok, 2 usage, 4 refused (uncommitted changes).
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: publish_results.sh DEST OUT FILE..." >&2; exit 2; }
 dest=$1 out=$2
 shift 2
+head=$("$(dirname "$0")/environment.sh" --publish) || exit 4
 new="$dest.new.$$" old="$dest.old.$$"
 trap 'rm -rf "$new" "$old"' EXIT
 mkdir -p "$new"
@@ -20,7 +24,7 @@ for rel in "$@"; do
 done
 {
   echo "scene: ${SCENE:-$(basename "$out")}, ${REALIZATIONS:-all} realizations per point"
-  echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')"
+  echo "$head"
   echo "tables: $(grep -m1 '^# code_version:' "$out/points.tsv" | cut -d' ' -f3-)"
   echo "cost predicted from: ${PLAN_LOGS:-unknown}"
   echo "packings: $(grep -v '^#' "$out/packings.sha256" | wc -l), code versions: $(grep -v '^#' "$out/packings.sha256" | cut -f3 | sort -u | tr '\n' ' ')"

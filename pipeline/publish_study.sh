@@ -4,13 +4,15 @@
 # — a study's tables (make cost, make damping, make protocol; with `--`
 # several files, figures too) into results/<study>/ of the repository, the
 # input of `make docs` (pipeline/docs.mk): DEST/FILE... and DEST/PROVENANCE
-# with the command that made them, the commit (and whether src/ or pipeline/
-# had uncommitted changes), the code versions the tables name, and the CPU
+# with the command that made them, the commit, whether the work tree had
+# uncommitted changes (refused unless ALLOW_DIRTY=1), the compiler, library
+# versions and CPU (pipeline/environment.sh --publish), the code versions
+# the tables name, and the CPU
 # their packings took (sum of cpu_s x packings over the tables' distinct
 # rows: a row is its level, else its N, omega0 and drags, with mu and p; a
 # scene in two tables counts once).  DEST is built beside itself and swapped
 # in whole.
-# Exit: 0 ok, 2 usage, 3 no such file.
+# Exit: 0 ok, 2 usage, 3 no such file, 4 refused (uncommitted changes).
 set -euo pipefail
 usage() { echo "usage: publish_study.sh DEST TABLE.tsv COMMAND... | DEST FILE... -- COMMAND..." >&2; exit 2; }
 [ $# -ge 3 ] || usage
@@ -26,13 +28,13 @@ else
 fi
 [ ${#files[@]} -ge 1 ] && [ $# -ge 1 ] || usage
 for f in "${files[@]}"; do [ -s "$f" ] || { echo "publish_study.sh: $f: missing or empty" >&2; exit 3; }; done
+head=$("$(dirname "$0")/environment.sh" --publish) || exit 4
 tables=()
 for f in "${files[@]}"; do case $f in *.tsv) tables+=("$f") ;; esac; done
 new="$dest.new.$$" old="$dest.old.$$"
 trap 'rm -rf "$new" "$old"' EXIT
 mkdir -p "$new"
 cp -p "${files[@]}" "$new/"
-dirty=$(git diff --quiet HEAD -- src pipeline 2>/dev/null || echo ' (with uncommitted changes to src/ or pipeline/)')
 cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
     { id = ("level" in c) ? $c["level"] : (("N" in c) ? $c["N"] "|" $c["omega0"] "|" $c["damp_initial"] "|" $c["damp_final"] : $1)
       k = id "|" $c["mu"] "|" $c["p_target"]   # a scene of two series or tables once
@@ -42,7 +44,7 @@ cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1
 {
   echo "files: $(for f in "${files[@]}"; do basename "$f"; done | tr '\n' ' ' | sed 's/ $//')"
   echo "command: $*"
-  echo "commit: $(git rev-parse HEAD 2>/dev/null || echo unknown)$dirty"
+  echo "$head"
   echo "code versions: $(cat "${tables[@]}" | grep '^# scene ' | sed 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/' | tr '\n' ';' | sed 's/;$//')"
   echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"
 } > "$new/PROVENANCE"

@@ -52,13 +52,13 @@ export JAM_RUN JAM_PROGRESS
 # is a real run (not -n, -q or -t: the first word of MAKEFLAGS holds the
 # one-letter options, unless it is a long one).  Only once the grid is
 # current: a stale grid is remade first and Make restarts, planning again.
-PLANNED_GOALS := figures fig1 fig2 fig3 fig4 tables verify $(OUT)/%
+PLANNED_GOALS := figures fig1 fig2 fig3 fig4 tables verify publish check-results $(OUT)/%
 make_letters  := $(filter-out -%,$(firstword $(MAKEFLAGS)))
 ifndef JAM_PLANNING
 ifeq ($(findstring n,$(make_letters))$(findstring q,$(make_letters))$(findstring t,$(make_letters)),)
 ifneq ($(filter $(PLANNED_GOALS),$(MAKECMDGOALS)),)
 ifneq ($(shell test '$(OUT)/grid.mk' -nt '$(SCENE_FILE)' && test '$(OUT)/grid.mk' -nt '$(BIN)/jam_scene' && echo current),)
-  $(shell pipeline/plan_run.sh '$(JAM_RUN)' -- env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
+  $(shell JAM_CC='$(CC)' pipeline/plan_run.sh '$(JAM_RUN)' -- env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL \
     $(MAKE) -n --no-print-directory -C '$(CURDIR)' -f '$(firstword $(MAKEFILE_LIST))' \
     $(if $(findstring B,$(make_letters)),-B) $(MAKEOVERRIDES) JAM_PLANNING=1 $(MAKECMDGOALS))
 endif

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "config_text.h"
+#include "environment.h"
 #include "event_log.h"
 #include "packing.h"
 #include "relpath.h"
@@ -212,6 +213,15 @@ static void log_start(const run_state *r, int resumed)
     jam_event_str(&ev, "kernel", r->sim.force_kernel);
     jam_event_str(&ev, "code_version", jam_code_version());
     jam_event_int(&ev, "resumed_at_step", resumed ? r->sim.step : -1);
+    /* Same bytes need the same compiler and libraries: the run says which. */
+    char hdf5[64], cpu[256];
+    jam_env_hdf5(hdf5, sizeof hdf5);
+    jam_env_cpu(cpu, sizeof cpu);
+    jam_event_str(&ev, "compiler", jam_env_compiler());
+    jam_event_str(&ev, "hdf5", hdf5);
+    jam_event_str(&ev, "gsl", jam_env_gsl());
+    jam_event_str(&ev, "glibc", jam_env_glibc());
+    jam_event_str(&ev, "cpu", cpu);
     jam_event_append(&ev, r->o->event_log);
 }
 

@@ -4,7 +4,8 @@
 #   BUILD=build bash tests/bench/run.sh            # full: 4-5 minutes CPU (idle machine)
 #   BUILD=build QUICK=1 bash tests/bench/run.sh    # smoke test: about 40 s
 # Also: REPEATS, PSTEPS, SIZES="256 1000", MUS="0.1", CONV_POINTS="0.1:2e-5" ("" skips
-# that part), BENCH_CPU, BENCH_DATA.
+# that part), BENCH_CPU, BENCH_DATA, BENCH_RESULTS (the table's copy, default
+# $BUILD/bench/results.txt).
 #
 # 1. ns per particle-step at N = 256, 1000, 4000, mu = 0 and 0.1, from the jammed
 #    states in tests/bench/states (BENCH_DATA to use others; README.md there),
@@ -26,8 +27,9 @@
 #    tests/bench/converge.scene (default physics; QUICK caps the runs at
 #    200000 steps, so they report "no").
 #
-# The table goes to stdout and to $BUILD/bench/results.txt.  No LAMMPS (lmp not
-# on PATH): its columns read "-".  Exit 1 if a run of ours fails.
+# The table goes to stdout and to $BENCH_RESULTS.  No LAMMPS (lmp not
+# on PATH): the header says so and how to install it, and the table has no
+# LAMMPS columns and no ratio.  Exit 1 if a run of ours fails.
 set -eu -o pipefail
 
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -55,7 +57,8 @@ LMP=$(command -v lmp || true)
 export OMP_NUM_THREADS=1
 PIN=(taskset -c "$CPU")
 command -v taskset > /dev/null || PIN=()
-mkdir -p "$BUILD/bench"
+RESULTS=${BENCH_RESULTS:-$BUILD/bench/results.txt}
+mkdir -p "$(dirname "$RESULTS")"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/jam_bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 # LAMMPS reads its own data format: made from the same text files, in scratch
@@ -107,9 +110,10 @@ lammps() {   # lammps N MU STEPS DT -> loop CPU seconds
 
 {
     echo "# jam bench  $(date -u +%Y-%m-%dT%H:%M:%SZ)  host $(hostname)  cpu $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)"
-    echo "# code $(cat "$BUILD/code_version.txt" 2> /dev/null || echo '?')  lammps: ${LMP:-none}  pinned to cpu $CPU  repeats $REPEATS  particle-steps per run $PSTEPS$([ "$QUICK" = 1 ] && echo "  QUICK=1")"
+    echo "# code $(cat "$BUILD/code_version.txt" 2> /dev/null || echo '?')  lammps: ${LMP:-none (WITH_LAMMPS=1 bash pipeline/install-deps.sh installs it)}  pinned to cpu $CPU  repeats $REPEATS  particle-steps per run $PSTEPS$([ "$QUICK" = 1 ] && echo "  QUICK=1")"
     echo "# 1. cost from the jammed state (bench.scene: Hertz-Mindlin + dashpots, no drag); ns per particle-step, medians"
-    printf '# %s\t%s\t%s\t%s\t%s\t%s\t%s\n' N mu steps dt_ours ours_ns lammps_ns lammps/ours
+    printf '# %s\t%s\t%s\t%s\t%s' N mu steps dt_ours ours_ns
+    if [ -n "$LMP" ]; then printf '\t%s\t%s\n' lammps_ns lammps/ours; else printf '\n'; fi
 } | tee "$res"
 
 for N in $SIZES; do
@@ -131,10 +135,10 @@ for N in $SIZES; do
             l=$(median < "$tmp/l")
             lns=$(awk -v l="$l" -v n="$N" -v s="$steps" 'BEGIN {printf "%.1f", 1e9 * l / (n * s)}')
             ratio=$(awk -v a="$lns" -v b="$ons" 'BEGIN {printf "%.2f", (b > 0 ? a / b : 0)}')
+            printf '%s\t%s\t%s\t%.4g\t%s\t%s\t%s\n' "$N" "$mu" "$steps" "$dt" "$ons" "$lns" "$ratio"
         else
-            lns=-; ratio=-
-        fi
-        printf '%s\t%s\t%s\t%.4g\t%s\t%s\t%s\n' "$N" "$mu" "$steps" "$dt" "$ons" "$lns" "$ratio" | tee -a "$res"
+            printf '%s\t%s\t%s\t%.4g\t%s\n' "$N" "$mu" "$steps" "$dt" "$ons"
+        fi | tee -a "$res"
     done
 done
 
@@ -162,5 +166,5 @@ for pt in $CONV_POINTS; do
     printf '%s\t%s\t%s\t%.2f\t%.1f\t%s\n' "$mu" "$p" "$(field_of "$log" steps)" "$(cpu_of "$log")" \
         "$(field_of "$log" ns_per_particle_step)" "$conv" | tee -a "$res"
 done
-cp "$res" "$BUILD/bench/results.txt"
-echo "# written to $BUILD/bench/results.txt"
+cp "$res" "$RESULTS"
+echo "# written to $RESULTS"

@@ -5,11 +5,21 @@
 # PROVENANCE it writes (files, command, commit, CPU), the CPU summed over
 # the tables' distinct rows (a scene in two tables once), a republish
 # replacing the folder whole, a missing file (exit 3, nothing written) and
-# a bad call (exit 2).
+# a bad call (exit 2); the environment in PROVENANCE (compiler, HDF5, GSL,
+# gnuplot, glibc, CPU, the work tree), and a work tree with uncommitted
+# changes refused (exit 4, nothing written) unless ALLOW_DIRTY=1, which
+# PROVENANCE then says.  It runs in a git repository of its own (the
+# scripts copied into it), so the state of this work tree does not matter.
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/lib/check.sh"
 scratch publish_study
-cd "$(cd "$here/../.." && pwd)" || exit 1
+repo=$root/repo
+mkdir -p "$repo/pipeline"
+cp "$here/../../pipeline/publish_study.sh" "$here/../../pipeline/environment.sh" "$repo/pipeline/"
+cd "$repo" || exit 1
+git init -q . && git add pipeline &&
+  git -c user.name=t -c user.email=t@t commit -qm scripts || { echo "FAIL - no git repository"; exit 1; }
+unset ALLOW_DIRTY
 P=pipeline/publish_study.sh
 # two protocol-like tables sharing the reference scene's row (N 500, omega0 0.06)
 hdr='N\tomega0\tdamp_initial\tdamp_final\tmu\tp_target\tn_real\tn_dropped\tcpu_s\n'
@@ -24,6 +34,20 @@ check "PROVENANCE names the files and the command" \
 # 8 x 10 + 8 x 20 + 8 x 5 = 280: the reference's row, in both tables, once
 check "CPU over the distinct rows (a scene in two tables once): 280 s" "grep -q '^cpu: 280 CPU s' $D/PROVENANCE"
 check "the commit is named" "grep -q '^commit: [0-9a-f]\\{40\\}' $D/PROVENANCE"
+check "the work tree: clean" "grep -qx 'work tree: clean' $D/PROVENANCE"
+check "the environment: compiler, HDF5, GSL, gnuplot, glibc, CPU" \
+    "grep -q '^compiler: .*[0-9]' $D/PROVENANCE && grep -qx 'hdf5: $(pkg-config --modversion hdf5)' $D/PROVENANCE &&
+     grep -qx 'gsl: $(pkg-config --modversion gsl)' $D/PROVENANCE && grep -q '^gnuplot: [0-9]' $D/PROVENANCE &&
+     grep -q '^glibc: 2\.' $D/PROVENANCE && grep -q '^cpu: .' $D/PROVENANCE"
+# uncommitted changes: refused, nothing written; ALLOW_DIRTY=1 publishes, marked
+echo '# changed' >> pipeline/publish_study.sh
+$P "$root/results/d" "$root/rate.tsv" make d > /dev/null 2> "$root/err"; rc=$?
+check "a dirty work tree: refused (exit 4), said, nothing written" \
+    "[ $rc = 4 ] && grep -q 'uncommitted changes.*publish_study.sh.*ALLOW_DIRTY=1' $root/err && [ ! -e $root/results/d ]"
+ALLOW_DIRTY=1 $P "$root/results/d" "$root/rate.tsv" make d > /dev/null 2>&1; rc=$?
+check "ALLOW_DIRTY=1: published, PROVENANCE says so" \
+    "[ $rc = 0 ] && grep -q '^work tree: uncommitted changes.*published with ALLOW_DIRTY=1' $root/results/d/PROVENANCE"
+git checkout -q pipeline/publish_study.sh
 $P "$D" "$root/drag.tsv" make again > /dev/null 2>&1
 check "one-table form; a republish replaces the folder whole" \
     "[ -s $D/drag.tsv ] && [ ! -e $D/rate.tsv ] && grep -qx 'command: make again' $D/PROVENANCE"

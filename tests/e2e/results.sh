@@ -21,6 +21,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 . "$here/lib/check.sh"
 scratch results
 mk_scene=tiny mk_data=$root/w
+# Whether this work tree is clean is not what is tested here (a work tree
+# with uncommitted changes: tests/e2e/publish_study.sh).
+export ALLOW_DIRTY=1
 mk_res() { mk RESULTS_DIR="$root/res" "$@"; }   # publishes to, and checks, $root/res
 col_sum() { awk -F'\t' -v c="$2" '!/^#/ && !h { for (i = 1; i <= NF; i++) k[$i] = i; h = 1; next }
                                     !/^#/ { s += $k[c]; n++ } END { print n, s }' "$1"; }
@@ -52,6 +55,18 @@ check "cost.txt: the actual line counts them" 'grep -q "^actual: 24 of 24 packin
 check "PROVENANCE: the prediction's logs (the scene's own here)" \
   'grep -qx "cost predicted from: tiny/events.jsonl" "$res/PROVENANCE"'
 check "no temporary left in the results" '! ls -a "$root" | grep -q "res\.\(new\|old\)"'
+check "PROVENANCE: commit, work tree, compiler, HDF5, GSL, gnuplot, glibc, CPU" \
+  'for k in commit "work tree" compiler hdf5 gsl gnuplot glibc cpu; do grep -q "^$k: ." "$res/PROVENANCE" || exit 1; done'
+check "PROVENANCE: the HDF5 and GSL built against" \
+  'grep -qx "hdf5: $(pkg-config --modversion hdf5)" "$res/PROVENANCE" && grep -qx "gsl: $(pkg-config --modversion gsl)" "$res/PROVENANCE"'
+# Every run's first record in the event log is its environment.
+check "the event log: each run begins with its environment record" \
+  'awk '"'"'match($0, /"run":"[^"]*"/) { r = substr($0, RSTART, RLENGTH)
+       if (!(r in seen)) { seen[r] = 1; n++; if ($0 !~ /"event":"environment"/) bad++ } }
+       END { exit !(n >= 2 && !bad) }'"'"' "$root/w/tiny/events.jsonl"'
+check "...naming compiler, libraries, CPU and work tree" \
+  'grep -m1 "\"event\":\"environment\"" "$root/w/tiny/events.jsonl" |
+     grep -E "\"compiler\":\"[^\"]+\".*\"hdf5\":\"1\..*\"gsl\":.*\"gnuplot\":.*\"glibc\":.*\"cpu\":.*\"tree\":\"(clean|uncommitted)" > /dev/null'
 
 # The content text is blind to provenance.
 pk=$root/w/tiny/points/mu_0.1/p_1e-3/r00.h5

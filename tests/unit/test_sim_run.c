@@ -10,6 +10,9 @@
 
 #include <sys/stat.h>
 
+#include <gsl/gsl_version.h>
+
+#include "environment.h"
 #include "event_log.h"
 #include "packing_content.h"
 #include "sim_run.h"
@@ -86,6 +89,14 @@ static void test_fresh_run(void **state)
     assert_int_equal(count_lines_with(log, "\"event\":\"start\""), 1);
     assert_int_equal(count_lines_with(log, "\"event\":\"finish\""), 1);
     assert_true(count_lines_with(log, "\"event\":\"checkpoint\"") > 0);
+    /* the first record names the compiler, the libraries and the CPU */
+    char needle[300];
+    snprintf(needle, sizeof needle, "\"compiler\":\"%s\"", jam_env_compiler());
+    assert_int_equal(count_lines_with(log, needle), 1);
+    assert_int_equal(count_lines_with(log, "\"hdf5\":\"1."), 1);
+    assert_int_equal(count_lines_with(log, "\"gsl\":\"" GSL_VERSION "\""), 1);
+    assert_int_equal(count_lines_with(log, "\"glibc\":\""), 1);
+    assert_int_equal(count_lines_with(log, "\"cpu\":\""), 1);
     jam_packing pk;
     assert_int_equal(jam_packing_read(out, &pk), JAM_OK);
     assert_int_equal(pk.converged, 1);
