@@ -33,13 +33,23 @@ endif
 # The grid, generated from the scene (Make restarts after remaking it), and
 # with it every point's stamp (pipeline/point_stamps.sh).  A planning dry run
 # (below) takes the grid as it is: remaking it there would build tools.
--include $(OUT)/grid.mk
+# Goals that run the scene's steps need it: for them a scene that cannot
+# give a grid stops make with jam_scene's message (an -include would go on
+# with an empty grid and fail later, less clearly); other goals (tools,
+# test, clean) do not depend on the scene being right.  A failed grid
+# leaves no grid.mk.tmp behind.
+GRID_GOALS := figures fig1 fig2 fig3 fig4 tables verify publish check-results point packing status
+ifneq ($(filter $(GRID_GOALS) $(OUT)/%,$(MAKECMDGOALS)),)
+  include $(OUT)/grid.mk
+else
+  -include $(OUT)/grid.mk
+endif
 ifndef JAM_PLANNING
 $(OUT)/grid.mk: $(SCENE_FILE) $(BIN)/jam_scene
 	mkdir -p $(@D)
-	$(BIN)/jam_scene grid $< > $@.tmp
-	pipeline/point_stamps.sh $(BIN)/jam_scene $< $@.tmp $(OUT)/points
-	mv $@.tmp $@
+	{ $(BIN)/jam_scene grid $< > $@.tmp && \
+	  pipeline/point_stamps.sh $(BIN)/jam_scene $< $@.tmp $(OUT)/points && mv $@.tmp $@; } || \
+	  { rm -f $@.tmp; exit 1; }
 endif
 
 # This make invocation, as named in the event log, and the program that
@@ -52,7 +62,7 @@ export JAM_RUN JAM_PROGRESS
 # is a real run (not -n, -q or -t: the first word of MAKEFLAGS holds the
 # one-letter options, unless it is a long one).  Only once the grid is
 # current: a stale grid is remade first and Make restarts, planning again.
-PLANNED_GOALS := figures fig1 fig2 fig3 fig4 tables verify publish check-results $(OUT)/%
+PLANNED_GOALS := $(filter-out point packing status,$(GRID_GOALS)) $(OUT)/%
 make_letters  := $(filter-out -%,$(firstword $(MAKEFLAGS)))
 ifndef JAM_PLANNING
 ifeq ($(findstring n,$(make_letters))$(findstring q,$(make_letters))$(findstring t,$(make_letters)),)
@@ -216,11 +226,18 @@ point:
 	rm -f $(addprefix $(call pt,$(MU),$(P))/,r*.h5 r*.stats.*) $(addprefix $(call apt,$(MU),$(P))/,point.tsv cm.tsv scatter.tsv)
 	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(call apt,$(MU),$(P))/point.tsv figures
 
-# make packing MU=.. P=.. R=..: a picture of one packing.
+# make packing MU=.. P=.. R=..: a picture of one packing; MU, P and R as
+# the scene's grid writes them (its packing's path), else said what they
+# must be (exit 2); the picture's path printed.
 PK = $(call pt,$(MU),$(P))/r$(R)
+R_RANGE = $(firstword $(SCENE_REALIZATIONS))..$(lastword $(SCENE_REALIZATIONS))
 packing:
 	@[ -n "$(MU)" ] && [ -n "$(P)" ] && [ -n "$(R)" ] || { echo "usage: make packing MU=<mu> P=<p> R=<NN>" >&2; exit 2; }
+	@$(if $(filter $(MU),$(SCENE_MUS)),,echo "make packing: MU=$(MU) is not a mu of scene $(SCENE): one of $(SCENE_MUS)" >&2; exit 2)
+	@$(if $(filter $(P),$(SCENE_PS)),,echo "make packing: P=$(P) is not a p of scene $(SCENE): one of $(SCENE_PS)" >&2; exit 2)
+	@$(if $(filter $(R),$(SCENE_REALIZATIONS)),,echo "make packing: R=$(R) is not a realization of scene $(SCENE): R is two digits, $(R_RANGE) ($(words $(SCENE_REALIZATIONS)) realizations)" >&2; exit 2)
 	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(PK).png
+	echo "packing: $(PK).png (and $(PK).pdf)"
 $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv: $(OUT)/points/%.h5 $(BIN)/jam_packing_tsv
 	$(BIN)/jam_packing_tsv $< --disks $(OUT)/points/$*.disks.tsv --contacts $(OUT)/points/$*.contacts.tsv
 $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv figures/packing.gp $(FIG_DEPS)

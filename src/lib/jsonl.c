@@ -51,15 +51,21 @@ static int unescape(const char **p, char c[3])
     return 3;
 }
 
-int jam_jsonl_field(const char *line, const char *key, char *out, size_t size)
+/* Where the value of "key" begins in LINE; NULL if the key is absent. */
+static const char *value_of(const char *line, const char *key)
 {
     char pat[80];
-    if (size == 0 || snprintf(pat, sizeof pat, "\"%s\":", key) >= (int)sizeof pat)
-        return 0;
+    if (snprintf(pat, sizeof pat, "\"%s\":", key) >= (int)sizeof pat)
+        return NULL;
     const char *p = strstr(line, pat);
+    return p ? p + strlen(pat) : NULL;
+}
+
+int jam_jsonl_field(const char *line, const char *key, char *out, size_t size)
+{
+    const char *p = size > 0 ? value_of(line, key) : NULL;
     if (!p)
         return 0;
-    p += strlen(pat);
     size_t k = 0;
     if (*p == '"') {
         for (p++; *p && *p != '"';) {
@@ -86,6 +92,10 @@ int jam_jsonl_field(const char *line, const char *key, char *out, size_t size)
 
 int jam_jsonl_number(const char *line, const char *key, double *v)
 {
+    /* A quoted value is a string, even one that reads as a number: a
+     * number written as "1.5" is another writer's mistake, not data. */
+    const char *p = value_of(line, key);
     char buf[64];
-    return jam_jsonl_field(line, key, buf, sizeof buf) && jam_parse_double(buf, v);
+    return p && *p != '"' && jam_jsonl_field(line, key, buf, sizeof buf) &&
+           jam_parse_double(buf, v);
 }

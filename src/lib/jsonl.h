@@ -10,7 +10,8 @@
  * quotes, backslash escapes undone); 0 if the key is absent. */
 int jam_jsonl_field(const char *line, const char *key, char *out, size_t size);
 
-/* The value of "key" as a number; 0 if absent or not a number. */
+/* The value of "key" as a number; 0 if absent, not a number, or quoted
+ * (a JSON string, "1.5", is not a number). */
 int jam_jsonl_number(const char *line, const char *key, double *v);
 
 #endif

@@ -232,8 +232,11 @@ static char *trim(char *p)
     return p;
 }
 
-/* One "key = value" assignment; names the file and line on error. */
-static jam_status assign(jam_scene *s, const char *path, int lineno, char *text)
+/* One "key = value" assignment; names the file and line on error.  With
+ * set_at (the line each key was given on, 0 if not yet), a key given again
+ * is an error naming both lines: the last one winning silently would hide a
+ * typo or a forgotten line, and override lines vary a key per point. */
+static jam_status assign(jam_scene *s, const char *path, int lineno, char *text, int *set_at)
 {
     char *eq = strchr(text, '=');
     if (!eq)
@@ -248,6 +251,15 @@ static jam_status assign(jam_scene *s, const char *path, int lineno, char *text)
         char msg[900];
         snprintf(msg, sizeof msg, "%s", jam_last_error());
         return JAM_FAIL(st, "%s:%d: %s", path, lineno, msg);
+    }
+    if (set_at) {
+        const long k = find_row(key) - TABLE;
+        if (set_at[k])
+            return JAM_FAIL(JAM_ERR_INPUT,
+                            "%s:%d: key '%s' given twice (first on line %d); a scene gives "
+                            "each key once ('override MU P %s = ...' varies it per point)",
+                            path, lineno, key, set_at[k], key);
+        set_at[k] = lineno;
     }
     return JAM_OK;
 }
@@ -271,7 +283,8 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     int want_point = point_mu && point_p;
     enum { MAX_OVERRIDES = 32 };
     static _Thread_local char over_text[MAX_OVERRIDES][512];
-    int over_line[MAX_OVERRIDES], n_over = 0;
+    int over_line[MAX_OVERRIDES], n_over = 0, n_lines = 0;
+    int set_at[NROWS] = {0};
     if (want_point && ((st = jam_scene_parse_arg("point mu", "mu", point_mu, &pmu)) ||
                        (st = jam_scene_parse_arg("point p", "p", point_p, &pp)))) {
         fclose(f);
@@ -289,6 +302,7 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
         char *p = trim(line);
         if (!*p)
             continue;
+        n_lines++;
         if (strncmp(p, "override", 8) == 0 && isspace((unsigned char)p[8])) {
             char mus[64], ps[64];
             int used = 0;
@@ -302,7 +316,7 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
             char text[512];
             snprintf(text, sizeof text, "%s", p + 8 + used);  /* assign() cuts its input */
             jam_scene probe = *s;   /* check the assignment even if not ours */
-            st = assign(&probe, path, lineno, p + 8 + used);
+            st = assign(&probe, path, lineno, p + 8 + used, NULL);
             if (st)
                 break;
             /* Applied after every base line, so that a base line further
@@ -318,14 +332,19 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
             }
             continue;
         }
-        if ((st = assign(s, path, lineno, p)) != JAM_OK)
+        if ((st = assign(s, path, lineno, p, set_at)) != JAM_OK)
             break;
     }
     if (!st && ferror(f))
         st = JAM_FAIL(JAM_ERR_IO, "%s: read error", path);
+    /* An empty file (a failed copy, a wrong path to a blank file) would
+     * otherwise run every default: it is refused, not guessed at. */
+    if (!st && n_lines == 0)
+        st = JAM_FAIL(JAM_ERR_INPUT,
+                      "%s: no 'key = value' line (the file is empty or only comments)", path);
     fclose(f);
     for (int k = 0; k < n_over && !st; k++)
-        st = assign(s, path, over_line[k], over_text[k]);
+        st = assign(s, path, over_line[k], over_text[k], NULL);
     if (!st)
         st = jam_scene_validate(s);
     if (!st && want_point) {

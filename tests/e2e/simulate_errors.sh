@@ -31,6 +31,12 @@ scene range 'n = 64\ndt_fraction = 0.5\n'
 expect "out-of-range value" 3 "range.scene:2: key 'dt_fraction': 0.5 is out of range" --scene "$root/in/range.scene" "${run[@]}"
 scene notint 'n = 64.5\n'
 expect "non-integer count" 3 "is not an integer" --scene "$root/in/notint.scene" "${run[@]}"
+scene empty ''
+expect "empty scene file" 3 "empty.scene: no 'key = value' line (the file is empty or only comments)" --scene "$root/in/empty.scene" "${run[@]}"
+scene comments '# only a comment\n\n   # n = 64\n'
+expect "scene of comments only" 3 "comments.scene: no 'key = value' line" --scene "$root/in/comments.scene" "${run[@]}"
+scene twice 'n = 64\nhold_steps = 500\nn = 65\n'
+expect "key given twice" 3 "twice.scene:3: key 'n' given twice (first on line 1)" --scene "$root/in/twice.scene" "${run[@]}"
 scene enum 'normal_law = hooke\n'
 expect "unknown enum value" 3 "'hooke' is not one of: hertz linear" --scene "$root/in/enum.scene" "${run[@]}"
 scene nodamp 'n = 64\ndamp_initial = 0\ndamp_final = 0\n'

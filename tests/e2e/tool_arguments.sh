@@ -5,7 +5,9 @@
 # trailing junk, is not an integer where one is needed, or is out of range
 # is bad input (exit 3), the message names the option (or the point) and
 # the value, and nothing is written.  jam_simulate's are in
-# simulate_errors.sh.  Good values still work (the last checks).
+# simulate_errors.sh.  A scene file that is empty, only comments, or gives
+# a key twice is refused by jam_scene and jam_plan naming the file (and the
+# lines).  Good values still work (the last checks).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/lib/check.sh"
@@ -63,6 +65,21 @@ refuse "status --expect ten" "--expect 'ten'" jam_log status --events "$root/in/
 refuse "stamp mu -1" "point mu '-1': not a number in [0," jam_scene stamp "$TINY" -1 1e-3
 refuse "stamp p 0" "point p '0': not a number in [1e-12, 1]" jam_scene stamp "$TINY" 0.01 0
 refuse "stamp p abc" "point p 'abc'" jam_scene stamp "$TINY" 0.01 abc
+
+# a scene file that is empty, or only comments, or gives a key twice: every
+# tool that reads a scene refuses it naming the file (and both lines)
+printf '' > "$root/in/empty.scene"
+printf '# nothing here\n\n' > "$root/in/comments.scene"
+printf 'n = 64\nmu_list = 0.1\np_list = 1e-3\nn = 65\n' > "$root/in/twice.scene"
+for sc in empty comments; do
+  f=$root/in/$sc.scene m="$sc.scene: no 'key = value' line (the file is empty or only comments)"
+  refuse "check $sc scene" "$m" jam_scene check "$f"
+  refuse "grid $sc scene" "$m" jam_scene grid "$f"
+  refuse "stamp $sc scene" "$m" jam_scene stamp "$f" 0.1 1e-3
+  refuse "$sc scene" "$m" jam_plan --scene "$f" --events "$root/in/none.jsonl"
+done
+refuse "check key twice" "twice.scene:4: key 'n' given twice (first on line 1)" jam_scene check "$root/in/twice.scene"
+refuse "key twice" "twice.scene:4: key 'n' given twice (first on line 1)" jam_plan --scene "$root/in/twice.scene" --events "$root/in/none.jsonl"
 
 # good values are taken
 "$BIN/jam_extract" "$PK" -o "$O/s.h5" --realization 7 --weak-cut 2e-3 --zmin 3 --iso-tol 0.01 2> /dev/null

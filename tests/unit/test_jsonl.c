@@ -4,7 +4,8 @@
  * control characters), raw number values, absent keys; a key is matched
  * whole — never as the tail or head of a longer key ("cpu_s" inside
  * "wall_cpu_s", "cpu" inside "cpu_s") nor inside a string value; numbers:
- * parsed strictly, null/text/absent give 0; an output buffer too small cuts
+ * parsed strictly, null/text/absent and quoted numbers ("1.5") give 0; an
+ * output buffer too small cuts
  * the value, never overruns. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -58,6 +59,18 @@ static void test_numbers(void **state)
     assert_int_equal(jam_jsonl_number(LINE, "tool", &v), 0);
     assert_int_equal(jam_jsonl_number(LINE, "steps", &v), 0);
     assert_int_equal(jam_jsonl_number("{\"steps\":12x}", "steps", &v), 0);
+    /* a quoted number is a string: refused, v untouched (the field reader
+     * still gives its text) */
+    v = 2.385;
+    assert_int_equal(jam_jsonl_number("{\"cpu_s\":\"1.5\",\"n\":64}", "cpu_s", &v), 0);
+    assert_true(v == 2.385);
+    assert_int_equal(jam_jsonl_number("{\"cpu_s\":\" 7\"}", "cpu_s", &v), 0);
+    assert_int_equal(jam_jsonl_number("{\"cpu_s\":\"\"}", "cpu_s", &v), 0);
+    char buf[16];
+    assert_int_equal(jam_jsonl_field("{\"cpu_s\":\"1.5\"}", "cpu_s", buf, sizeof buf), 1);
+    assert_string_equal(buf, "1.5");
+    assert_int_equal(jam_jsonl_number("{\"cpu_s\":1.5}", "cpu_s", &v), 1);
+    assert_true(v == 1.5);
 }
 
 static void test_whole_keys(void **state)

@@ -1,6 +1,8 @@
 /* test_scene.c — the parameter table: defaults (the spec's recommended
  * values where docs/MODEL.md fixes them), parsing of scene files (comments,
  * lists, enums, exact 64-bit seeds), errors that name file:line and the key,
+ * an empty or comments-only file refused naming it, a key given twice
+ * refused naming both lines,
  * range and cross-key checks, override lines that apply to their point
  * only, the per-packing seed (distinct per realization, mu and p; a function
  * of the values, not of list order or spelling), the physics stamp, and the
@@ -50,17 +52,64 @@ static void test_defaults(void **state)
     assert_true(s.mu == 0.0 && s.p_target == 0.0);
     assert_string_equal(s.name, "unnamed");
     assert_ok(jam_scene_validate(&s));
-    /* an empty scene file gives exactly the defaults (and its name) */
-    scene_file("empty.scene", "# nothing\n\n   \n");
+    /* a scene of one key that repeats a default gives exactly the defaults
+     * (and its name) */
+    scene_file("one.scene", "# nothing else\n\n   \nn = 1000\n");
     jam_scene e;
     assert_ok(jam_scene_load(path, &e, NULL, NULL));
-    assert_string_equal(e.name, "empty");
+    assert_string_equal(e.name, "one");
     snprintf(e.name, sizeof e.name, "unnamed");
     char *a = stamp_of(&s), *b = stamp_of(&e);
     assert_string_equal(a, b);
     free(a);
     free(b);
     assert_int_equal(memcmp(&s, &e, offsetof(jam_scene, name)), 0);
+}
+
+/* An empty file, or one of comments and blank lines only, is refused naming
+ * the file: it would run every default (N = 1000) without a word. */
+static void test_empty_refused(void **state)
+{
+    (void)state;
+    const char *texts[] = {"", "# nothing\n\n   \n", "\t# only comments\n# n = 64\n"};
+    for (size_t k = 0; k < sizeof texts / sizeof *texts; k++) {
+        scene_file("empty.scene", texts[k]);
+        jam_scene e;
+        jam_clear_error();
+        assert_int_equal(jam_scene_load(path, &e, NULL, NULL), JAM_ERR_INPUT);
+        char want[500];
+        snprintf(want, sizeof want,
+                 "%s: no 'key = value' line (the file is empty or only comments)", path);
+        assert_non_null(strstr(jam_last_error(), want));
+    }
+    /* override lines alone are a scene (of defaults, varied per point) */
+    scene_file("over.scene", "override 0.1 1e-3 n = 64\n");
+    jam_scene e;
+    assert_ok(jam_scene_load(path, &e, "0.1", "1e-3"));
+    assert_int_equal(e.n, 64);
+}
+
+/* A key given twice is an error naming both lines, not the last one winning;
+ * an override of a key the base sets is no repetition. */
+static void test_key_twice(void **state)
+{
+    (void)state;
+    scene_file("twice.scene", "n = 64\n# more\nmu_list = 0.1\n\nn = 65\n");
+    jam_scene e;
+    assert_int_equal(jam_scene_load(path, &e, NULL, NULL), JAM_ERR_INPUT);
+    char want[600];
+    snprintf(want, sizeof want,
+             "%s:5: key 'n' given twice (first on line 1); a scene gives each key once "
+             "('override MU P n = ...' varies it per point)", path);
+    assert_non_null(strstr(jam_last_error(), want));
+    scene_file("lists.scene", "mu_list = 0.1\np_list = 1e-3\nmu_list = 1\n");
+    assert_int_equal(jam_scene_load(path, &e, NULL, NULL), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), ":3: key 'mu_list' given twice (first on line 1)"));
+    scene_file("over2.scene", "n = 64\noverride 0.1 1e-3 n = 65\noverride 1 1e-3 n = 66\n");
+    assert_ok(jam_scene_load(path, &e, "0.1", "1e-3"));
+    assert_int_equal(e.n, 65);
+    assert_ok(jam_scene_load(path, &e, NULL, NULL));
+    assert_int_equal(e.n, 64);
 }
 
 static void test_parse_values(void **state)
@@ -407,6 +456,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_defaults, fx_setup_dir, fx_teardown_dir),
+        cmocka_unit_test_setup_teardown(test_empty_refused, fx_setup_dir, fx_teardown_dir),
+        cmocka_unit_test_setup_teardown(test_key_twice, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_parse_values, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_errors, fx_setup_dir, fx_teardown_dir),
         cmocka_unit_test_setup_teardown(test_parse_arg, fx_setup_dir, fx_teardown_dir),
