@@ -2,7 +2,7 @@
 # corruption.sh [TABLE.tsv] — every payload byte is checked: a packing, a
 # statistics file and a checkpoint of the tiny scene each get FLIPS random
 # single-byte changes (seeded: the same offsets and values every run), one
-# at a time, and their reader reads each copy: jam_packing_content (a
+# at a time (the same bytes on every machine), and their reader reads each copy: jam_packing_content (a
 # packing), jam_aggregate (statistics), jam_simulate resuming a --from run
 # (a checkpoint).  A copy must never crash its reader (a signal or a hang)
 # and never be read with exit 0 into another value than the clean file's
@@ -43,25 +43,50 @@ read_file() {
     packing) timeout 20 "$BIN/jam_packing_content" "$2" > "$3" 2> err ;;
     stats) timeout 20 "$BIN/jam_aggregate" -b 50 -o point.tsv --cm cm.tsv --scatter sc.tsv \
              "$2" > /dev/null 2> err && cat point.tsv cm.tsv sc.tsv > "$3" ;;
-    checkpoint)
-      # the resume consumes (removes) its checkpoint: it reads a copy
-      cp "$2" resume.h5
+    checkpoint)   # (a resume that succeeds removes its checkpoint: FILE is a copy)
       timeout 20 "$BIN/jam_simulate" --scene ck.scene --from packing.h5 --mu 0.1 --steps 50 \
-          --quiet --checkpoint resume.h5 -o resumed.h5 2> err &&
+          --quiet --checkpoint "$2" -o resumed.h5 2> err &&
         "$BIN/jam_packing_content" resumed.h5 > "$3"
       local rc=$?
-      sed -i "s|resume\.h5|$2|g" err   # name the file read as the one tried
-      rm -f resume.h5 resumed.h5
+      rm -f resumed.h5
       return $rc ;;
   esac
 }
 
-# flip FILE OFFSET XOR: byte OFFSET of FILE (a copy of the clean file,
-# whose bytes are in $bytes) becomes itself XOR (1..255)
-flip() {
-  # shellcheck disable=SC2059  # the format is the byte itself
-  printf "$(printf '\\%03o' $((bytes[$2] ^ $3)))" | dd of="$1" bs=1 seek="$2" conv=notrunc status=none
+# The corrupt copies, made in one process (a fork or two per copy would be
+# most of the test's time): flipcopies CLEAN DIR N SEED writes DIR/K.h5
+# (K = 0..N-1), CLEAN with byte OFFSET XOR X (1..255), and prints "K OFFSET
+# X" per copy; offsets and values from xorshift64 seeded by SEED, so every
+# machine tries the same bytes.
+cat > flipcopies.c <<'C'
+#include <stdio.h>
+#include <stdlib.h>
+static unsigned long long s;
+static unsigned long long next(void) { s ^= s << 13; s ^= s >> 7; s ^= s << 17; return s; }
+int main(int argc, char **argv)
+{
+    if (argc != 5) return 2;
+    FILE *f = fopen(argv[1], "rb");
+    if (!f) return 1;
+    static unsigned char b[1 << 22];
+    size_t n = fread(b, 1, sizeof b, f);
+    fclose(f);
+    s = 0x9e3779b97f4a7c15ULL ^ strtoull(argv[4], NULL, 10);
+    for (long k = 0; k < atol(argv[3]); k++) {
+        size_t off = (size_t)(next() % n);
+        unsigned x = 1 + (unsigned)(next() % 255);
+        char name[4096];
+        snprintf(name, sizeof name, "%s/%ld.h5", argv[2], k);
+        b[off] ^= (unsigned char)x;
+        FILE *g = fopen(name, "wb");
+        if (!g || fwrite(b, 1, n, g) != n || fclose(g) != 0) return 1;
+        b[off] ^= (unsigned char)x;
+        printf("%ld %zu %u\n", k, off, x);
+    }
+    return 0;
 }
+C
+cc -O1 -o flipcopies flipcopies.c || { echo "FAIL - the copy maker does not build"; exit 1; }
 
 rows=()
 for type in packing stats checkpoint; do
@@ -71,26 +96,26 @@ for type in packing stats checkpoint; do
   read_file $type trial/$type.h5 want.txt
   check "$type: the clean file reads (exit 0)" '[ $? -eq 0 ] && [ -s want.txt ]'
   size=$(stat -c %s "$clean")
-  read -r -a bytes <<< "$(od -An -v -tu1 "$clean" | tr -s ' \n' '  ')"
+  rm -rf copies && mkdir copies
+  ./flipcopies "$clean" copies "$FLIPS" "$SEED" > offsets.txt
+  check "$type: $FLIPS corrupt copies made" '[ $? -eq 0 ] && [ "$(wc -l < offsets.txt)" -eq "$FLIPS" ]'
+  want=$(< want.txt)
   refused=0 same=0 changed=0 crashed=0 unnamed=0 first_changed="" first_crash=""
-  while read -r off xor; do
-    cp "$clean" trial/$type.h5
-    flip trial/$type.h5 "$off" "$xor"
+  while read -r k off xor; do
+    mv copies/$k.h5 trial/$type.h5
     read_file $type trial/$type.h5 got.txt
     rc=$?
     if [ $rc -ge 124 ]; then
       crashed=$((crashed + 1)); [ -n "$first_crash" ] || first_crash="byte $off ^ $xor: exit $rc"
     elif [ $rc -ne 0 ]; then
       refused=$((refused + 1))
-      grep -qF "trial/$type.h5" err || unnamed=$((unnamed + 1))
-    elif cmp -s want.txt got.txt; then
+      [[ $(< err) == *"trial/$type.h5"* ]] || unnamed=$((unnamed + 1))
+    elif [ "$(< got.txt)" = "$want" ]; then
       same=$((same + 1))
     else
       changed=$((changed + 1)); [ -n "$first_changed" ] || first_changed="byte $off ^ $xor"
     fi
-  done < <(awk -v n="$FLIPS" -v size="$size" -v seed="$SEED" \
-               'BEGIN { srand(seed); for (i = 0; i < n; i++)
-                        printf "%d %d\n", int(rand() * size), 1 + int(rand() * 255) }')
+  done < offsets.txt
   echo "$type: $FLIPS flips of $size bytes: $refused refused, $same exit 0 same value," \
        "$changed exit 0 changed value, $crashed crashed"
   check "$type: no flip crashes its reader${first_crash:+ (first: $first_crash)}" '[ $crashed -eq 0 ]'
@@ -110,7 +135,7 @@ if [ -n "$table_out" ]; then
     echo "# tool: tests/e2e/corruption.sh (bash tests/e2e/corruption.sh TABLE.tsv)"
     echo "# code_version: $(cat "$BUILD/code_version.txt" 2>/dev/null || "$BIN/jam_packing_content" --meta code_version "$root/packing.h5")"
     echo "# files: the tiny scene's packing at mu = 0.1, p = 1e-3, realization 0, its jam_extract statistics, and a checkpoint of a --from run at step 300"
-    echo "# trials: $FLIPS single-byte changes per file, one at a time: byte at a uniform random offset XOR a random 1..255 (awk srand($SEED))"
+    echo "# trials: $FLIPS single-byte changes per file, one at a time: the byte at a random offset XOR a random 1..255 (xorshift64, seed $SEED)"
     echo "# type: the file type; reader: the tool that reads it"
     echo "# bytes: the clean file's size; flips: the trials"
     echo "# refused: the reader exits non-zero naming the file"
