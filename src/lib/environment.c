@@ -19,13 +19,13 @@ const char *jam_env_compiler(void)
 #endif
 }
 
+/* The headers' version, which is the running library's: HDF5 refuses to
+ * run with another (H5check_version at its start).  Not H5get_libversion:
+ * that would start the library here, before h5util.c turns its exit
+ * handler off (the handler crashes after a failed close on a full disk). */
 void jam_env_hdf5(char *buf, size_t size)
 {
-    unsigned maj = 0, min = 0, rel = 0;
-    if (H5get_libversion(&maj, &min, &rel) < 0)
-        snprintf(buf, size, "unknown");
-    else
-        snprintf(buf, size, "%u.%u.%u", maj, min, rel);
+    snprintf(buf, size, "%d.%d.%d", H5_VERS_MAJOR, H5_VERS_MINOR, H5_VERS_RELEASE);
 }
 
 const char *jam_env_gsl(void) { return gsl_version; }

@@ -11,7 +11,8 @@
 
 /* "gcc 12.2.0" or "clang 14.0.6": the compiler of this binary. */
 const char *jam_env_compiler(void);
-/* Versions of the libraries this process runs with ("1.10.8"). */
+/* Versions of the libraries this process runs with ("1.10.8"); asking
+ * does not start HDF5. */
 void jam_env_hdf5(char *buf, size_t size);
 const char *jam_env_gsl(void);
 const char *jam_env_glibc(void);

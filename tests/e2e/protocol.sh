@@ -33,7 +33,9 @@ T=$BUILD/bin/jam_protocol_table
 for f in "$root"/pipeline/scenes/protocol_*.scene; do
     n=$(sed -n 's/^n = //p' "$f")
     case $f in *protocol_n*) ps="1e-3 3e-4 1e-4" ;; *) ps="1e-4" ;; esac
-    { cat "$f"; echo "n = $((n / 10))"; echo "mu_list = 0.1"; echo "p_list = $ps"
+    # (the keys set here taken out first: a scene gives each key once)
+    { grep -vE '^(n|mu_list|p_list|realizations|hold_steps|tol_force) *=' "$f"
+      echo "n = $((n / 10))"; echo "mu_list = 0.1"; echo "p_list = $ps"
       echo "realizations = 2"; echo "hold_steps = 500"; echo "tol_force = 1e-4"; } > "$S/$(basename "$f")"
 done
 mk() { make --no-print-directory -C "$root" BUILD="$BUILD" DATA="$W" PROTOCOL_SCENE_DIR="$S" \
