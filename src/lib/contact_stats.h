@@ -34,8 +34,9 @@
 #include "status.h"
 
 #define JAM_STATS_FORMAT "jam-stats"
-/* 2: the counting rules (N_m at 1e-2 and 3e-2, n_m per rule, the jump) */
-#define JAM_STATS_VERSION 2
+/* 3: every dataset (/scalars too) with a Fletcher32 checksum; 2: the
+ * counting rules (N_m at 1e-2 and 3e-2, n_m per rule, the jump) */
+#define JAM_STATS_VERSION 3
 
 /* The fixed list of "fully mobilised" tolerances whose counts N_m are
  * reported: how much the count at m = 1 depends on eps, from the rounding

@@ -635,20 +635,21 @@ static void test_stats_bad_files(void **state)
     fclose(f);
     expect_refused(p, JAM_ERR_INPUT, "text");
 
-    /* wrong version (1: before the counting rules): rewrite @format_version in a copy */
-    snprintf(p, sizeof p, "%s/v1.h5", dir);
+    /* wrong version (2: before the checksums; 1: before the counting rules):
+     * rewrite @format_version in a copy */
+    snprintf(p, sizeof p, "%s/v2.h5", dir);
     f = fopen(p, "wb");
     fwrite(b, 1, (size_t)len, f);
     fclose(f);
     hid_t h = H5Fopen(p, H5F_ACC_RDWR, H5P_DEFAULT);
     assert_true(h >= 0);
     hid_t a = H5Aopen(h, "format_version", H5P_DEFAULT);
-    long one = 1;
-    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &one) >= 0);
+    long two = 2;
+    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &two) >= 0);
     H5Aclose(a);
     H5Fclose(h);
-    expect_refused(p, JAM_ERR_INPUT, "version 1");
-    assert_non_null(strstr(jam_last_error(), "version 1 is not supported (this code reads 2)"));
+    expect_refused(p, JAM_ERR_INPUT, "version 2");
+    assert_non_null(strstr(jam_last_error(), "version 2"));
 
     /* a valid HDF5 file of another format (a packing) */
     snprintf(p, sizeof p, "%s/packing.h5", dir);
