@@ -84,6 +84,28 @@ MARGINAL_OUTPUTS := $(MARGINAL_DIR)/marginal.tsv $(MARGINAL_DIR)/marginal.pdf $(
                     $(foreach s,$(MARGINAL_CONFIRM),$(MARGINAL_DIR)/$(s)_zero.tsv)
 marginal: $(MARGINAL_OUTPUTS)
 
+# make marginal-cone: how the contacts on the Coulomb cone are lost, N = 250
+# against 2000 (MARGINAL_CONE_N), mu = 0.1, p = 2e-5, realization 00 of the
+# default and the literal protocol: jam_simulate --cone-trace (every 100
+# steps) on a copy of each scene with only n, mu_list, p_list and
+# realizations replaced, then pipeline/cone_summary.sh -> cone.tsv.
+MARGINAL_CONE_N   ?= 250 2000
+MARGINAL_CONE_DIR := $(MARGINAL_DIR)/cone
+MARGINAL_CONE_RUNS := $(foreach n,$(MARGINAL_CONE_N),$(foreach v,default literal,n$(n)_$(v)))
+$(MARGINAL_CONE_DIR):
+	mkdir -p $@
+$(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv): $(MARGINAL_CONE_DIR)/%.cone.tsv: | $(MARGINAL_CONE_DIR) $(BIN)/jam_simulate
+	n=$$(echo $* | sed 's/^n\([0-9]*\)_.*/\1/'); v=$$(echo $* | sed 's/^n[0-9]*_//'); \
+	sed -e "s/^n = .*/n = $$n/" -e 's/^mu_list = .*/mu_list = 0.1/' -e 's/^p_list = .*/p_list = 2e-5/' \
+	    -e 's/^realizations = .*/realizations = 1/' $(MARGINAL_SCENE_DIR)/marginal_$$v.scene > $(MARGINAL_CONE_DIR)/$*.scene
+	pipeline/run_step.sh $(MARGINAL_CONE_DIR)/events.jsonl jam_simulate $(MARGINAL_CONE_DIR)/$*.h5 -- \
+	  $(BIN)/jam_simulate --scene $(MARGINAL_CONE_DIR)/$*.scene --mu 0.1 --p 2e-5 --realization 0 \
+	  -o $(MARGINAL_CONE_DIR)/$*.h5 --quiet --cone-trace $@ --cone-every 100 --event-log $(MARGINAL_CONE_DIR)/events.jsonl
+$(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv) pipeline/cone_summary.sh
+	pipeline/cone_summary.sh $@ $(filter %.cone.tsv,$^)
+.PHONY: marginal-cone
+marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
+
 .PHONY: publish-marginal
 publish-marginal: $(MARGINAL_OUTPUTS)
 	pipeline/publish_study.sh results/marginal $(MARGINAL_OUTPUTS) -- make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal

@@ -7,7 +7,8 @@
 # paired difference from its reference realization by realization (each
 # reference's own rows once, with a difference of 0).  Then a
 # second run does nothing, and marginal_table.sh refuses a table whose
-# columns differ (exit 3, nothing written).  KEEP=DIR keeps the data.
+# columns differ (exit 3, nothing written); make marginal-cone traces the
+# contacts on the cone of both protocols.  KEEP=DIR keeps the data.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -59,6 +60,16 @@ done
 
 out=$(mk -j2 marginal 2>&1)
 [ -z "$out" ] && ok "second run prints nothing" || { bad "second run did something"; echo "$out" | head; }
+
+# make marginal-cone: a trace per protocol, its stages summarised; the literal
+# protocol's run has the no-drag stage 3, the default's none
+if mk marginal-cone MARGINAL_CONE_N=48 > "$tmp/cone.log" 2>&1; then ok "make marginal-cone"; else bad "make marginal-cone"; tail "$tmp/cone.log"; fi
+C=$W/marginal/cone/cone.tsv
+got=$(grep -v '^#' "$C" | awk -F'\t' 'NR > 1 { printf "%s:%s ", $1, $2 }')
+case "$got" in "n48_default:1 n48_literal:1 n48_literal:3 ") ok "cone.tsv: default stage 1, literal stages 1 and 3" ;;
+    *) bad "cone.tsv stages: $got" ;; esac
+last=$(grep -v '^#' "$W/marginal/cone/n48_literal.cone.tsv" | tail -1 | cut -f3)
+[ "$last" = 3 ] && ok "the literal run ends in stage 3" || bad "the literal run ends in stage $last"
 
 # a table with other columns is refused, nothing written
 grep -v '^#' "$W/marginal/marginal_dash.tsv" | cut -f1-5 > "$tmp/cut.tsv"
