@@ -107,8 +107,10 @@ $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.con
 marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
 
 .PHONY: publish-marginal
-publish-marginal: $(MARGINAL_OUTPUTS)
-	pipeline/publish_study.sh results/marginal $(MARGINAL_OUTPUTS) -- make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal
+# (the pair tables are in marginal.tsv, row for row: not published twice)
+MARGINAL_PUBLISHED := $(filter-out $(MARGINAL_PAIRS),$(MARGINAL_OUTPUTS)) $(MARGINAL_CONE_DIR)/cone.tsv
+publish-marginal: $(MARGINAL_PUBLISHED)
+	pipeline/publish_study.sh results/marginal $(MARGINAL_PUBLISHED) -- make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal marginal-cone
 
 PROTOCOL_PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 marginal-plan: $(BIN)/jam_plan

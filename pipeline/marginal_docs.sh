@@ -10,10 +10,14 @@
 #   zero    <scene>_zero.tsv (jam_protocol_table --zero): per protocol and μ
 #           the p -> 0 limits z₀ and d₀ under the same rules ("default":
 #           the reference's row, whose differences are 0)
+#   cone    cone.tsv (pipeline/cone_summary.sh): per traced run and damping
+#           stage, the contacts on the cone at its start and end, those
+#           within 1% at its end, the largest loss in one trace interval, the
+#           share of the 5 largest losses
 # Exit: 0 ok, 2 usage, 3 a column missing.
 set -euo pipefail
-case "${1:-}" in screen|rules|zero) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
-    || { echo "usage: marginal_docs.sh screen|rules|zero TABLE.tsv" >&2; exit 2; }
+case "${1:-}" in screen|rules|zero|cone) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
+    || { echo "usage: marginal_docs.sh screen|rules|zero|cone TABLE.tsv" >&2; exit 2; }
 awk -F'\t' -v kind="$1" -v file="$2" -v tool=marginal_docs.sh \
     -f pipeline/docs_fmt.awk -f /dev/fd/3 "$2" 3<<'AWK'
 function name(s) { sub(/^marginal_/, "", s); return s }
@@ -29,6 +33,10 @@ function both(x, se, dx, dse) { return pm(x, se, "%.3f") " (" dpm(dx, dse, "%.3f
         need("scene mu p_target d_e1e-6 d_e1e-6_se dd_e1e-6 dd_e1e-6_se d_e1e-4 d_e1e-4_se dd_e1e-4 dd_e1e-4_se d_e1e-2 d_e1e-2_se dd_e1e-2 dd_e1e-2_se d_jump d_jump_se dd_jump dd_jump_se")
         print "| scene | μ | p | d, ε = 10⁻⁶ (counted) | d, ε = 10⁻⁴ | d, ε = 10⁻² | d, jump of C(m) |"
         print "|---|---|---|---|---|---|---|"
+    } else if (kind == "cone") {
+        need("trace stage steps on_start on_end near_end max_loss top5_share")
+        print "| run | stage | steps | on the cone at its start | at its end | within 1% at its end | largest loss | share of the 5 largest |"
+        print "|---|---|---|---|---|---|---|---|"
     } else {
         need("N mu z0 z0_se dd0 dz0 d_e1e-6_0 d_e1e-6_0_se d_e1e-2_0 d_e1e-2_0_se d_jump0 d_jump0_se")
         print "| protocol | N | μ | z₀ | d₀, ε = 10⁻⁶ (counted) | d₀, ε = 10⁻² | d₀, jump of C(m) |"
@@ -48,6 +56,11 @@ kind == "rules" {
         both(v("d_e1e-4"), v("d_e1e-4_se"), v("dd_e1e-4"), v("dd_e1e-4_se")),
         both(v("d_e1e-2"), v("d_e1e-2_se"), v("dd_e1e-2"), v("dd_e1e-2_se")),
         both(v("d_jump"), v("d_jump_se"), v("dd_jump"), v("dd_jump_se"))
+}
+kind == "cone" {
+    st = v("stage") == 3 ? "3 (no drag)" : v("stage") == 1 ? "1 (quench)" : v("stage")
+    printf "| %s | %s | %d | %d | %d | %d | %d | %s |\n", v("trace"), st, v("steps"), v("on_start"), v("on_end"),
+        v("near_end"), v("max_loss"), v("top5_share") == "nan" ? "—" : sprintf("%.2f", v("top5_share"))
 }
 kind == "zero" {
     ref = v("dd0") == 0 && v("dz0") == 0

@@ -9,7 +9,7 @@
 # versions and CPU (pipeline/environment.sh --publish), the code versions
 # the tables name, and the CPU
 # their packings took (sum of cpu_s x packings over the tables' distinct
-# rows: a row is its level, else its N, omega0 and drags, with mu and p; a
+# rows: a row is its scene, else its level, else its N, omega0 and drags, with mu and p; a
 # scene in two tables counts once).  DEST is built beside itself and swapped
 # in whole.
 # Exit: 0 ok, 2 usage, 3 no such file, 4 refused (uncommitted changes).
@@ -36,7 +36,7 @@ trap 'rm -rf "$new" "$old"' EXIT
 mkdir -p "$new"
 cp -p "${files[@]}" "$new/"
 cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-    { id = ("level" in c) ? $c["level"] : (("N" in c) ? $c["N"] "|" $c["omega0"] "|" $c["damp_initial"] "|" $c["damp_final"] : $1)
+    { id = ("scene" in c) ? $c["scene"] : ("level" in c) ? $c["level"] : (("N" in c) ? $c["N"] "|" $c["omega0"] "|" $c["damp_initial"] "|" $c["damp_final"] : $1)
       k = id "|" $c["mu"] "|" $c["p_target"]   # a scene of two series or tables once
       if (("cpu_s" in c) && ("n_real" in c) && $c["cpu_s"] != "nan" && !(k in seen)) {
           seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
