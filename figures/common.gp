@@ -13,6 +13,13 @@
 #   mucol(mu)                      colour of a friction coefficient (log scale,
 #                                  MUCOL_LO blue .. MUCOL_HI red)
 #   near(a,b)                      a and b equal up to 1e-6 relative
+#   qcol(k)                        colour k of a qualitative palette (curves
+#                                  that must be told apart, with a key)
+#   PNAME, proot(b)                "p/(E⟨d⟩)", "(p/E⟨d⟩)^{b}": the pressure
+#                                  named with its unit (docs/MODEL.md)
+#   BARS                           `eval BARS` after each reset: solid
+#                                  error bars (see there)
+#   nicestep(r)                    1, 2 or 5 × 10^k, the first >= r
 #   cix(name), vcol(name)          column index / NaN-safe value, after
 #                                  `call "header.gp" FILE` (see there)
 # Inputs are TSV tables of pipeline/FORMATS.md: '#' lines, one header row.
@@ -52,6 +59,26 @@ _mut(mu) = MUCOL_HI > MUCOL_LO ? log(mu / MUCOL_LO) / log(MUCOL_HI / MUCOL_LO) :
 _clip(t) = t < 0 ? 0 : t > 1 ? 1 : t
 mucol(mu) = sprintf("#%02x%02x%02x", int(255 * _clip(_mut(mu))), \
             int(160 * (1 - abs(2 * _clip(_mut(mu)) - 1))), int(255 * (1 - _clip(_mut(mu)))))
+
+# Curves told apart by colour and a key (Fig. 2b): the Okabe-Ito palette
+# without its yellow (too pale on white), ordered so that neighbouring
+# entries differ in hue and lightness; it repeats after 7.
+QCOLORS = "#000000 #e69f00 #56b4e9 #009e73 #d55e00 #0072b2 #cc79a7"
+qcol(k) = word(QCOLORS, (k - 1) % 7 + 1)
+
+# The pressure is in units of E⟨d⟩ (2D stress, docs/MODEL.md); every figure
+# that shows p names it so.
+PNAME = "p/(E⟨d⟩)"
+proot(b) = "(p/E⟨d⟩)^{".b."}"
+
+# Error bars: gnuplot 5.4 leaves a gap in a bar around its point, sized by
+# the global `set pointsize` times the terminal's pointscale (2.4 in the
+# PNG), not by the plot's ps, so small symbols got bars that read as
+# dashed.  A tiny global pointsize closes the gap; every plot gives its own
+# ps.  `reset` undoes it: eval BARS after each reset.
+BARS = "set errorbars small; set pointsize 0.01"
+
+nicestep(r) = (_e = 10**floor(log10(r)), r / _e <= 1 ? _e : r / _e <= 2 ? 2 * _e : r / _e <= 5 ? 5 * _e : 10 * _e)
 
 # Header lookup (HDR, NHDR filled by header.gp).  vcol() reads a column by
 # index with valid(), so a "nan" entry gives NaN without dropping the row.
