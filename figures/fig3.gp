@@ -55,7 +55,6 @@ do for [q = 1:3] {
     if (BX[q] != BX[q]) { BX[q] = (q == 2 ? 2.0 / 3 : 1.0 / 3) }
 }
 array XMX[3]; array XTS[3]
-nicestep(r) = (_e = 10**floor(log10(r)), r / _e <= 1 ? _e : r / _e <= 2 ? 2 * _e : r / _e <= 5 ? 5 * _e : 10 * _e)
 do for [q = 1:3] {
     stats POINTS using (column("p_target")**BX[q]) nooutput
     XMX[q] = STATS_max * 1.06
@@ -77,7 +76,7 @@ do for [pass = 1:2] {
         set ytics font ",8"
         set xrange [MUCOL_LO / 2:MUCOL_HI * 2]
         set xlabel "μ" offset 0, 0.5 font ",9"; set ylabel word(QLAB, q) offset 2.0, 0 font ",9"
-        set errorbars small
+        eval BARS
         set label 1 "(".word("a b c", q).")" at graph 0.95, 0.92 right font ",9" front
         set key off
         _c = word(QN, q)
@@ -91,10 +90,10 @@ do for [pass = 1:2] {
         reset
         set lmargin at screen PX0 + (q - 1) * (PW + PG); set rmargin at screen PX0 + (q - 1) * (PW + PG) + PW
         set bmargin at screen 0.10; set tmargin at screen 0.47
-        set xrange [-0.02 * XMX[q]:XMX[q]]
-        set xtics XTS[q] font ",8"; set ytics font ",8"; set mxtics 2
-        set xlabel "p^{".betalab(BX[q])."}" offset 0, 0.5 font ",9"; set ylabel word(QLAB, q) offset 2.0, 0 font ",9"
-        set errorbars small
+        set xrange [-0.09 * XMX[q]:XMX[q]]
+        set xtics 0, XTS[q] font ",8"; set ytics font ",8"; set mxtics 2
+        set xlabel proot(betalab(BX[q])) offset 0, 0.5 font ",9"; set ylabel word(QLAB, q) offset 2.0, 0 font ",9"
+        eval BARS
         set label 1 "(".word("d e f", q).")" at graph 0.05, 0.92 font ",9" front
         set key off
         set palette defined (0 "#0000ff", 0.5 "#80a080", 1 "#ff0000")
@@ -105,7 +104,7 @@ do for [pass = 1:2] {
         } else { unset colorbox }
         _c = word(QN, q)
         plot for [i = 1:NM] X0[(q - 1) * NM + i] + XA[(q - 1) * NM + i] * \
-                 (x > 0 ? x : 0)**(XB[(q - 1) * NM + i] / BX[q]) with lines lw 0.8 lc rgb mucol(MU[i]), \
+                 (x >= 0 ? x**(XB[(q - 1) * NM + i] / BX[q]) : NaN) with lines lw 0.8 lc rgb mucol(MU[i]), \
              for [k = 1:NP] POINTS using (selp(k) ? column("p_target")**BX[q] : NaN):(column(_c)):(column(_c."_se")):(cbval(column("mu"))) \
                  with yerrorbars pt ppt(PU[k], k) ps 0.55 lc palette, \
              for [k = 1:NP] POINTS using (selp(k) ? column("p_target")**BX[q] : NaN):(column(_c)):(cbval(column("mu"))) \
@@ -119,8 +118,10 @@ do for [pass = 1:2] {
     set lmargin at screen 0.075; set rmargin at screen 0.935
     set bmargin at screen 0.955; set tmargin at screen 0.995
     unset border; unset tics; set xrange [0:1]; set yrange [0:1]; set key off
-    KX = 0.5 - 0.055 * (NP + 1.5)
-    set label 1 "p =" at screen KX, 0.975 right font ",8"
+    # centred: the "p/(E<d>) =" label (about 0.08 wide) left of KX, then NP
+    # entries 0.11 apart and the last, wider one
+    KX = 0.5 - (0.08 + 0.11 * NP + 0.16) / 2 + 0.08
+    set label 1 PNAME." =" at screen KX, 0.975 right font ",8"
     do for [k = 1:NP] {
         set label 100 + k plab(PU[k]) at screen KX + 0.02 + (k - 1) * 0.11, 0.975 left font ",8" \
             point pt ppt(PU[k], k) ps 0.7 lc rgb pcol(PU[k], k) offset 1.0, 0
