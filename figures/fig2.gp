@@ -4,7 +4,10 @@
 #       paper: 0.001, 0.32, 1), one small panel each, with the Coulomb cone
 #       |F_t/mu| = F_n;
 #   (b) the cumulative distribution C(m) of the mobilisation m = |F_t|/(mu F_n)
-#       for mu = 10^0, 10^-0.5, ..., 10^-3.
+#       for mu = 10^0, 10^-0.5, ..., 10^-3, one colour each of a qualitative
+#       palette (qcol, common.gp), the key in rows above the panel (inside,
+#       the curves run through it); the pressure (in units of E<d>) is said
+#       above both panels.
 #
 # usage:  gnuplot -c figures/fig2.gp OUTBASE "MU:SC.tsv MU:SC.tsv ..." "MU:CM.tsv ..." [P]
 #   OUTBASE  writes OUTBASE.pdf and OUTBASE.png
@@ -40,8 +43,6 @@ do for [i = 1:NCM] {
     if (strstrt(word(CMLIST, i), ":") < 2) { print "fig2.gp: expected MU:FILE, got ", word(CMLIST, i); exit status 2 }
     eval "CMMU[i] = ".spec_mu(word(CMLIST, i))
 }
-MUCOL_LO = CMMU[1]; MUCOL_HI = CMMU[1]
-do for [i = 1:NCM] { MUCOL_LO = (CMMU[i] < MUCOL_LO ? CMMU[i] : MUCOL_LO); MUCOL_HI = (CMMU[i] > MUCOL_HI ? CMMU[i] : MUCOL_HI) }
 # Common F_n range of the scatter panels: a little beyond the 99.5% quantile
 # would need sorting; the largest value capped at 4 <F_n> shows the cone well.
 FNMAX = 0
@@ -52,37 +53,46 @@ do for [i = 1:NSC] {
 FNMAX = (FNMAX > 4 ? 4 : FNMAX * 1.05)
 
 do for [pass = 1:2] {
-    eval (pass == 1 ? term_pdf(5.0, 4.6) : term_png(5.0, 4.6))
+    eval (pass == 1 ? term_pdf(5.0, 5.2) : term_png(5.0, 5.2))
     set multiplot
     # (a) scatter panels, side by side in the top 45%
     W = 0.82 / NSC
     do for [i = 1:NSC] {
         reset
         set lmargin at screen 0.12 + (i - 1) * W + 0.015; set rmargin at screen 0.12 + i * W - 0.015
-        set bmargin at screen 0.60; set tmargin at screen 0.93
+        set bmargin at screen 0.645; set tmargin at screen 0.935
         set xrange [0:FNMAX]; set yrange [-FNMAX:FNMAX]
         set xtics 0, 1, FNMAX - 0.3 font ",8"; set ytics 1 font ",8"; set mxtics 2; set mytics 2
         set xlabel "F_n" offset 0, 0.6 font ",8"
         if (i == 1) { set ylabel "F_t / μ" offset 1.5, 0 font ",8" } else { set format y "" }
         set label 1 "μ = ".gprintf("%g", SCMU[i]) at graph 0.05, 0.92 font ",8" front
-        if (i == 1) { set label 2 "(a)" at screen 0.02, 0.95 font ",10" }
-        if (i == 1 && PVAL == PVAL) { set label 3 "p = ".plab(PVAL) at screen 0.55, 0.97 center font ",8" }
+        if (i == 1) { set label 2 "(a)" at screen 0.02, 0.955 font ",10" }
+        if (i == 1 && PVAL == PVAL) { set label 3 PNAME." = ".plab(PVAL) at screen 0.55, 0.972 center font ",8" }
         set key off
         plot spec_file(word(SCLIST, i)) using (column("fn")):(column("ft_mu")) \
                  with points pt 7 ps 0.12 lc rgb "#1f4e9a", \
              x with lines lw 0.8 lc rgb "#d55e00", -x with lines lw 0.8 lc rgb "#d55e00"
     }
-    # (b) C(m)
+    # (b) C(m): its key above it, KPR entries a row
     reset
+    KPR = 7; KROWS = int((NCM - 1) / KPR) + 1
+    BT = 0.49 - 0.028 * KROWS
     set lmargin at screen 0.12; set rmargin at screen 0.94
-    set bmargin at screen 0.11; set tmargin at screen 0.48
+    set bmargin at screen 0.10; set tmargin at screen BT
     set xrange [0:1.02]; set yrange [0:1.0]
     set xtics 0.2; set ytics 0.2; set mxtics 2; set mytics 2
     set xlabel "m = |F_t| / (μ F_n)" offset 0, 0.6; set ylabel "C(m)" offset 1.2, 0
-    set label 2 "(b)" at screen 0.02, 0.50 font ",10"
-    set key top left spacing 1.1 samplen 2 font ",8"
+    set label 2 "(b)" at screen 0.02, 0.535 font ",10"
+    if (PVAL == PVAL) { set label 3 "C(m) at ".PNAME." = ".plab(PVAL) at screen 0.12, 0.535 left font ",8" }
+    set label 4 "μ =" at screen 0.115, 0.503 right font ",8"
+    do for [i = 1:NCM] {
+        KX = 0.125 + ((i - 1) % KPR) * 0.12; KY = 0.503 - int((i - 1) / KPR) * 0.028
+        set arrow 10 + i from screen KX, KY to screen KX + 0.03, KY nohead lw 1.2 lc rgb qcol(i)
+        set label 40 + i mulab(CMMU[i]) at screen KX + 0.036, KY left font ",7"
+    }
+    set key off
     plot for [i = 1:NCM] spec_file(word(CMLIST, i)) using (column("m")):(column("C")) \
-             with lines lw 1.2 lc rgb mucol(CMMU[i]) title "μ = ".mulab(CMMU[i])
+             with lines lw 1.2 lc rgb qcol(i) notitle
     unset multiplot
     set output
 }
