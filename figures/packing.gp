@@ -3,7 +3,8 @@
 # the fully mobilised contacts (m >= 1 - eps) in another colour, and the
 # rattlers filled.  Periodic images of the disks near the edges are drawn
 # pale, so segments that leave the box (drawn towards the minimum image)
-# end on a disk; the box is the dashed square.
+# end on a disk; the box is the dashed square.  The title (from make
+# packing: mu, p in units of E<d>, realization) is the optional 4th argument.
 #
 # usage:  gnuplot -c figures/packing.gp OUTBASE DISKS.tsv CONTACTS.tsv [TITLE]
 #   OUTBASE       writes OUTBASE.pdf and OUTBASE.png
@@ -47,7 +48,7 @@ do for [pass = 1:2] {
     if (TITLE ne "") { set title TITLE font ",10" offset 0, -0.5 }
     set object 1 rect from 0, 0 to L, L fs empty border lc rgb "#888888" dt 2 lw 0.8 front
     set style fill solid 1.0 border
-    set key at screen 0.5, 0.04 center center horizontal maxrows 1 samplen 2 width -2 font ",8"
+    set key at screen 0.5, 0.04 center center horizontal maxrows 1 samplen 3 width -2 font ",8"
     plot \
       for [s = 0:8] DISKS using (s == 4 ? NaN : imgx(s % 3 - 1, s / 3 - 1)):(column("y") + (s / 3 - 1) * L):(column("r")) \
           with circles fs solid 1.0 border lc rgb "#e6e6e6" fc rgb "#f7f7f7" lw 0.5 notitle, \
@@ -56,7 +57,8 @@ do for [pass = 1:2] {
       DISKS using (column("rattler") == 1 ? column("x") : NaN):(column("y")):(column("r")) \
           with circles fs solid 1.0 border lc rgb "#c08000" fc rgb "#f5d58a" lw 0.6 title "rattler", \
       CONTACTS using (column("network") == 0 ? column("x1") : NaN):(column("y1")):(column("x2") - column("x1")):(column("y2") - column("y1")) \
-          with vectors nohead lw 0.4 dt 3 lc rgb "#999999" title "weak / rattler contact", \
+          with vectors nohead lw 0.5 dt 3 lc rgb "#8c8c8c" notitle, \
+      NaN with lines lw 1.5 dt 3 lc rgb "#8c8c8c" title "weak / rattler contact", \
       for [b = 1:NB] CONTACTS using (seg(b, 0) ? column("x1") : NaN):(column("y1")):(column("x2") - column("x1")):(column("y2") - column("y1")) \
           with vectors nohead lw bw(b) lc rgb "#1a1a1a" title (b == 4 ? "F_n (width ∝ F_n)" : ""), \
       for [b = 1:NB] CONTACTS using (seg(b, 1) ? column("x1") : NaN):(column("y1")):(column("x2") - column("x1")):(column("y2") - column("y1")) \

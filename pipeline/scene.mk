@@ -223,8 +223,13 @@ packing:
 	$(MAKE) --no-print-directory SCENE=$(SCENE) BUILD=$(BUILD) DATA=$(DATA) $(PK).png
 $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv: $(OUT)/points/%.h5 $(BIN)/jam_packing_tsv
 	$(BIN)/jam_packing_tsv $< --disks $(OUT)/points/$*.disks.tsv --contacts $(OUT)/points/$*.contacts.tsv
+# The picture's title from its path: "mu_0.1/p_2e-5/r00" -> "μ = 0.1,
+# p/(E⟨d⟩) = 2×10^{-5}, realization 00" (p in units of E⟨d⟩, MODEL.md).
+pk_word  = $(word $(1),$(subst /, ,$(2)))
+pk_pow10 = $(if $(word 2,$(subst e, ,$(1))),$(word 1,$(subst e, ,$(1)))×10^{$(word 2,$(subst e, ,$(1)))},$(1))
+pk_title = μ = $(patsubst mu_%,%,$(call pk_word,1,$(1))),  p/(E⟨d⟩) = $(call pk_pow10,$(patsubst p_%,%,$(call pk_word,2,$(1)))),  realization $(patsubst r%,%,$(call pk_word,3,$(1)))
 $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv figures/packing.gp $(FIG_DEPS)
-	gnuplot -c figures/packing.gp $(OUT)/points/$* $(OUT)/points/$*.disks.tsv $(OUT)/points/$*.contacts.tsv
+	gnuplot -c figures/packing.gp $(OUT)/points/$* $(OUT)/points/$*.disks.tsv $(OUT)/points/$*.contacts.tsv '$(call pk_title,$*)'
 
 # make status: packings done (their file there, their last event a finish),
 # running, failed; with SLURM=1 also queued, from squeue/sacct where they

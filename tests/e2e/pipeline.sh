@@ -3,7 +3,7 @@
 # every figure exists; a second run does nothing; `make point` touches only
 # that point and what depends on it; -j1 and -j2 give identical bytes; a run
 # killed with SIGKILL and restarted gives identical bytes; verify prints its
-# summary line.
+# summary line; `make packing` titles its picture.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/lib/check.sh"
@@ -62,5 +62,9 @@ vout=$(mk DATA="$root/a" verify 2>&1)
 check "make verify prints its summary line" 'printf "%s\n" "$vout" | grep -qE "^verify: [0-9]+ passed, [0-9]+ failed, [0-9]+ unresolved, [0-9]+ not checked$"'
 stat=$(mk DATA="$root/a" status 2>&1)
 check "make status reads the event log" 'printf "%s" "$stat" | grep -q "packings: 24 done of 24"'
+pk=$(mk DATA="$root/a" V=1 packing MU=0.1 P=1e-3 R=00 2>&1)
+check "make packing draws the picture" '[ -s "$root/a/tiny/points/mu_0.1/p_1e-3/r00.png" ] || { printf "%s\n" "$pk"; false; }'
+check "...titled with mu, p and its unit, and the realization" \
+  'printf "%s" "$pk" | grep -qF "μ = 0.1,  p/(E⟨d⟩) = 1×10^{-3},  realization 00"'
 
 finish pipeline.sh
