@@ -12,7 +12,11 @@
 #                    into results/cost/ and results/damping/
 #   (make publish-protocol, publish-budget: pipeline/protocol.mk, budget.mk)
 # Renderers: pipeline/study_docs.sh (cost, damping), pipeline/verify_table.sh
-# (the verdict tables).  results/paper/ is published by pipeline/results.mk.
+# (the verdict tables), pipeline/first_hour_docs.sh (the README's first run:
+# results/default/cost.tsv, which `make publish` writes, and
+# results/install/first_hour.tsv, which `pipeline/first_hour.sh BUILD
+# DATA/default > results/install/first_hour.tsv` measures after a run).
+# results/paper/ is published by pipeline/results.mk.
 DOCS_MD := README.md $(sort $(wildcard docs/*.md))
 .PHONY: docs docs-check publish-studies
 docs:

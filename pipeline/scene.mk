@@ -9,8 +9,8 @@
 # whose packings were deleted (a failed `make point`) is remade.
 #
 # Progress: every step runs through pipeline/run_step.sh, which logs it and
-# prints one line when it ends ("[37/88] simulate mu=0.01 p=2e-5 r01  16.6 s
-# ETA 3 min"); the count is that of this make invocation, whose steps
+# prints one line when it ends ("[37/228] simulate mu=0.01 p=2e-5 r01  16.6 s
+# ETA 9 min"); the count is that of this make invocation, whose steps
 # pipeline/plan_run.sh writes into the event log before the first one runs.
 BIN        := $(BUILD)/bin
 # (SCENE_FILE=path on the command line: a scene file kept elsewhere, named
@@ -82,8 +82,9 @@ $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simul
 	mkdir -p $(@D)
 	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
 
-# REALIZATIONS=k: analyse the first k realizations only (a long run while it
-# runs): the packings are the scene's, in their folders; the per-point
+# REALIZATIONS=k: analyse the first k realizations of every point only (to
+# see a long run's results before it has finished): the packings are the
+# scene's, in their folders; the per-point
 # aggregates, the scene tables, the figures and the verdicts go to
 # $(ANA) = $(OUT)/first<k>/ (pipeline/results.mk publishes them as
 # results/<scene>_first<k>/).

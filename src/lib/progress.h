@@ -3,7 +3,7 @@
  * pipeline/run_step.sh calls jam_progress right after appending the finish
  * (or failure) event of TARGET to the scene's event log LOG; it prints
  *
- *   [37/88] simulate mu=0.01 p=2e-5 r01        16.6 s   ETA 3 min
+ *   [37/228] simulate mu=0.01 p=2e-5 r01       16.6 s   ETA 9 min
  *
  * The count and the ETA belong to the make invocation RUN: before it starts,
  * pipeline/plan_run.sh writes one "planned" event per step that invocation

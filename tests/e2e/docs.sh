@@ -5,7 +5,9 @@
 # named as stale (FILE:LINE, exit 1) and `make docs` restores it, an
 # unchanged page is not rewritten, and a bad page is refused (exit 3, named:
 # an unclosed block, a nested one, a command that is not a pipeline/*.sh
-# renderer, a renderer that fails).  Then the real check: `make docs-check`'s
+# renderer, a renderer that fails).  The first run's cost renderer on
+# synthetic tables, and the README's example progress line against the steps
+# a default `make figures` plans.  Then the real check: `make docs-check`'s
 # command on README.md and docs/*.md passes, so no docs table differs from
 # results/<study>/.
 set -u
@@ -87,6 +89,43 @@ pipeline/protocol_docs.sh rate "$tmp/short.tsv" > /dev/null 2> "$tmp/err"; rc=$?
     && ok "protocol_docs.sh: a missing column -> exit 3, named" || bad "protocol_docs.sh missing column: exit $rc $(cat "$tmp/err")"
 
 # ---- the real docs -------------------------------------------------------------
+# ---- the first run's cost (pipeline/first_hour_docs.sh) -------------------
+C=$tmp/cost.tsv F=$tmp/first_hour.tsv
+cost_tsv() {   # cost_tsv DONE TOTAL CPU PRED_DONE PRED_TOTAL: jam_plan --actual's header lines
+    printf '# tool: jam_plan --actual\n# scene: pipeline/scenes/default.scene\n# done: %s of %s packings\n' "$1" "$2"
+    printf '# cpu_done_s: %s\n# pred_done_s: %s\n# pred_total_s: %s\nmu\tp_target\n0.1\t2e-05\n' "$3" "$4" "$5"
+}
+cost_tsv 88 88 1230 1140 1140 > "$C"
+printf '# tool: pipeline/first_hour.sh\nitem\tvalue\tunit\ndebian_packages\t141\tpackages\ndownload_mb\t103\tMB\ninstalled_mb\t380\tMB\nbuild_mb\t8\tMB\ndata_mb\t9\tMB\n' > "$F"
+out=$(pipeline/first_hour_docs.sh "$C" "$F" 2>&1)
+{ grep -q "141 packages (103 MB download, 380 MB installed)" <<< "$out" &&
+  grep -q "makes the default scene, 88 packings: 20.5 CPU-min,$" <<< "$out" &&
+  grep -q "^about 10 min on two free cores, 17 MB of disk (from .$C., .$F.)" <<< "$out"; } \
+    && ok "first_hour_docs.sh: a whole run's CPU, the packages and the disk" || bad "first_hour_docs.sh: $out"
+cost_tsv 44 88 600 500 1000 > "$C"
+out=$(pipeline/first_hour_docs.sh "$C" "$F" 2>&1)
+grep -q "88 packings (44 measured, the rest from .make plan.): 20.0 CPU-min,$" <<< "$out" \
+    && ok "first_hour_docs.sh: a part of a run scaled by its measured/predicted ratio, and says so" || bad "first_hour_docs.sh partial: $out"
+grep -v '^data_mb' "$F" > "$tmp/fh_short.tsv"
+out=$(pipeline/first_hour_docs.sh "$C" "$tmp/fh_short.tsv" 2>&1); rc=$?
+[ $rc = 3 ] && grep -q "no item data_mb" <<< "$out" && ok "first_hour_docs.sh: a missing item named (exit 3)" \
+    || bad "first_hour_docs.sh missing item: exit $rc: $out"
+grep -v '^# cpu_done_s' "$C" > "$tmp/cost_short.tsv"
+out=$(pipeline/first_hour_docs.sh "$tmp/cost_short.tsv" "$F" 2>&1); rc=$?
+[ $rc = 3 ] && grep -q "cost_short.tsv: no # scene:" <<< "$out" && ok "first_hour_docs.sh: a cost table without its lines refused (exit 3)" \
+    || bad "first_hour_docs.sh short cost: exit $rc: $out"
+
+# ---- the README's example progress line counts what a default run counts --
+# (the steps pipeline/plan_run.sh plans: the run_step.sh lines of make's dry
+# run of `make figures` on the default scene, from its grid alone)
+mkdir -p "$tmp/plan/default"
+if [ -x build/bin/jam_scene ] && build/bin/jam_scene grid pipeline/scenes/default.scene > "$tmp/plan/default/grid.mk"; then
+    steps=$(make --no-print-directory -n JAM_PLANNING=1 SCENE=default DATA="$tmp/plan" figures 2>/dev/null | grep -c '^pipeline/run_step.sh ')
+    ex=$(grep -o '`\[[0-9]*/[0-9]*\] simulate' README.md | head -1 | sed 's/.*\/\([0-9]*\)\].*/\1/')
+    [ -n "$ex" ] && [ "$ex" = "$steps" ] && ok "README's example progress line counts $ex steps, as a default make figures plans" \
+        || bad "README's example progress line counts ${ex:-no} steps; make figures on the default scene plans $steps"
+else bad "no build/bin/jam_scene to plan the default scene (make it first)"; fi
+
 size=$(wc -c < README.md)
 [ "$size" -le 8000 ] && ok "README.md is $size bytes (<= 8000; detail goes to docs/)" || bad "README.md is $size bytes, over 8000"
 nblocks=$(cat README.md docs/*.md | grep -c '^<!-- make docs: ')
