@@ -86,7 +86,7 @@ do for [pass = 1:2] {
         set logscale x; set xrange [XLO:XHI]; set mxtics 10
         set format x ""; set ytics font ",8"
         set label 2 qlab(q) at screen PX0 + (q - 1) * (PW + PG) - YLX, 0.725 center rotate by 90 font ",9"
-        set errorbars small
+        eval BARS
         set label 1 "(".word("a b c", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
         plot for [k = 1:NS] for [i = 1:NM] COST using (sel(k, i) ? column("cpu_s") : NaN):(column(_c)):(column(_c."_se")) \
@@ -101,7 +101,7 @@ do for [pass = 1:2] {
         set mxtics 10; set format y "10^{%T}"; set xtics font ",8"; set ytics font ",8"
         set xlabel "CPU s per packing" offset 0, 0.5 font ",9"
         set label 2 "|Δ".qlab(q)."|, s.e." at screen PX0 + (q - 1) * (PW + PG) - YLX, 0.31 center rotate by 90 font ",9"
-        set errorbars small
+        eval BARS
         set label 1 "(".word("d e f", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
         plot for [k = 1:NS] for [i = 1:NM] COST using (sel(k, i) && !(@isref) ? column("cpu_s") : NaN):(abs(column("d"._c))): \

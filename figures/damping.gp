@@ -63,7 +63,7 @@ do for [pass = 1:2] {
     set xrange [ZLO:ZHI]; set yrange [-0.03:NMHI]
     set xlabel "z" offset 0, 0.5 font ",9"; set ylabel "n_m" offset 1.5, 0 font ",9"
     set tics font ",8"; set mxtics 5; set mytics 5
-    set errorbars small
+    eval BARS
     set label 1 "(a)" at graph 0, 1.06 left font ",9" front   # above the panel: inside, it hid data points
     set label 2 "line: n_m = z − 3 (marginal);\nhyperstatic below it" at graph 0.04, 0.80 left font ",7" front
     set key off
@@ -85,7 +85,7 @@ do for [pass = 1:2] {
         if (q == 3) { set logscale y; set yrange [CLO:CHI] }
         set tics font ",8"
         set xlabel "μ" offset 0, 0.5 font ",9"; set ylabel qlab(q) offset (q == 2 ? 2.0 : 1.5), 0 font ",9"
-        set errorbars small
+        eval BARS
         set label 1 "(".word("b c d", q).")" at graph 0, 1.06 left font ",9" front
         set key off
         plot for [k = 1:NV] DAMP using (selv(k) ? column("mu") : NaN):(column(_c)):(column(_c."_se")) \

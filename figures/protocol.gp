@@ -60,7 +60,7 @@ do for [pass = 1:2] {
         set xtics (0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1, 3) format "%g"; set mxtics 10
         set tics font ",8"
         set xlabel XL(q) offset 0, 0.4 font ",9"; set ylabel YL(q) offset 1.2, 0 font ",9"
-        set errorbars small
+        eval BARS
         # above the frame's top left corner: inside, it sat on the curves
         set label 1 "(".word("a b c d", q).")" at graph 0, graph 1.05 left font ",9" front
         set arrow 1 from XDEF(q), graph 0 to XDEF(q), graph 1 nohead dt 3 lw 0.8 lc rgb "#888888" back
@@ -77,15 +77,17 @@ do for [pass = 1:2] {
     set lmargin at screen 0.05; set rmargin at screen 0.98
     set bmargin at screen 0.93; set tmargin at screen 0.995
     unset border; unset tics; set xrange [0:1]; set yrange [0:1]; set key off
-    KW = 0.90 / (NMU + NP)
+    # the mu entries, then "p/(E<d>) =" (about 0.09 wide) and the pressures
+    KW = 0.80 / (NMU + NP)
     do for [i = 1:NMU] {
         _m = MUV[i]
         set label 10 + i "μ = ".mulab(_m) at screen 0.06 + (i - 1) * KW, 0.96 left font ",8" \
             point pt 7 ps 0.7 lc rgb mucol(_m) offset 1.0, 0
     }
+    set label 30 PNAME." =" at screen 0.06 + NMU * KW + 0.09, 0.96 right font ",8"
     do for [j = 1:NP] {
         _p = PV[j]
-        set label 30 + j "p = ".plab(_p) at screen 0.06 + (NMU + j - 1) * KW + 0.02, 0.96 left font ",8" \
+        set label 30 + j plab(_p) at screen 0.06 + (NMU + j - 1) * KW + 0.11, 0.96 left font ",8" \
             point pt ptk(_p) ps 0.7 lc rgb "black" offset 1.0, 0
     }
     plot NaN notitle

@@ -51,7 +51,7 @@ do for [pass = 1:2] {
         set tics font ",8"
         set xlabel "1/N" offset 0, 0.4 font ",9"
         set ylabel (q == 1 ? "d = z − 3 − n_m" : "z") offset 1.2, 0 font ",9"
-        set errorbars small
+        eval BARS
         set label 1 "(".word("a b", q).")" at graph 0.04, 0.92 font ",9" front
         set key off
         # a row of this mu at the lowest pressure (x and y both undefined
@@ -75,7 +75,7 @@ do for [pass = 1:2] {
         set label 10 + i "μ = ".mulab(_m) at screen 0.08 + (i - 1) * 0.15, 0.93 left font ",8" \
             point pt 7 ps 0.7 lc rgb mucol(_m) offset 1.0, 0
     }
-    set label 40 "filled, solid: p → 0;  open, dashed: p = ".plab(PLO) at screen 0.08 + NMU * 0.15 + 0.03, 0.93 left font ",8"
+    set label 40 "filled, solid: p → 0;  open, dashed: ".PNAME." = ".plab(PLO) at screen 0.08 + NMU * 0.15 + 0.03, 0.93 left font ",8"
     plot NaN notitle
     unset multiplot
     set output
