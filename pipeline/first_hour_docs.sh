@@ -34,7 +34,7 @@ END {
     how = (done == total) ? "" : sprintf(" (%d measured, the rest from `make plan`)", done)
     split("debian_packages download_mb installed_mb build_mb data_mb", need, " ")
     for (i = 1; i <= 5; i++) if (!(need[i] in v)) die(fh ": no item " need[i])
-    printf "First run: `install-deps.sh` installs what is missing (`sudo`): on a\n"
+    printf "First run: `install-deps.sh` installs what is missing (`sudo` if not root): on a\n"
     printf "minimal Debian 12, %d packages (%d MB download, %d MB installed).  Then\n", v["debian_packages"], v["download_mb"], v["installed_mb"]
     printf "`make -j2 figures` makes the %s scene, %d packings%s: %.1f CPU-min,\n", scene, total, how, whole / 60
     printf "about %.0f min on two free cores, %d MB of disk (from `%s`, `%s`).\n", whole / 120, v["build_mb"] + v["data_mb"], cost, fh
