@@ -4,9 +4,12 @@
 #       paper: 0.001, 0.32, 1), one small panel each, with the Coulomb cone
 #       |F_t/mu| = F_n;
 #   (b) the cumulative distribution C(m) of the mobilisation m = |F_t|/(mu F_n)
-#       for mu = 10^0, 10^-0.5, ..., 10^-3; beside it, the density P(m) on a
-#       log scale for 0.95 <= m < 1 (the fully mobilised bin left out): the
-#       excess just below the cone, which the counting rules of docs/MODEL.md
+#       for mu = 10^0, 10^-0.5, ..., 10^-3, one colour each of a qualitative
+#       palette (qcol, common.gp), the key in rows above the panel (inside,
+#       the curves run through it); the pressure (in units of E<d>) is said
+#       above both panels; beside it, the density P(m) on a log scale for
+#       0.95 <= m < 1 (the fully mobilised bin left out): the excess just
+#       below the cone, which the counting rules of docs/MODEL.md
 #       ('Definitions') count or not.
 #
 # usage:  gnuplot -c figures/fig2.gp OUTBASE "MU:SC.tsv MU:SC.tsv ..." "MU:CM.tsv ..." [P]
@@ -15,7 +18,7 @@
 #            jam_aggregate (FORMATS.md §3: columns fn ft_mu); one panel each,
 #            in the order given (1 to 4 entries)
 #   ARG3     space-separated list of MU:FILE, FILE a C(m) table CM.tsv
-#            (FORMATS.md §3: columns m C P); one curve each
+#            (FORMATS.md §3: columns m C); one curve each
 #   P        optional: the pressure, printed in the title (e.g. 2e-5)
 # MU is the friction coefficient as a number (labels only: the tables do not
 # carry it).  File names must not contain spaces.
@@ -43,8 +46,6 @@ do for [i = 1:NCM] {
     if (strstrt(word(CMLIST, i), ":") < 2) { print "fig2.gp: expected MU:FILE, got ", word(CMLIST, i); exit status 2 }
     eval "CMMU[i] = ".spec_mu(word(CMLIST, i))
 }
-MUCOL_LO = CMMU[1]; MUCOL_HI = CMMU[1]
-do for [i = 1:NCM] { MUCOL_LO = (CMMU[i] < MUCOL_LO ? CMMU[i] : MUCOL_LO); MUCOL_HI = (CMMU[i] > MUCOL_HI ? CMMU[i] : MUCOL_HI) }
 # Common F_n range of the scatter panels: a little beyond the 99.5% quantile
 # would need sorting; the largest value capped at 4 <F_n> shows the cone well.
 FNMAX = 0
@@ -55,37 +56,46 @@ do for [i = 1:NSC] {
 FNMAX = (FNMAX > 4 ? 4 : FNMAX * 1.05)
 
 do for [pass = 1:2] {
-    eval (pass == 1 ? term_pdf(5.0, 4.6) : term_png(5.0, 4.6))
+    eval (pass == 1 ? term_pdf(5.0, 5.2) : term_png(5.0, 5.2))
     set multiplot
     # (a) scatter panels, side by side in the top 45%
     W = 0.82 / NSC
     do for [i = 1:NSC] {
         reset
         set lmargin at screen 0.12 + (i - 1) * W + 0.015; set rmargin at screen 0.12 + i * W - 0.015
-        set bmargin at screen 0.60; set tmargin at screen 0.93
+        set bmargin at screen 0.645; set tmargin at screen 0.935
         set xrange [0:FNMAX]; set yrange [-FNMAX:FNMAX]
         set xtics 0, 1, FNMAX - 0.3 font ",8"; set ytics 1 font ",8"; set mxtics 2; set mytics 2
         set xlabel "F_n" offset 0, 0.6 font ",8"
         if (i == 1) { set ylabel "F_t / μ" offset 1.5, 0 font ",8" } else { set format y "" }
         set label 1 "μ = ".gprintf("%g", SCMU[i]) at graph 0.05, 0.92 font ",8" front
-        if (i == 1) { set label 2 "(a)" at screen 0.02, 0.95 font ",10" }
-        if (i == 1 && PVAL == PVAL) { set label 3 "p = ".plab(PVAL) at screen 0.55, 0.97 center font ",8" }
+        if (i == 1) { set label 2 "(a)" at screen 0.02, 0.955 font ",10" }
+        if (i == 1 && PVAL == PVAL) { set label 3 PNAME." = ".plab(PVAL) at screen 0.55, 0.972 center font ",8" }
         set key off
         plot spec_file(word(SCLIST, i)) using (column("fn")):(column("ft_mu")) \
                  with points pt 7 ps 0.12 lc rgb "#1f4e9a", \
              x with lines lw 0.8 lc rgb "#d55e00", -x with lines lw 0.8 lc rgb "#d55e00"
     }
-    # (b) C(m)
+    # (b) C(m): its key above it, KPR entries a row
     reset
+    KPR = 7; KROWS = int((NCM - 1) / KPR) + 1
+    BT = 0.49 - 0.028 * KROWS
     set lmargin at screen 0.12; set rmargin at screen 0.64
-    set bmargin at screen 0.11; set tmargin at screen 0.48
+    set bmargin at screen 0.10; set tmargin at screen BT
     set xrange [0:1.02]; set yrange [0:1.0]
     set xtics 0.2; set ytics 0.2; set mxtics 2; set mytics 2
     set xlabel "m = |F_t| / (μ F_n)" offset 0, 0.6; set ylabel "C(m)" offset 1.2, 0
-    set label 2 "(b)" at screen 0.02, 0.50 font ",10"
-    set key top left spacing 1.1 samplen 2 font ",8"
+    set label 2 "(b)" at screen 0.02, 0.535 font ",10"
+    if (PVAL == PVAL) { set label 3 "C(m) at ".PNAME." = ".plab(PVAL) at screen 0.12, 0.535 left font ",8" }
+    set label 4 "μ =" at screen 0.115, 0.503 right font ",8"
+    do for [i = 1:NCM] {
+        KX = 0.125 + ((i - 1) % KPR) * 0.12; KY = 0.503 - int((i - 1) / KPR) * 0.028
+        set arrow 10 + i from screen KX, KY to screen KX + 0.03, KY nohead lw 1.2 lc rgb qcol(i)
+        set label 40 + i mulab(CMMU[i]) at screen KX + 0.036, KY left font ",7"
+    }
+    set key off
     plot for [i = 1:NCM] spec_file(word(CMLIST, i)) using (column("m")):(column("C")) \
-             with lines lw 1.2 lc rgb mucol(CMMU[i]) title "μ = ".mulab(CMMU[i])
+             with lines lw 1.2 lc rgb qcol(i) notitle
     # (b) near the cone: P(m) per bin (m is the bin's upper edge, so fsteps
     # draws each bin over its own width); the bin of the fully mobilised
     # contacts (m = 1, width nm_eps) is the jump itself and is left out.
@@ -93,7 +103,7 @@ do for [pass = 1:2] {
     # excess of a few times it fit in it.
     reset
     set lmargin at screen 0.76; set rmargin at screen 0.96
-    set bmargin at screen 0.11; set tmargin at screen 0.48
+    set bmargin at screen 0.10; set tmargin at screen BT
     set xrange [0.95:1]; set logscale y; set yrange [0.1:30]
     set xtics 0.95, 0.02, 0.99 format "%.2f" font ",8"; set mxtics 2; set ytics font ",8"
     set xlabel "m" offset 0, 0.6 font ",8"
@@ -101,7 +111,7 @@ do for [pass = 1:2] {
     set key off
     plot for [i = 1:NCM] spec_file(word(CMLIST, i)) \
              using (column("m")):(column("m") < 1 ? column("P") : NaN) \
-             with fsteps lw 1.0 lc rgb mucol(CMMU[i])
+             with fsteps lw 1.0 lc rgb qcol(i)
     unset multiplot
     set output
 }

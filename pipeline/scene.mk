@@ -9,8 +9,8 @@
 # whose packings were deleted (a failed `make point`) is remade.
 #
 # Progress: every step runs through pipeline/run_step.sh, which logs it and
-# prints one line when it ends ("[37/88] simulate mu=0.01 p=2e-5 r01  16.6 s
-# ETA 3 min"); the count is that of this make invocation, whose steps
+# prints one line when it ends ("[37/228] simulate mu=0.01 p=2e-5 r01  16.6 s
+# ETA 9 min"); the count is that of this make invocation, whose steps
 # pipeline/plan_run.sh writes into the event log before the first one runs.
 BIN        := $(BUILD)/bin
 # (SCENE_FILE=path on the command line: a scene file kept elsewhere, named
@@ -92,8 +92,9 @@ $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simul
 	mkdir -p $(@D)
 	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
 
-# REALIZATIONS=k: analyse the first k realizations only (a long run while it
-# runs): the packings are the scene's, in their folders; the per-point
+# REALIZATIONS=k: analyse the first k realizations of every point only (to
+# see a long run's results before it has finished): the packings are the
+# scene's, in their folders; the per-point
 # aggregates, the scene tables, the figures and the verdicts go to
 # $(ANA) = $(OUT)/first<k>/ (pipeline/results.mk publishes them as
 # results/<scene>_first<k>/).
@@ -240,8 +241,13 @@ packing:
 	echo "packing: $(PK).png (and $(PK).pdf)"
 $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv: $(OUT)/points/%.h5 $(BIN)/jam_packing_tsv
 	$(BIN)/jam_packing_tsv $< --disks $(OUT)/points/$*.disks.tsv --contacts $(OUT)/points/$*.contacts.tsv
+# The picture's title from its path: "mu_0.1/p_2e-5/r00" -> "μ = 0.1,
+# p/(E⟨d⟩) = 2×10^{-5}, realization 00" (p in units of E⟨d⟩, MODEL.md).
+pk_word  = $(word $(1),$(subst /, ,$(2)))
+pk_pow10 = $(if $(word 2,$(subst e, ,$(1))),$(word 1,$(subst e, ,$(1)))×10^{$(word 2,$(subst e, ,$(1)))},$(1))
+pk_title = μ = $(patsubst mu_%,%,$(call pk_word,1,$(1))),  p/(E⟨d⟩) = $(call pk_pow10,$(patsubst p_%,%,$(call pk_word,2,$(1)))),  realization $(patsubst r%,%,$(call pk_word,3,$(1)))
 $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points/%.contacts.tsv figures/packing.gp $(FIG_DEPS)
-	gnuplot -c figures/packing.gp $(OUT)/points/$* $(OUT)/points/$*.disks.tsv $(OUT)/points/$*.contacts.tsv
+	gnuplot -c figures/packing.gp $(OUT)/points/$* $(OUT)/points/$*.disks.tsv $(OUT)/points/$*.contacts.tsv '$(call pk_title,$*)'
 
 # make status: packings done (their file there, their last event a finish),
 # running, failed; with SLURM=1 also queued, from squeue/sacct where they
