@@ -21,6 +21,7 @@ include pipeline/build.mk
 include pipeline/tests.mk
 -include pipeline/scene.mk
 -include pipeline/results.mk
+-include pipeline/ledger.mk
 -include pipeline/cost.mk
 -include pipeline/docs.mk
 -include pipeline/protocol.mk

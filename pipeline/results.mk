@@ -44,6 +44,8 @@ publish: $(PUBLISHED)
 	SCENE='$(SCENE)' REALIZATIONS='$(words $(SCENE_REALIZATIONS))' PLAN_LOGS='$(PLAN_LOGS:$(DATA)/%=%)' \
 	  pipeline/publish_results.sh $(RESULTS_DIR) $(ANA) $(PUBLISHED:$(ANA)/%=%) cost.txt
 
+# (with a results ledger, pipeline/ledger.mk checks against it instead)
+ifeq ($(LEDGER_ON),)
 ifneq ($(filter check-results,$(MAKECMDGOALS)),)
   ifeq ($(wildcard $(RESULTS_DIR)/packings.sha256),)
     $(error check-results: no $(RESULTS_DIR)/packings.sha256 (publish the scene first, or set RESULTS_DIR))
@@ -55,3 +57,4 @@ ifneq ($(filter check-results,$(MAKECMDGOALS)),)
 endif
 check-results: $(addprefix $(OUT)/,$(CHECKED)) $(BIN)/jam_packing_content
 	pipeline/check_results.sh $(BIN)/jam_packing_content $(RESULTS_DIR)/packings.sha256 $(OUT) $(CHECKED)
+endif

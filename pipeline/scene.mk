@@ -72,7 +72,7 @@ ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib
 ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolate.* src/lib/muscale.* \
                   src/lib/event_summary.* src/lib/plan.* src/lib/run_cost.* src/lib/progress.* \
                   src/lib/aggregate.* src/lib/student_t.* src/lib/strhash.h)
-ANALYSIS_SRC += $(wildcard src/lib/packing_content.*)
+ANALYSIS_SRC += $(wildcard src/lib/packing_content.* src/lib/ledger.*)
 ANALYSIS_SRC += $(wildcard src/lib/study.* src/lib/study_table.* src/lib/protocol_table.* src/lib/protocol_plan.* \
                   src/lib/budget.* src/lib/protocol_trend.*)
 SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch] src/lib/*/*.h))) src/tools/jam_simulate.c
@@ -81,6 +81,29 @@ SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
 $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simulate
 	mkdir -p $(@D)
 	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
+
+# The results ledger (pipeline/ledger.mk, FORMATS.md 10): where
+# $(LEDGER_DIR)/LEDGER exists, $(OUT)/ledger.mk (made by `jam_ledger list`,
+# which refuses a malformed, duplicated or checksum-disagreeing record)
+# names the recorded packings of each point, LEDGER_<point folder> :=
+# realizations; a packing recorded there and not in the data folder has
+# its statistics restored from its record (nothing simulated), and every
+# packing extracted here is appended to it.  LEDGER_DIR= turns it off.
+LEDGER_DIR ?= results/$(SCENE)/ledger
+LEDGER_ON  := $(if $(LEDGER_DIR),$(wildcard $(LEDGER_DIR)/LEDGER))
+SIM_SHORT  := $(shell printf %.16s '$(SIM_HASH)')
+ifneq ($(LEDGER_ON),)
+-include $(OUT)/ledger.mk
+ifndef JAM_PLANNING
+$(OUT)/ledger.mk: $(LEDGER_DIR)/LEDGER $(wildcard $(LEDGER_DIR)/r*.tsv) $(BIN)/jam_ledger
+	mkdir -p $(@D)
+	$(BIN)/jam_ledger list $(LEDGER_DIR) --scene $(SCENE) > $@.list
+	awk '{ d = $$0; sub(/\/r[0-9]+\.h5$$/, "", d); r = substr($$0, length(d) + 3); \
+	  sub(/\.h5$$/, "", r); v[d] = v[d] " " r } END { for (d in v) print "LEDGER_" d " :=" v[d] }' \
+	  $@.list | LC_ALL=C sort > $@.tmp
+	rm $@.list && mv $@.tmp $@
+endif
+endif
 
 # REALIZATIONS=k: analyse the first k realizations only (a long run while it
 # runs): the packings are the scene's, in their folders; the per-point
@@ -103,6 +126,15 @@ apt = $(ANA)/points/mu_$(1)/p_$(2)
 POINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call pt,$(m),$(p))))
 APOINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call apt,$(m),$(p))))
 
+# Fig. 2 is drawn at the paper's p = 2e-5 when the scene has it, else at the
+# scene's lowest pressure; its scatter panels at three mu (a ledger keeps
+# their samples: keep_scatter).
+FIG2_P   := $(if $(filter 2e-5,$(SCENE_PS)),2e-5,$(lastword $(SCENE_PS)))
+FIG2_SC_MUS := $(filter 0.001 0.316 1,$(SCENE_MUS))
+FIG2_SC_MUS := $(if $(FIG2_SC_MUS),$(FIG2_SC_MUS),$(wordlist 1,3,$(SCENE_MUS)))
+FIG2_SC_DIRS := $(foreach m,$(FIG2_SC_MUS),$(call pt,$(m),$(FIG2_P)))
+keep_scatter = $(if $(filter $(FIG2_SC_DIRS),$(patsubst %/,%,$(dir $(1)))),--scatter)
+
 # One point: stamp, packings, per-packing stats, per-point aggregate
 # ($(1): the packings' folder, $(4): the aggregate's, the same folder unless
 # REALIZATIONS is set).  The stamp is kept current by the grid.mk rule; this
@@ -119,8 +151,21 @@ $(SCENE_REALIZATIONS:%=$(1)/r%.h5): $(1)/r%.h5: $(1)/stamp.txt $(SIM_STAMP) | $(
 
 # jam_extract writes rNN.stats.tsv just before rNN.stats.h5, so the .h5 is
 # what tables depend on for time; the .tsv rule only reports a lost one.
-$(SCENE_REALIZATIONS:%=$(1)/r%.stats.h5): $(1)/r%.stats.h5: $(1)/r%.h5 $(BIN)/jam_extract | $(PROGRESS)
+# With a ledger (above): a packing it records and the data folder lacks
+# has both restored from its record (jam_ledger restore: the same bytes as
+# jam_extract's table, and a statistics file the aggregation reads alike);
+# every packing extracted here is appended to it.
+$(1)_LEDGER := $(foreach r,$(LEDGER_points/mu_$(2)/p_$(3)),$(if $(wildcard $(1)/r$(r).h5),,$(r)))
+$(1)_LEDGER := $$(filter $(SCENE_REALIZATIONS),$$($(1)_LEDGER))
+$(1)_LOCAL  := $$(filter-out $$($(1)_LEDGER),$(SCENE_REALIZATIONS))
+$$(if $$($(1)_LOCAL),$$($(1)_LOCAL:%=$(1)/r%.stats.h5)): $(1)/r%.stats.h5: $(1)/r%.h5 $(BIN)/jam_extract \
+    $(if $(LEDGER_ON),$(BIN)/jam_ledger $(BIN)/jam_packing_content) | $(PROGRESS)
 	$(STEP) jam_extract $$@ -- $(BIN)/jam_extract $$< -o $(1)/r$$*.stats.h5 --tsv $(1)/r$$*.stats.tsv --realization $$*
+	$(if $(LEDGER_ON),$(STEP) jam_ledger $(1)/r$$*.ledger -- $$(LEDGER_APPEND) append points/mu_$(2)/p_$(3)/r$$*.h5 $$(call keep_scatter,$$@))
+$$(if $$($(1)_LEDGER),$$($(1)_LEDGER:%=$(1)/r%.stats.h5)): $(1)/r%.stats.h5: $(1)/stamp.txt $(BIN)/jam_ledger \
+    | $(LEDGER_DIR)/r%.tsv $(PROGRESS)
+	$(STEP) jam_ledger $$@ -- $(BIN)/jam_ledger restore $(LEDGER_DIR) --path points/mu_$(2)/p_$(3)/r$$*.h5 \
+	  --stamp $$$$(sha256sum < $(1)/stamp.txt | cut -c1-16) -o $$@ --tsv $(1)/r$$*.stats.tsv
 $(SCENE_REALIZATIONS:%=$(1)/r%.stats.tsv): $(1)/r%.stats.tsv: | $(1)/r%.stats.h5
 	test -f $$@ || { echo "$$@ missing: remove $(1)/r$$*.stats.h5 and rerun" >&2; exit 1; }
 
@@ -136,9 +181,21 @@ $(4)/cm.tsv $(4)/scatter.tsv: | $(4)/point.tsv
 endef
 $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(eval $(call point_rules,$(call pt,$(m),$(p)),$(m),$(p),$(call apt,$(m),$(p))))))
 
+# Where the packings come from, said when the scene's tables are made: the
+# ledger's (their statistics restored), the data folder's, and the rest,
+# simulated by this run.
+N_PACKINGS    := $(words $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS)))
+N_FROM_LEDGER := $(words $(foreach d,$(POINT_DIRS),$($(d)_LEDGER)))
+ifneq ($(LEDGER_ON),)
+  N_LOCAL := $(words $(foreach d,$(POINT_DIRS),$(wildcard $(SCENE_REALIZATIONS:%=$(d)/r%.h5))))
+  LEDGER_NOTE := echo "ledger $(LEDGER_DIR): $(N_FROM_LEDGER) packings from the ledger, \
+    $$(( $(N_PACKINGS) - $(N_FROM_LEDGER) - $(N_LOCAL) )) simulated, $(N_LOCAL) local"
+endif
+
 # Scene tables.
 $(ANA)/points.tsv: $(APOINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(APOINT_DIRS:%=%/point.tsv)
+	$(LEDGER_NOTE)
 $(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
                          $(BIN)/jam_tsvcat | $(PROGRESS)
 	mkdir -p $(@D)
@@ -167,13 +224,11 @@ ALT_TABLES := $(foreach v,$(ZERO_VARIANTS),$(ANA)/zero$(v).tsv $(ANA)/muscale$(v
 
 TABLES := $(ANA)/points.tsv $(ANA)/realizations.tsv $(ANA)/zero.tsv $(ANA)/muscale.tsv $(ALT_TABLES)
 
-# Figures: each script reads only tables.  Fig. 2 is drawn at the paper's
-# p = 2e-5 when the scene has it, else at the scene's lowest pressure.
+# Figures: each script reads only tables; their PDFs carry no date
+# (pipeline/pdf_nodate.sh), so the same tables give the same bytes.
+# (FIG2_P, FIG2_SC_MUS: above, with the point rules)
 FIGDIR   := $(ANA)/figures
 FIG_DEPS := figures/common.gp figures/distinct.gp figures/header.gp
-FIG2_P   := $(if $(filter 2e-5,$(SCENE_PS)),2e-5,$(lastword $(SCENE_PS)))
-FIG2_SC_MUS := $(filter 0.001 0.316 1,$(SCENE_MUS))
-FIG2_SC_MUS := $(if $(FIG2_SC_MUS),$(FIG2_SC_MUS),$(wordlist 1,3,$(SCENE_MUS)))
 FIG2_CM_MUS := $(filter 1 0.316 0.1 0.0316 0.01 0.00316 0.001,$(SCENE_MUS))
 FIG2_CM_MUS := $(if $(FIG2_CM_MUS),$(FIG2_CM_MUS),$(SCENE_MUS))
 # (point.tsv for time: cm.tsv and scatter.tsv are made with it)
@@ -183,14 +238,18 @@ $(FIGDIR):
 	mkdir -p $@
 $(FIGDIR)/fig1.pdf $(FIGDIR)/fig1.png &: figures/fig1.gp $(FIG_DEPS) $(ANA)/points.tsv $(ANA)/zero.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig1 $(ANA)/points.tsv $(ANA)/zero.tsv 3e-4
+	pipeline/pdf_nodate.sh $(FIGDIR)/fig1.pdf
 $(FIGDIR)/fig2.pdf $(FIGDIR)/fig2.png &: figures/fig2.gp $(FIG_DEPS) $(FIG2_IN) | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig2 \
 	  "$(foreach m,$(FIG2_SC_MUS),$(m):$(call apt,$(m),$(FIG2_P))/scatter.tsv)" \
 	  "$(foreach m,$(FIG2_CM_MUS),$(m):$(call apt,$(m),$(FIG2_P))/cm.tsv)" $(FIG2_P)
+	pipeline/pdf_nodate.sh $(FIGDIR)/fig2.pdf
 $(FIGDIR)/fig3.pdf $(FIGDIR)/fig3.png &: figures/fig3.gp $(FIG_DEPS) $(ANA)/points.tsv $(ANA)/zero.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig3 $(ANA)/points.tsv $(ANA)/zero.tsv
+	pipeline/pdf_nodate.sh $(FIGDIR)/fig3.pdf
 $(FIGDIR)/fig4.pdf $(FIGDIR)/fig4.png &: figures/fig4.gp $(FIG_DEPS) $(ANA)/zero.tsv $(ANA)/muscale.tsv | $(FIGDIR) $(PROGRESS)
 	$(STEP) gnuplot $@ -- gnuplot -c $< $(FIGDIR)/fig4 $(ANA)/zero.tsv $(ANA)/muscale.tsv
+	pipeline/pdf_nodate.sh $(FIGDIR)/fig4.pdf
 
 FIGURES := $(foreach f,1 2 3 4,$(FIGDIR)/fig$(f).pdf $(FIGDIR)/fig$(f).png)
 
@@ -229,10 +288,9 @@ $(OUT)/points/%.png $(OUT)/points/%.pdf: $(OUT)/points/%.disks.tsv $(OUT)/points
 # make status: packings done (their file there, their last event a finish),
 # running, failed; with SLURM=1 also queued, from squeue/sacct where they
 # answer (pipeline/slurm-status.sh), else from the event log.
-N_PACKINGS := $(words $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS)))
 status: $(BIN)/jam_log
-	@$(if $(filter 1,$(SLURM)),pipeline/slurm-status.sh $(BIN)/jam_log $(EVENTS) $(N_PACKINGS),\
-	  $(BIN)/jam_log status --events $(EVENTS) --expect $(N_PACKINGS))
+	@$(if $(filter 1,$(SLURM)),pipeline/slurm-status.sh $(BIN)/jam_log $(EVENTS) $(N_PACKINGS) $(N_FROM_LEDGER),\
+	  $(BIN)/jam_log status --events $(EVENTS) --expect $(N_PACKINGS) --ledger $(N_FROM_LEDGER))
 # make plan: the scene's CPU and wall time predicted from every event log
 # under DATA (all scenes run so far), most expensive points first.
 PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# slurm-status.sh JAM_LOG EVENTS EXPECT — `make status SLURM=1`: asks the
+# slurm-status.sh JAM_LOG EVENTS EXPECT [LEDGER] — `make status SLURM=1`: asks the
 # scheduler about this user's jobs (sacct for the ended ones, where
 # accounting is on; squeue for the queued and running ones) and hands the
 # answer to `jam_log status --slurm --jobs`, which counts queued, running,
 # done and failed packings from it and the event log.  When neither
 # answers, the counts come from the event log alone, and the line says so.
+# LEDGER packings of the results ledger, not simulated here, count as done.
 set -u
-[ $# -eq 3 ] || { echo "usage: pipeline/slurm-status.sh JAM_LOG EVENTS EXPECT" >&2; exit 2; }
-jam_log=$1 events=$2 expect=$3
+[ $# -eq 3 ] || [ $# -eq 4 ] || { echo "usage: pipeline/slurm-status.sh JAM_LOG EVENTS EXPECT [LEDGER]" >&2; exit 2; }
+jam_log=$1 events=$2 expect=$3 ledger=${4:-0}
 user=$(id -un)
 jobs=$(mktemp "${TMPDIR:-/tmp}/slurm-status.XXXXXX") || exit 4
 trap 'rm -f "$jobs"' EXIT
@@ -26,9 +27,9 @@ else
   why="squeue: $(printf '%s\n' "$out" | head -1)"
 fi
 if [ -n "${why:-}" ] && [ -z "$source" ]; then
-  "$jam_log" status --events "$events" --expect "$expect" --slurm \
+  "$jam_log" status --events "$events" --expect "$expect" --ledger "$ledger" --slurm \
     --queue-source "the event log; $why"
 else
-  "$jam_log" status --events "$events" --expect "$expect" --slurm --jobs "$jobs" \
+  "$jam_log" status --events "$events" --expect "$expect" --ledger "$ledger" --slurm --jobs "$jobs" \
     --queue-source "$source${why:+; $why}"
 fi

@@ -121,6 +121,10 @@ void jam_aggregate_write_scatter(jam_tsv_writer *w, int n, char **in,
     jam_tsv_comment(w, "samples: %ld of %ld network contacts%s", pt->n_scatter,
                     pt->scatter_total,
                     pt->n_scatter < pt->scatter_total ? " (evenly strided)" : "");
+    if (pt->n_pooled > pt->scatter_total)
+        jam_tsv_comment(w, "not kept: the samples of %ld network contacts (statistics "
+                        "restored from a results ledger, which keeps them only where "
+                        "Fig. 2a uses the point)", pt->n_pooled - pt->scatter_total);
     const char *names[2] = {"fn", "ft_mu"};
     const char *docs[2] = {
         "1, F_n / <F_n>, <F_n> over the network contacts of the same packing",

@@ -11,6 +11,7 @@
 #include <hdf5.h>
 
 #include "h5util.h"
+#include "tsv.h"
 
 const double jam_contact_stats_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4};
 const char *const jam_contact_stats_eps_name[JAM_CS_NEPS] = {"1e-8", "1e-6", "1e-4"};
@@ -33,6 +34,7 @@ void jam_contact_stats_free(jam_contact_stats *st)
     free(st->fn_norm);
     free(st->ft_mu_norm);
     free(st->rattler);
+    free(st->m_count);
     memset(st, 0, sizeof *st);
 }
 
@@ -310,6 +312,32 @@ void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]
     memcpy(row, v, sizeof v);
 }
 
+const char *const jam_contact_stats_diag_name[JAM_CS_NDIAG] = {
+    "n_contacts_input", "n_weak", "rattler_rounds", "N_m_nm_eps", "n_over_cone", "iso_ok",
+    "mean_fn_all", "max_m", "iso_bound", "iso_margin"};
+
+void jam_contact_stats_diag(const jam_contact_stats *st, double v[JAM_CS_NDIAG])
+{
+    double d[JAM_CS_NDIAG] = {st->nc_all, st->n_weak, st->rattler_rounds, st->n_m_nm,
+                              st->n_over_cone, st->iso_ok, st->mean_fn_all, st->max_m,
+                              st->iso_bound, st->iso_margin};
+    memcpy(v, d, sizeof d);
+}
+
+void jam_contact_stats_set_diag(jam_contact_stats *st, const double v[JAM_CS_NDIAG])
+{
+    st->nc_all = (int)v[0];
+    st->n_weak = (int)v[1];
+    st->rattler_rounds = (int)v[2];
+    st->n_m_nm = (int)v[3];
+    st->n_over_cone = (int)v[4];
+    st->iso_ok = (int)v[5];
+    st->mean_fn_all = v[6];
+    st->max_m = v[7];
+    st->iso_bound = v[8];
+    st->iso_margin = v[9];
+}
+
 /* ---- HDF5 file -------------------------------------------------------- */
 
 #define TRY(expr) do { if ((s = (expr)) != JAM_OK) goto done; } while (0)
@@ -397,23 +425,27 @@ static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *i
         TRY(write_scalar(sc, jam_contact_stats_col_name[k], row[k]));
 
     GROUP(diag, f, "diagnostics");
-    TRY(jam_h5_attr_int(diag, "n_contacts_input", st->nc_all));
-    TRY(jam_h5_attr_dbl(diag, "mean_fn_all", st->mean_fn_all));
-    TRY(jam_h5_attr_int(diag, "n_weak", st->n_weak));
-    TRY(jam_h5_attr_int(diag, "rattler_rounds", st->rattler_rounds));
-    TRY(jam_h5_attr_int(diag, "N_m_nm_eps", st->n_m_nm));
-    TRY(jam_h5_attr_int(diag, "n_over_cone", st->n_over_cone));
-    TRY(jam_h5_attr_dbl(diag, "max_m", st->max_m));
-    TRY(jam_h5_attr_dbl(diag, "iso_bound", st->iso_bound));
-    TRY(jam_h5_attr_dbl(diag, "iso_margin", st->iso_margin));
-    TRY(jam_h5_attr_int(diag, "iso_ok", st->iso_ok));
+    double dv[JAM_CS_NDIAG];
+    jam_contact_stats_diag(st, dv);
+    for (int k = 0; k < JAM_CS_NDIAG; k++)
+        TRY(k < JAM_CS_NDIAG_INT ? jam_h5_attr_int(diag, jam_contact_stats_diag_name[k], (long)dv[k])
+                                 : jam_h5_attr_dbl(diag, jam_contact_stats_diag_name[k], dv[k]));
 
     GROUP(net, f, "network");
-    TRY(jam_h5_write_int(net, "contact_index", st->net_index, st->n_c, 1));
-    TRY(jam_h5_write_dbl(net, "m", st->m, st->n_c, 1));
-    TRY(jam_h5_write_dbl(net, "fn_norm", st->fn_norm, st->n_c, 1));
-    TRY(jam_h5_write_dbl(net, "ft_mu_norm", st->ft_mu_norm, st->n_c, 1));
-
+    if (st->m_count) {
+        /* the summary form (contact_stats.h): counts instead of contacts */
+        TRY(jam_h5_attr_int(net, "m_count_bins", st->m_count_bins));
+        TRY(jam_h5_write_dbl(net, "m_count", st->m_count, st->m_count_bins + 1, 1));
+    } else {
+        TRY(jam_h5_write_int(net, "contact_index", st->net_index, st->n_c, 1));
+        TRY(jam_h5_write_dbl(net, "m", st->m, st->n_c, 1));
+    }
+    if (st->fn_norm) {
+        TRY(jam_h5_write_dbl(net, "fn_norm", st->fn_norm, st->n_c, 1));
+        TRY(jam_h5_write_dbl(net, "ft_mu_norm", st->ft_mu_norm, st->n_c, 1));
+    }
+    if (!st->rattler)
+        goto done;
     GROUP(parts, f, "particles");
     ratt = malloc((size_t)(st->n > 0 ? st->n : 1) * sizeof *ratt);
     if (!ratt) {
@@ -459,12 +491,77 @@ static jam_status as_count(double v, const char *what, int *out)
     return JAM_OK;
 }
 
+jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double row[JAM_CS_NCOLS])
+{
+    jam_status s = JAM_OK;
+    st->mu = row[0];
+    st->p_target = row[1];
+    st->realization = (long)row[2];
+    st->converged = row[3] != 0;
+    TRY(as_count(row[4], "N", &st->n));
+    TRY(as_count(row[5], "N_i", &st->n_i));
+    TRY(as_count(row[6], "N_c", &st->n_c));
+    TRY(as_count(row[7], "N_rattlers", &st->n_rattlers));
+    st->z = row[8];
+    st->n_m = row[9];
+    st->rattler_fraction = row[10];
+    st->phi_pR = row[11];
+    st->phi_mR = row[12];
+    st->pressure = row[13];
+    st->mean_fn = row[14];
+    for (int e = 0; e < JAM_CS_NEPS; e++)
+        TRY(as_count(row[15 + e], jam_contact_stats_col_name[15 + e], &st->n_m_count[e]));
+    if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0)
+        s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
+                     st->n, st->n_i, st->n_rattlers);
+done:
+    return s;
+}
+
+/* The network arrays of the summary form (contact_stats.h): the counts,
+ * and the scatter samples where kept. */
+static jam_status read_summary(hid_t f, jam_contact_stats *st)
+{
+    jam_status s = JAM_OK;
+    long bins;
+    int rows, cols;
+    hid_t net = H5Gopen2(f, "network", H5P_DEFAULT);
+    if (net < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "group /network missing");
+    TRY(jam_h5_get_attr_int(net, "m_count_bins", &bins));
+    if (bins < 2 || bins > 1000000) {
+        s = JAM_FAIL(JAM_ERR_INPUT, "/network@m_count_bins = %ld is not a bin count", bins);
+        goto done;
+    }
+    st->m_count_bins = (int)bins;
+    if (!(st->m_count = malloc((size_t)(bins + 1) * sizeof *st->m_count))) {
+        s = JAM_FAIL(JAM_ERR_NOMEM, "mobilisation counts");
+        goto done;
+    }
+    TRY(jam_h5_read_dbl(f, "/network/m_count", st->m_count, (int)bins + 1, 1));
+    if (H5Lexists(net, "fn_norm", H5P_DEFAULT) <= 0)
+        goto done;
+    TRY(jam_h5_read_dims(f, "/network/fn_norm", &rows, &cols));
+    size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
+    st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
+    st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
+    if (!st->fn_norm || !st->ft_mu_norm) {
+        s = JAM_FAIL(JAM_ERR_NOMEM, "scatter samples");
+        goto done;
+    }
+    TRY(jam_h5_read_dbl(f, "/network/fn_norm", st->fn_norm, st->n_c, 1));
+    TRY(jam_h5_read_dbl(f, "/network/ft_mu_norm", st->ft_mu_norm, st->n_c, 1));
+done:
+    H5Gclose(net);
+    return s;
+}
+
 static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
 {
     jam_status s = JAM_OK;
     hid_t sc = -1, diag = -1;
     int *ratt = NULL;
-    double row[JAM_CS_NCOLS];
+    double row[JAM_CS_NCOLS], dv[JAM_CS_NDIAG];
     long v;
 
     TRY(jam_h5_check_format(f, path, JAM_STATS_FORMAT, JAM_STATS_VERSION));
@@ -483,50 +580,27 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     }
     for (int k = 0; k < JAM_CS_NCOLS; k++)
         TRY(read_scalar(sc, jam_contact_stats_col_name[k], &row[k]));
-    st->mu = row[0];
-    st->p_target = row[1];
-    st->realization = (long)row[2];
-    st->converged = row[3] != 0;
-    TRY(as_count(row[4], "N", &st->n));
-    TRY(as_count(row[5], "N_i", &st->n_i));
-    TRY(as_count(row[6], "N_c", &st->n_c));
-    TRY(as_count(row[7], "N_rattlers", &st->n_rattlers));
-    st->z = row[8];
-    st->n_m = row[9];
-    st->rattler_fraction = row[10];
-    st->phi_pR = row[11];
-    st->phi_mR = row[12];
-    st->pressure = row[13];
-    st->mean_fn = row[14];
-    for (int e = 0; e < JAM_CS_NEPS; e++)
-        TRY(as_count(row[15 + e], jam_contact_stats_col_name[15 + e], &st->n_m_count[e]));
-    if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0) {
-        s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
-                     st->n, st->n_i, st->n_rattlers);
-        goto done;
-    }
+    TRY(jam_contact_stats_set_row(st, row));
 
     diag = H5Gopen2(f, "diagnostics", H5P_DEFAULT);
     if (diag < 0) {
         s = JAM_FAIL(JAM_ERR_INPUT, "group /diagnostics missing");
         goto done;
     }
-    TRY(jam_h5_get_attr_int(diag, "n_contacts_input", &v));
-    st->nc_all = (int)v;
-    TRY(jam_h5_get_attr_dbl(diag, "mean_fn_all", &st->mean_fn_all));
-    TRY(jam_h5_get_attr_int(diag, "n_weak", &v));
-    st->n_weak = (int)v;
-    TRY(jam_h5_get_attr_int(diag, "rattler_rounds", &v));
-    st->rattler_rounds = (int)v;
-    TRY(jam_h5_get_attr_int(diag, "N_m_nm_eps", &v));
-    st->n_m_nm = (int)v;
-    TRY(jam_h5_get_attr_int(diag, "n_over_cone", &v));
-    st->n_over_cone = (int)v;
-    TRY(jam_h5_get_attr_dbl(diag, "max_m", &st->max_m));
-    TRY(jam_h5_get_attr_dbl(diag, "iso_bound", &st->iso_bound));
-    TRY(jam_h5_get_attr_dbl(diag, "iso_margin", &st->iso_margin));
-    TRY(jam_h5_get_attr_int(diag, "iso_ok", &v));
-    st->iso_ok = (int)v;
+    for (int k = 0; k < JAM_CS_NDIAG; k++) {
+        if (k < JAM_CS_NDIAG_INT) {
+            TRY(jam_h5_get_attr_int(diag, jam_contact_stats_diag_name[k], &v));
+            dv[k] = (double)v;
+        } else {
+            TRY(jam_h5_get_attr_dbl(diag, jam_contact_stats_diag_name[k], &dv[k]));
+        }
+    }
+    jam_contact_stats_set_diag(st, dv);
+    if (H5Lexists(f, "network", H5P_DEFAULT) > 0 &&
+        H5Lexists(f, "/network/m_count", H5P_DEFAULT) > 0) {
+        s = read_summary(f, st);
+        goto done;
+    }
 
     size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
     st->net_index = malloc(m1 * sizeof *st->net_index);
@@ -632,4 +706,28 @@ double jam_contact_stats_mhist_upper(const gsl_histogram *h, size_t k)
     double lo, hi;
     gsl_histogram_get_range(h, k, &lo, &hi);
     return hi;
+}
+
+/* ---- one-row table ------------------------------------------------------ */
+
+jam_status jam_contact_stats_write_tsv(const char *path, const char *input,
+                                       const char *code_version, const jam_contact_stats *st)
+{
+    jam_tsv_writer w = {0};
+    jam_status s = jam_tsv_open(&w, path);
+    if (s)
+        return s;
+    jam_tsv_comment(&w, "tool: jam_extract");
+    jam_tsv_comment(&w, "code_version: %s", code_version);
+    jam_tsv_input(&w, "inputs", input, "");
+    jam_tsv_comment(&w, "weak_cut: %.10g (relative to mean F_n over all contacts, "
+                    "before any removal)", st->par.weak_cut);
+    jam_tsv_comment(&w, "z_min: %d (iterative rattler removal)", st->par.z_min);
+    jam_tsv_comment(&w, "nm_eps: %.10g (n_m counts m >= 1 - nm_eps)", st->par.nm_eps);
+    jam_tsv_comment(&w, "iso_tol: %.10g", st->par.iso_tol);
+    jam_tsv_columns(&w, JAM_CS_NCOLS, jam_contact_stats_col_name, jam_contact_stats_col_doc);
+    double row[JAM_CS_NCOLS];
+    jam_contact_stats_row(st, row);
+    jam_tsv_row(&w, row);
+    return jam_tsv_commit(&w);
 }

@@ -88,6 +88,15 @@ typedef struct {
     double *ft_mu_norm;        /* signed F_t / (mu mean_fn)                  */
     /* per particle (length n) */
     unsigned char *rattler;    /* 1 if removed                               */
+
+    /* The summary form of a statistics file restored from a results ledger
+     * (src/lib/ledger.h): the mobilisations only as counts on the grid of
+     * jam_contact_stats_mhist_alloc(m_count_bins, par.nm_eps), m_count_bins
+     * + 1 of them; then net_index, m and rattler are NULL, and fn_norm,
+     * ft_mu_norm too unless the record kept the Fig. 2a samples.  NULL and 0
+     * in a file jam_extract wrote. */
+    double *m_count;
+    int m_count_bins;
 } jam_contact_stats;
 
 /* Analyse one packing.  `name` (the input file, may be NULL) names the input
@@ -103,6 +112,22 @@ void jam_contact_stats_free(jam_contact_stats *st);
 extern const char *const jam_contact_stats_col_name[JAM_CS_NCOLS];
 extern const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS];
 void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]);
+/* The inverse: the scalars of ST from a row (counts checked: JAM_ERR_INPUT
+ * naming the column). */
+jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double row[JAM_CS_NCOLS]);
+
+/* The /diagnostics attributes, by name: integer ones first. */
+#define JAM_CS_NDIAG 10
+#define JAM_CS_NDIAG_INT 6
+extern const char *const jam_contact_stats_diag_name[JAM_CS_NDIAG];
+void jam_contact_stats_diag(const jam_contact_stats *st, double v[JAM_CS_NDIAG]);
+void jam_contact_stats_set_diag(jam_contact_stats *st, const double v[JAM_CS_NDIAG]);
+
+/* The one-row table of FORMATS.md 2 (jam_extract --tsv), written and
+ * committed atomically; INPUT names the packing as the table's
+ * provenance, CODE_VERSION the code that analysed it. */
+jam_status jam_contact_stats_write_tsv(const char *path, const char *input,
+                                       const char *code_version, const jam_contact_stats *st);
 
 /* HDF5 file.  jam_contact_stats_write is atomic (PATH.tmp.<pid>, fsync, rename) and
  * reproducible (no object times).  `input` is recorded as provenance (the

@@ -310,6 +310,7 @@ void jam_event_summary_print_status(FILE *out, const jam_event_summary *s,
 {
     fprintf(out, "packings: %d done", c->done);
     if (expect >= 0) fprintf(out, " of %ld", expect);
+    if (c->from_ledger) fprintf(out, " (%d from the ledger)", c->from_ledger);
     if (slurm)
         fprintf(out, ", %d queued, %d running, %d failed", c->queued, c->running, c->failed);
     else
@@ -339,8 +340,9 @@ void jam_event_summary_print_status(FILE *out, const jam_event_summary *s,
     if (c->gone)
         fprintf(out, "%d job(s) left the queue without logging their end (time limit, memory, "
                 "node?): see sacct -j ID and the job log\n", c->gone);
-    if (c->done > 0 && expect > c->done) {
-        double mean = c->wall_done / c->done, left = (double)(expect - c->done) * mean;
+    int simulated = c->done - c->from_ledger;
+    if (simulated > 0 && expect > c->done) {
+        double mean = c->wall_done / simulated, left = (double)(expect - c->done) * mean;
         int par = c->running > 0 ? c->running : 1;
         fprintf(out, "mean %.1f s wall per packing; ETA %.0f s at %d in parallel\n", mean,
                 left / par, par);

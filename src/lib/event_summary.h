@@ -88,6 +88,8 @@ int jam_event_summary_packing_exists(const char *target, const char *logdir);
 
 typedef struct {
     int done, queued, running, failed, missing, unconverged, gone;
+    int from_ledger;      /* of the done ones: records of the results ledger,
+                             not simulated here (jam_log status --ledger) */
     double wall_done;     /* wall seconds of the done packings */
 } jam_event_summary_counts;
 

@@ -136,6 +136,29 @@ static jam_status check_same(const item *ref, const item *it)
     return JAM_OK;
 }
 
+/* A packing's mobilisations into the pooled histogram: its contacts, or
+ * the counts of a statistics file restored from a results ledger, which
+ * must be on the same grid (the sums of whole counts are exact, so both
+ * give the same bins). */
+static jam_status add_mobilisation(gsl_histogram *h, const jam_contact_stats *st,
+                                   const char *path)
+{
+    if (!st->m_count) {
+        jam_contact_stats_mhist_add(h, st->m, st->n_c);
+        return JAM_OK;
+    }
+    if ((size_t)st->m_count_bins + 1 != gsl_histogram_bins(h))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s: holds the mobilisations as counts in %d bins; "
+                        "the aggregation asks for %zu (--bins)", path,
+                        st->m_count_bins, gsl_histogram_bins(h) - 1);
+    for (size_t k = 0; k < gsl_histogram_bins(h); k++) {
+        double lo, hi;
+        gsl_histogram_get_range(h, k, &lo, &hi);
+        gsl_histogram_accumulate(h, lo, st->m_count[k]);
+    }
+    return JAM_OK;
+}
+
 static char *dup_or_null(const char *s) { return s ? strdup(s) : NULL; }
 
 jam_status jam_point_stats_aggregate(int n, const char *const *paths,
@@ -210,8 +233,8 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
                                st->rattler_fraction, st->pressure};
         for (int j = 0; j < JAM_PS_NX; j++)
             xbuf[(size_t)j * n + r] = v[j];
-        if (pt->mobilisation_defined)
-            jam_contact_stats_mhist_add(pt->mhist, st->m, st->n_c);
+        if (pt->mobilisation_defined && (s = add_mobilisation(pt->mhist, st, it[i].path)))
+            goto done;
         pt->n_pooled += st->n_c;
         pt->n_m_pooled += st->n_m_nm;
     }
@@ -230,7 +253,12 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
 
     /* Scatter: every network contact of every used packing, or, if capped,
      * an evenly strided subset (deterministic, spread over all packings). */
-    pt->scatter_total = pt->n_pooled;
+    /* (a statistics file restored from a ledger carries no samples unless
+     * a figure uses its point: src/lib/ledger.h) */
+    pt->scatter_total = 0;
+    for (int i = 0; i < n; i++)
+        if (it[i].st.converged && it[i].st.fn_norm)
+            pt->scatter_total += it[i].st.n_c;
     pt->n_scatter = pt->scatter_total;
     if (par->scatter_max > 0 && pt->n_scatter > par->scatter_max)
         pt->n_scatter = par->scatter_max;
@@ -244,7 +272,7 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
     long g = 0, next = 0, k = 0;   /* g: pooled index, k: samples taken */
     for (int i = 0; i < n && k < pt->n_scatter; i++) {
         const jam_contact_stats *st = &it[i].st;
-        if (!st->converged)
+        if (!st->converged || !st->fn_norm)
             continue;
         for (int c = 0; c < st->n_c && k < pt->n_scatter; c++, g++)
             if (g == next) {

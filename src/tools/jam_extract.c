@@ -70,33 +70,11 @@ static void warnings(const char *in, const jam_contact_stats *st)
                 st->mobilisation_defined ? "2" : "4");
 }
 
-static jam_status write_tsv(jam_tsv_writer *w, const char *path, const char *in,
-                            const jam_contact_stats *st)
-{
-    jam_status s = jam_tsv_open(w, path);
-    if (s)
-        return s;
-    jam_tsv_comment(w, "tool: jam_extract");
-    jam_tsv_comment(w, "code_version: %s", jam_code_version());
-    jam_tsv_input(w, "inputs", in, "");
-    jam_tsv_comment(w, "weak_cut: %.10g (relative to mean F_n over all contacts, "
-                    "before any removal)", st->par.weak_cut);
-    jam_tsv_comment(w, "z_min: %d (iterative rattler removal)", st->par.z_min);
-    jam_tsv_comment(w, "nm_eps: %.10g (n_m counts m >= 1 - nm_eps)", st->par.nm_eps);
-    jam_tsv_comment(w, "iso_tol: %.10g", st->par.iso_tol);
-    jam_tsv_columns(w, JAM_CS_NCOLS, jam_contact_stats_col_name, jam_contact_stats_col_doc);
-    double row[JAM_CS_NCOLS];
-    jam_contact_stats_row(st, row);
-    jam_tsv_row(w, row);
-    return JAM_OK;
-}
-
 static jam_status run(const char *in, const char *out, const char *tsv,
                       const jam_contact_stats_params *par, int have_real, long real)
 {
     jam_packing pk;
     jam_contact_stats st;
-    jam_tsv_writer w = {0};
     memset(&st, 0, sizeof st);
 
     jam_status s = jam_packing_read(in, &pk);
@@ -117,13 +95,8 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     /* The table is committed first and the HDF5 file (the Make target) last,
      * and the table is removed again if the HDF5 file cannot be written: a
      * kill or an error never leaves the target without its table. */
-    if (tsv) {
-        s = write_tsv(&w, tsv, in, &st);
-        if (!s)
-            s = jam_tsv_commit(&w);
-        if (s)
-            goto done;
-    }
+    if (tsv && (s = jam_contact_stats_write_tsv(tsv, in, jam_code_version(), &st)) != JAM_OK)
+        goto done;
     /* the packing as seen from the statistics' folder: not where the data
      * folder lies (FORMATS.md 2) */
     char in_rel[PATH_MAX];
@@ -135,8 +108,6 @@ static jam_status run(const char *in, const char *out, const char *tsv,
     }
     warnings(in, &st);
 done:
-    if (s && w.tmp)
-        jam_tsv_abort(&w);
     jam_contact_stats_free(&st);
     jam_packing_free(&pk);
     return s;
