@@ -93,7 +93,13 @@ LEDGER_DIR ?= results/$(SCENE)/ledger
 LEDGER_ON  := $(if $(LEDGER_DIR),$(wildcard $(LEDGER_DIR)/LEDGER))
 SIM_SHORT  := $(shell printf %.16s '$(SIM_HASH)')
 ifneq ($(LEDGER_ON),)
+# (include, not -include: a ledger jam_ledger list refuses stops the run;
+# a planning dry run takes the list as it is)
+ifdef JAM_PLANNING
 -include $(OUT)/ledger.mk
+else
+include $(OUT)/ledger.mk
+endif
 ifndef JAM_PLANNING
 $(OUT)/ledger.mk: $(LEDGER_DIR)/LEDGER $(wildcard $(LEDGER_DIR)/r*.tsv) $(BIN)/jam_ledger
 	mkdir -p $(@D)

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# ledger.sh — the results ledger (pipeline/ledger.mk, FORMATS.md 10) on the
+# tiny scene:
+#  - exact merging: r00 made in one data folder (recorded by `make ledger`),
+#    r01 in another (appended as each packing is extracted); a fresh data
+#    folder then makes every table and figure from the ledger, simulating
+#    nothing and saying so, byte for byte those of one run of both, and the
+#    C(m) tables of every point and the Fig. 2a samples too; `make status`
+#    counts the records as done;
+#  - with part of the data local, only what neither has is simulated, and
+#    the tables are again the same;
+#  - the gate: code the head does not admit may not append (exit 1, naming
+#    check-results); `make check-results` re-simulates a sample and the
+#    costliest packing, finds them the same and admits the code; a record
+#    that differs from its re-simulation is named and refused;
+#  - a damaged record (checksum), a duplicated one and a malformed block are
+#    errors that name the record; nothing is restored then.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/check.sh"
+scratch ledger
+mk_scene=tiny
+L=$root/ledger
+same_outputs() {   # same_outputs DIR_A DIR_B: every table and figure
+  local f
+  for f in points.tsv realizations.tsv zero.tsv zero_all.tsv zero_p5e-4.tsv muscale.tsv \
+           muscale_all.tsv muscale_p5e-4.tsv figures/fig1.pdf figures/fig1.png figures/fig2.pdf \
+           figures/fig2.png figures/fig3.pdf figures/fig3.png figures/fig4.pdf figures/fig4.png; do
+    cmp -s "$1/tiny/$f" "$2/tiny/$f" || { echo "  differs: $f"; return 1; }
+  done
+}
+
+mk -j2 DATA="$root/one" LEDGER_DIR= figures tables > "$root/one.log" 2>&1
+check "one run of both realizations (no ledger)" '[ $? -eq 0 ] || tail -5 "$root/one.log"'
+
+mk -j2 DATA="$root/a" LEDGER_DIR="$L" REALIZATIONS=1 tables > "$root/a.log" 2>&1 &&
+  mk DATA="$root/a" LEDGER_DIR="$L" ledger > "$root/a_ledger.log" 2>&1
+check "r00 in data folder a, recorded by make ledger" \
+  '[ $? -eq 0 ] && grep -q "the 12 local packings are recorded" "$root/a_ledger.log"'
+check "...the ledger's head admits this code, its block holds 12 records" \
+  '[ "$(grep -c "^admit" "$L/LEDGER")" -eq 1 ] && [ "$(grep -vc "^#" "$L/r00.tsv")" -eq 13 ]'
+targets=$(cd "$root/one" && find tiny -name r01.stats.h5 | sort | sed "s|^|$root/b/|")
+# shellcheck disable=SC2086
+mk -j2 DATA="$root/b" LEDGER_DIR="$L" $targets > "$root/b.log" 2>&1
+check "r01 in data folder b, each appended as it is extracted" \
+  '[ $? -eq 0 ] && [ "$(grep -vc "^#" "$L/r01.tsv")" -eq 13 ] && [ -z "$(find "$root/b" -name "r00*")" ]'
+
+mk -j2 DATA="$root/c" LEDGER_DIR="$L" figures tables > "$root/c.log" 2>&1
+check "a fresh data folder: tables and figures from the ledger" '[ $? -eq 0 ] || tail -5 "$root/c.log"'
+check "...simulating nothing, and saying so" \
+  'grep -q "24 packings from the ledger, 0 simulated, 0 local" "$root/c.log" && [ -z "$(find "$root/c" -name "r0?.h5")" ]'
+check "...every table and figure the same bytes as one run of both" 'same_outputs "$root/one" "$root/c"'
+check "...the C(m) table of every point too" \
+  'for d in "$root"/one/tiny/points/*/*; do cmp -s "$d/cm.tsv" "${d/\/one\//\/c\/}/cm.tsv" || exit 1; done'
+check "...and the Fig. 2a samples (mu = 0.001, 1 at p = 1e-4)" \
+  'for m in 0.001 1; do cmp -s "$root/one/tiny/points/mu_$m/p_1e-4/scatter.tsv" "$root/c/tiny/points/mu_$m/p_1e-4/scatter.tsv" || exit 1; done'
+mk DATA="$root/c" LEDGER_DIR="$L" figures tables > "$root/c2.log" 2>&1
+check "...a rerun with nothing to do prints nothing" '[ ! -s "$root/c2.log" ]'
+mk DATA="$root/c" LEDGER_DIR="$L" status > "$root/status.log" 2>&1
+check "make status counts the records as done" 'grep -q "^packings: 24 done of 24 (24 from the ledger)" "$root/status.log"'
+
+# Part local: the ledger holds r00 only, the data folder one r01 packing.
+L2=$root/ledger2
+mkdir -p "$L2" && cp "$L/LEDGER" "$L/r00.tsv" "$L2/"
+# (the packing copied after its point's stamp is made: an older one is remade)
+mk DATA="$root/e" LEDGER_DIR="$L2" "$root/e/tiny/grid.mk" > /dev/null 2>&1
+cp "$root/one/tiny/points/mu_0.1/p_1e-3/r01.h5" "$root/e/tiny/points/mu_0.1/p_1e-3/"
+mk -j2 DATA="$root/e" LEDGER_DIR="$L2" figures tables > "$root/e.log" 2>&1
+check "part local: only what neither has is simulated" \
+  '[ $? -eq 0 ] && grep -q "12 packings from the ledger, 11 simulated, 1 local" "$root/e.log" &&
+   [ "$(grep -c "^\[.*\] simulate" "$root/e.log")" -eq 11 ]'
+check "...the same bytes again" 'same_outputs "$root/one" "$root/e"'
+check "...and the 12 packings it made (or had) appended to the ledger" '[ "$(grep -vc "^#" "$L2/r01.tsv")" -eq 13 ]'
+
+# The gate: a head that admits other code only.
+L3=$root/ledger3
+cp -r "$L" "$L3"
+sed -i 's/^admit\tsrc-[0-9a-f]*/admit\tsrc-000000000000/' "$L3/LEDGER"
+rm "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5"
+mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate.log" 2>&1
+check "code the head does not admit may not append (refused, naming check-results)" \
+  '[ $? -ne 0 ] && grep -q "refused: .*does not admit code" "$root/gate.log" && grep -q "make check-results" "$root/gate.log"'
+mk DATA="$root/f" LEDGER_DIR="$L3" CHECK_COUNT=3 CHECK_SEED=7 check-results > "$root/check.log" 2>&1
+check "make check-results: 3 at random and the costliest re-simulated, all the same" \
+  '[ $? -eq 0 ] && grep -q "^check-results: 4 packings re-simulated, all the same" "$root/check.log"'
+check "...the sample is seeded (the same choice again)" \
+  '[ "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" = "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" ]'
+check "...and this code is admitted" 'grep -q "^admit.*check-results: 4 re-simulated packings" "$L3/LEDGER"'
+mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate2.log" 2>&1
+check "...which may then append" '[ $? -eq 0 ] || tail -3 "$root/gate2.log"'
+
+# A record that is not what its packing gives (a well-formed row, checksum
+# and all, with another content checksum) is named by check-results.
+L4=$root/ledger4 pk=points/mu_0.1/p_1e-3/r00.h5
+"$BUILD/bin/jam_ledger" append "$L4" --scene tiny --simulator x --path "$pk" \
+  --stats "$root/a/tiny/${pk%.h5}.stats.h5" --tsv "$root/a/tiny/${pk%.h5}.stats.tsv" \
+  --packing "$root/a/tiny/$pk" --content "$(printf '0%.0s' {1..64})" --stamp \
+  "$(sha256sum < "$root/a/tiny/points/mu_0.1/p_1e-3/stamp.txt" | cut -c1-16)"
+mk DATA="$root/g" LEDGER_DIR="$L4" check-results > "$root/check4.log" 2>&1
+check "check-results names the first packing that differs and admits nothing" \
+  '[ $? -ne 0 ] && grep -q "first packing that differs: $pk" "$root/check4.log" &&
+   grep -q "packing content 0000000000000000... differs" "$root/check4.log" && [ "$(grep -c "^admit" "$L4/LEDGER")" -eq 1 ]'
+
+# Damaged, duplicated, malformed: errors that name the record.
+L5=$root/ledger5
+cp -r "$L" "$L5"
+sed -i '/^points\/mu_0.1\/p_1e-3\/r00.h5/s/\t64\t/\t65\t/' "$L5/r00.tsv"
+mk DATA="$root/h" LEDGER_DIR="$L5" tables > "$root/bad.log" 2>&1
+check "a record edited by hand: its checksum disagrees, named, nothing restored" \
+  '[ $? -ne 0 ] && grep -q "r00.tsv:[0-9]*: record points/mu_0.1/p_1e-3/r00.h5: its checksum .* disagrees" "$root/bad.log" &&
+   [ -z "$(find "$root/h" -name "*.stats.*")" ]'
+cp "$L/r00.tsv" "$L5/r00.tsv" && grep "^points/mu_1/p_1e-3/r00.h5" "$L/r00.tsv" >> "$L5/r00.tsv"
+mk DATA="$root/h" LEDGER_DIR="$L5" tables > "$root/dup.log" 2>&1
+check "a record twice: named as duplicated, with the line of the first" \
+  '[ $? -ne 0 ] && grep -q "record points/mu_1/p_1e-3/r00.h5: also on line [0-9]* (duplicated)" "$root/dup.log"'
+grep "^points/mu_1/p_1e-3/r00.h5" "$L/r00.tsv" > "$L5/r01.tsv.row"
+{ grep "^#" "$L/r01.tsv"; grep -v "^#" "$L/r01.tsv" | head -1; cat "$L5/r01.tsv.row"; } > "$L5/r01.tsv"
+cp "$L/r00.tsv" "$L5/r00.tsv"
+mk DATA="$root/h" LEDGER_DIR="$L5" tables > "$root/block.log" 2>&1
+check "a record in another realization's block: named" \
+  '[ $? -ne 0 ] && grep -q "r01.tsv:[0-9]*: record points/mu_1/p_1e-3/r00.h5: not of realization 1" "$root/block.log"'
+printf 'path\tcontent_sha256\n' > "$L5/r01.tsv"
+mk DATA="$root/h" LEDGER_DIR="$L5" tables > "$root/hdr.log" 2>&1
+check "a block of other columns: named, with the column it lacks" \
+  '[ $? -ne 0 ] && grep -q "r01.tsv:1: header: no column .stamp." "$root/hdr.log"'
+finish ledger
