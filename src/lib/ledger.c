@@ -3,6 +3,7 @@
 #include "ledger.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@
 
 #include "atomic_file.h"
 #include "point_stats.h"
+#include "relpath.h"
 #include "strhash.h"
 #include "tsv.h"
 
@@ -278,7 +280,8 @@ jam_status jam_ledger_record_restore(const jam_ledger_record *r, const char *h5,
     jam_status s = jam_contact_stats_write_tsv(tsv, input, r->code, &r->st);
     if (s)
         return s;
-    if ((s = jam_contact_stats_write(h5, &r->st, input)) != JAM_OK)
+    char rel[PATH_MAX];
+    if ((s = jam_contact_stats_write(h5, &r->st, jam_relpath(input, h5, rel, sizeof rel))) != JAM_OK)
         unlink(tsv);
     return s;
 }

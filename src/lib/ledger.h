@@ -85,8 +85,8 @@ int jam_ledger_record_same(const jam_ledger_record *a, const jam_ledger_record *
 
 /* Restore the packing's statistics from R: the one-row table TSV (first)
  * and the statistics file H5, both atomically; on failure neither is left.
- * INPUT names the packing as jam_extract's provenance does (the path it
- * had, relative to the statistics' folder: "rNN.h5"). */
+ * INPUT is the packing's path as jam_extract was given it (next to the
+ * statistics: the files name it from their folder, as jam_extract's do). */
 jam_status jam_ledger_record_restore(const jam_ledger_record *r, const char *h5,
                                      const char *tsv, const char *input);
 

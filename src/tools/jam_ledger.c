@@ -244,11 +244,15 @@ static int cmd_restore(const opts_t *o)
     char bpath[4096];
     block_path(o->dir, o->path, bpath, sizeof bpath);
     jam_ledger_block b;
-    jam_status s = jam_ledger_block_read(bpath, 0, &b);
+    jam_status s = jam_ledger_block_read(bpath, 1, &b);
     if (s)
         return fail(s);
     const jam_ledger_record *r = jam_ledger_block_find(&b, o->path);
-    const char *base = strrchr(o->path, '/') + 1;
+    /* the packing as jam_extract would have been given it: beside S.h5 */
+    char input[4096];
+    const char *slash = strrchr(o->out, '/');
+    snprintf(input, sizeof input, "%.*s%s", slash ? (int)(slash - o->out + 1) : 0, o->out,
+             strrchr(o->path, '/') + 1);
     if (!r)
         s = JAM_FAIL(JAM_ERR_INPUT, "%s: no record of %s", bpath, o->path);
     else if (strcmp(r->stamp, o->stamp))
@@ -257,7 +261,7 @@ static int cmd_restore(const opts_t *o)
                      "stand; move them out of the ledger to re-simulate)", bpath, r->line,
                      o->path, r->stamp, o->stamp);
     else
-        s = jam_ledger_record_restore(r, o->out, o->tsv, base);
+        s = jam_ledger_record_restore(r, o->out, o->tsv, input);
     jam_ledger_block_free(&b);
     return s ? fail(s) : 0;
 }

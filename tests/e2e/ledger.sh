@@ -51,9 +51,9 @@ check "...simulating nothing, and saying so" \
   'grep -q "24 packings from the ledger, 0 simulated, 0 local" "$root/c.log" && [ -z "$(find "$root/c" -name "r0?.h5")" ]'
 check "...every table and figure the same bytes as one run of both" 'same_outputs "$root/one" "$root/c"'
 check "...the C(m) table of every point too" \
-  'for d in "$root"/one/tiny/points/*/*; do cmp -s "$d/cm.tsv" "${d/\/one\//\/c\/}/cm.tsv" || exit 1; done'
+  '( for d in "$root"/one/tiny/points/*/*; do cmp -s "$d/cm.tsv" "${d/\/one\//\/c\/}/cm.tsv" || exit 1; done )'
 check "...and the Fig. 2a samples (mu = 0.001, 1 at p = 1e-4)" \
-  'for m in 0.001 1; do cmp -s "$root/one/tiny/points/mu_$m/p_1e-4/scatter.tsv" "$root/c/tiny/points/mu_$m/p_1e-4/scatter.tsv" || exit 1; done'
+  '( for m in 0.001 1; do cmp -s "$root/one/tiny/points/mu_$m/p_1e-4/scatter.tsv" "$root/c/tiny/points/mu_$m/p_1e-4/scatter.tsv" || exit 1; done )'
 mk DATA="$root/c" LEDGER_DIR="$L" figures tables > "$root/c2.log" 2>&1
 check "...a rerun with nothing to do prints nothing" '[ ! -s "$root/c2.log" ]'
 mk DATA="$root/c" LEDGER_DIR="$L" status > "$root/status.log" 2>&1
@@ -123,4 +123,27 @@ printf 'path\tcontent_sha256\n' > "$L5/r01.tsv"
 mk DATA="$root/h" LEDGER_DIR="$L5" tables > "$root/hdr.log" 2>&1
 check "a block of other columns: named, with the column it lacks" \
   '[ $? -ne 0 ] && grep -q "r01.tsv:1: header: no column .stamp." "$root/hdr.log"'
+# jam_ledger's bad input: a clear message, the documented exit, nothing written.
+J=$BUILD/bin/jam_ledger O=$root/out
+mkdir -p "$O"
+stamp=$(sha256sum < "$root/a/tiny/points/mu_0.1/p_1e-3/stamp.txt" | cut -c1-16)
+"$J" restore "$L" --path points/mu_0.1/p_1e-3/r05.h5 --stamp "$stamp" -o "$O/s.h5" --tsv "$O/s.tsv" 2> "$root/err"
+check "restore of a packing the ledger lacks: exit 3, named, nothing written" \
+  '[ $? -eq 3 ] && grep -q "r05.tsv: no record of points/mu_0.1/p_1e-3/r05.h5" "$root/err" && [ -z "$(ls -A "$O")" ]'
+"$J" restore "$L" --path "$pk" --stamp 0000000000000000 -o "$O/s.h5" --tsv "$O/s.tsv" 2> "$root/err"
+check "restore at a changed point stamp: exit 3 (the scene changed there), nothing written" \
+  '[ $? -eq 3 ] && grep -q "record $pk: made at point stamp $stamp, the point.s stamp is now 0000000000000000" "$root/err" &&
+   [ -z "$(ls -A "$O")" ]'
+"$J" restore "$L" --path "$pk" --stamp "$stamp" -o "$O/no/s.h5" --tsv "$O/s.tsv" 2> "$root/err"
+check "restore into a folder that is not there: exit 4, the table not left behind" \
+  '[ $? -eq 4 ] && [ -z "$(ls -A "$O")" ]'
+check "the statistics tables restored by make: those jam_extract wrote, byte for byte" \
+  '( for f in "$root"/one/tiny/points/*/*/r0?.stats.tsv; do cmp -s "$f" "${f/\/one\//\/c\/}" || exit 1; done )'
+rm -f "$O"/*
+"$J" sample "$L" --count x 2> "$root/err"
+check "sample --count x: exit 3, the option named" '[ $? -eq 3 ] && grep -q -- "--count .x." "$root/err"'
+"$J" restore "$L" --path r00.h5 --stamp 1 -o "$O/s.h5" --tsv "$O/s.tsv" 2> "$root/err"
+check "a path that is not points/mu_*/p_*/rNN.h5: usage, exit 2" '[ $? -eq 2 ] && grep -q "must be points/mu_" "$root/err"'
+"$J" frobnicate "$L" 2> "$root/err"
+check "an unknown command: exit 2" '[ $? -eq 2 ]'
 finish ledger
