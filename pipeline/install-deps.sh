@@ -2,7 +2,8 @@
 # install-deps.sh — install the Debian packages the project needs (only the
 # missing ones).  Needs root (or sudo).  Used by the README and .ci/run.
 set -euo pipefail
-pkgs=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev libcmocka-dev gnuplot-nox)
+# (zlib1g-dev: jam_ledger compresses the Fig. 2a samples of its records)
+pkgs=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev libcmocka-dev gnuplot-nox zlib1g-dev)
 [ "${WITH_LAMMPS:-0}" = 1 ] && pkgs+=(lammps)
 # WITH_SLURM=1: a SLURM controller, node daemon and clients, for SLURM=1 on
 # this machine and the localhost cluster of the tests (pipeline/slurm-local.sh;

@@ -11,12 +11,19 @@
 # scene.mk reads the records (LEDGER_ON) and restores the statistics of
 # every packing the ledger has and the data folder has not.
 .PHONY: ledger
+ifeq ($(LEDGER_DIR),)
+  ifneq ($(filter ledger,$(MAKECMDGOALS)),)
+    $(error make ledger: LEDGER_DIR is empty (the ledger is off))
+  endif
+endif
 # jam_ledger compresses the Fig. 2a samples with zlib.
 %/bin/jam_ledger %/tests/test_ledger: LDLIBS_BASE += -lz
 
 LEDGER_APPEND = pipeline/ledger_append.sh $(BIN) $(LEDGER_DIR) $(SCENE) $(SIM_SHORT) $(OUT) $(EVENTS)
 LOCAL_STATS := $(foreach d,$(POINT_DIRS),$(patsubst %.h5,%.stats.h5,$(wildcard $(SCENE_REALIZATIONS:%=$(d)/r%.h5))))
 ledger: $(LOCAL_STATS) $(BIN)/jam_ledger $(BIN)/jam_packing_content
+	[ -f $(LEDGER_DIR)/LEDGER ] || $(BIN)/jam_ledger admit $(LEDGER_DIR) --scene $(SCENE) \
+	  --simulator $(SIM_SHORT) --why "make ledger: the ledger begun"
 	$(file >$(OUT)/ledger.todo,$(LOCAL_STATS:$(OUT)/%.stats.h5=%.h5))
 	for rel in $$(cat $(OUT)/ledger.todo); do \
 	  keep=; for d in $(FIG2_SC_DIRS:$(OUT)/%=%); do [ "$${rel%/*}" != "$$d" ] || keep=--scatter; done; \

@@ -25,6 +25,10 @@ done
   echo "cost predicted from: ${PLAN_LOGS:-unknown}"
   echo "packings: $(grep -v '^#' "$out/packings.sha256" | wc -l), code versions: $(grep -v '^#' "$out/packings.sha256" | cut -f3 | sort -u | tr '\n' ' ')"
 } > "$new/PROVENANCE"
+# The results ledger (FORMATS.md 10) lives in DEST and is not remade by a
+# publish: it goes over with the rest (a copy: an interrupted publish
+# leaves the old one whole).
+if [ -d "$dest/ledger" ]; then cp -a "$dest/ledger" "$new/ledger"; fi
 if [ -e "$dest" ]; then mv "$dest" "$old"; fi
 mv "$new" "$dest"
 echo "publish: $# files of $out in $dest"

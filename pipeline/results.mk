@@ -18,9 +18,26 @@ RESULTS_DIR ?= results/$(SCENE)$(if $(REALIZATIONS),_first$(REALIZATIONS))
 PACKINGS    := $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.h5))
 SUMS        := $(ANA)/packings.sha256
 
+# With a results ledger (pipeline/ledger.mk) the list and the run's cost are
+# those of its records, which hold every packing finished here too: a
+# publish simulates nothing the ledger has.
+ifeq ($(LEDGER_ON),)
 $(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
 	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) $(PACKINGS:$(OUT)/%=%) > $@.tmp
 	mv $@.tmp $@
+ACTUAL_EVENTS := $(EVENTS)
+COST_INPUTS   := $(PACKINGS)
+else
+$(SUMS): $(OUT)/ledger.mk $(BIN)/jam_ledger
+	mkdir -p $(@D)
+	{ echo "# packings of $(SCENE), from the ledger $(LEDGER_DIR): content sha256 (jam_packing_content), file sha256 (-: not kept there), code version, path"; \
+	  printf '# content_sha256\tfile_sha256\tcode_version\tpath\n'; $(BIN)/jam_ledger sums $(LEDGER_DIR); } > $@.tmp
+	mv $@.tmp $@
+ACTUAL_EVENTS := $(OUT)/ledger_events.jsonl
+COST_INPUTS   := $(ACTUAL_EVENTS)
+$(ACTUAL_EVENTS): $(OUT)/ledger.mk $(BIN)/jam_ledger
+	$(BIN)/jam_ledger events $(LEDGER_DIR) > $@.tmp && mv $@.tmp $@
+endif
 
 # The verdict table as files (the `verify` goal prints it and may fail).
 $(ANA)/verify.txt: $(TABLES) $(BIN)/jam_verify paper_targets/targets.tsv
@@ -33,10 +50,10 @@ $(ANA)/verify.tsv: | $(ANA)/verify.txt
 # the logs of the other scenes under DATA (the prediction it gave before the
 # run); with no other scene there, from the scene's own log, after the fact
 # (PROVENANCE says which).
-PLAN_LOGS := $(or $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)),$(EVENTS))
-$(ANA)/cost.tsv: $(PACKINGS) $(BIN)/jam_plan
+PLAN_LOGS := $(or $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)),$(ACTUAL_EVENTS))
+$(ANA)/cost.tsv: $(COST_INPUTS) $(BIN)/jam_plan
 	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
-	  --actual $(EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(ANA)/cost.txt
+	  --actual $(ACTUAL_EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(ANA)/cost.txt
 
 PUBLISHED := $(TABLES) $(FIGURES) $(ANA)/verify.txt $(ANA)/verify.tsv $(ANA)/cost.tsv $(SUMS)
 .PHONY: publish check-results

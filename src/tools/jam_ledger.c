@@ -32,6 +32,7 @@ static const char *usage_text =
     "       jam_ledger restore DIR --path REL --stamp HASH -o S.h5 --tsv S.tsv\n"
     "       jam_ledger list   DIR --scene NAME\n"
     "       jam_ledger sample DIR --count K --seed S\n"
+    "       jam_ledger sums   DIR | events DIR\n"
     "       jam_ledger admit  DIR --scene NAME --simulator HASH --why TEXT\n"
     "The results ledger DIR (results/<scene>/ledger): its head DIR/LEDGER and one\n"
     "block DIR/rNN.tsv per realization, one record per finished packing\n"
@@ -49,6 +50,10 @@ static const char *usage_text =
     "  sample   print K records chosen at random (gsl mt19937, seed S) and the\n"
     "           costliest one (most CPU seconds), sorted.\n"
     "  admit    let this code (with simulator HASH) append, for reason TEXT.\n"
+    "  sums     the records as rows of packings.sha256 (content sha256, '-' for\n"
+    "           the file's, which the ledger does not keep, code version, path).\n"
+    "  events   the records as the simulator's finish events (steps, CPU seconds),\n"
+    "           for jam_plan --actual.\n"
     "exit: 0 ok, 1 refused (code the head does not admit) or a record differs,\n"
     "      2 usage, 3 bad input (a malformed, duplicated or checksum-disagreeing\n"
     "      record, named; no record; a stale stamp), 4 I/O error, 8 out of memory.\n"
@@ -303,7 +308,8 @@ static int cmp_rec(const void *a, const void *b)
                   (*(const jam_ledger_record *const *)b)->path);
 }
 
-static int cmd_list_sample(const opts_t *o, int sample)
+/* MODE: 0 list, 1 sample, 2 sums, 3 events. */
+static int cmd_list_sample(const opts_t *o, int mode)
 {
     jam_ledger_head h;
     jam_status s = head_of(o, 0, &h);
@@ -326,7 +332,7 @@ static int cmd_list_sample(const opts_t *o, int sample)
         for (int k = 0; k < blocks[i].n; k++)
             all[nr++] = &blocks[i].rec[k];
     qsort(all, nr, sizeof *all, cmp_rec);
-    if (sample && nr > 0) {
+    if (mode == 1 && nr > 0) {
         /* K distinct records in path order, then the costliest */
         size_t k = (size_t)o->count < nr ? (size_t)o->count : nr, top = 0;
         size_t *idx = malloc(nr * sizeof *idx), *pick = malloc((k + 1) * sizeof *pick);
@@ -360,9 +366,22 @@ static int cmd_list_sample(const opts_t *o, int sample)
         gsl_rng_free(rng);
         free(idx);
         free(pick);
-    } else if (!sample) {
+    } else if (mode == 0) {
         for (size_t i = 0; i < nr; i++)
             printf("%s\n", all[i]->path);
+    } else if (mode == 2) {
+        for (size_t i = 0; i < nr; i++)
+            printf("%s\t-\t%s\t%s\n", all[i]->content, all[i]->code, all[i]->path);
+    } else if (mode == 3) {
+        for (size_t i = 0; i < nr; i++) {
+            const jam_ledger_record *r = all[i];
+            /* what jam_plan reads of a finish event (src/lib/plan.h) */
+            printf("{\"time\":\"ledger\",\"event\":\"finish\",\"tool\":\"jam_simulate\","
+                   "\"target\":\"%s\",\"mu\":%.17g,\"p\":%.17g,\"realization\":%ld,\"n\":%d,"
+                   "\"steps\":%ld,\"converged\":%d,\"code_version\":\"%s\"", r->path, r->st.mu,
+                   r->st.p_target, r->st.realization, r->st.n, r->steps, r->st.converged, r->code);
+            printf(isnan(r->cpu_s) ? "}\n" : ",\"cpu_s\":%.6f}\n", r->cpu_s);
+        }
     }
     free(all);
     free_all(blocks, nb);
@@ -427,6 +446,10 @@ int main(int argc, char **argv)
         return cmd_list_sample(&o, 0);
     if (!strcmp(cmd, "sample"))
         return cmd_list_sample(&o, 1);
+    if (!strcmp(cmd, "sums"))
+        return cmd_list_sample(&o, 2);
+    if (!strcmp(cmd, "events"))
+        return cmd_list_sample(&o, 3);
     if (!strcmp(cmd, "admit")) {
         int rc = need(&o, "abj");
         if (rc)

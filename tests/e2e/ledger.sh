@@ -13,6 +13,7 @@
 #    check-results); `make check-results` re-simulates a sample and the
 #    costliest packing, finds them the same and admits the code; a record
 #    that differs from its re-simulation is named and refused;
+#  - make publish from the ledger simulates nothing and keeps the ledger;
 #  - a damaged record (checksum), a duplicated one and a malformed block are
 #    errors that name the record; nothing is restored then.
 set -u
@@ -58,6 +59,17 @@ mk DATA="$root/c" LEDGER_DIR="$L" figures tables > "$root/c2.log" 2>&1
 check "...a rerun with nothing to do prints nothing" '[ ! -s "$root/c2.log" ]'
 mk DATA="$root/c" LEDGER_DIR="$L" status > "$root/status.log" 2>&1
 check "make status counts the records as done" 'grep -q "^packings: 24 done of 24 (24 from the ledger)" "$root/status.log"'
+
+# make publish from the ledger (in the results folder, as results/<scene>/ledger).
+mkdir -p "$root/res" && cp -r "$L" "$root/res/ledger"
+mk -j2 DATA="$root/p" LEDGER_DIR="$root/res/ledger" RESULTS_DIR="$root/res" publish > "$root/publish.log" 2>&1
+check "make publish from the ledger simulates nothing" \
+  '[ $? -eq 0 ] && [ -z "$(find "$root/p" -name "r0?.h5")" ] || tail -3 "$root/publish.log"'
+check "...keeps the ledger in the results folder, unchanged" 'diff -r "$L" "$root/res/ledger"'
+check "...its checksum list is the records' (24, content checksums)" \
+  '[ "$(grep -vc "^#" "$root/res/packings.sha256")" -eq 24 ] &&
+   [ "$(grep -v "^#" "$root/res/packings.sha256" | cut -f1 | sort)" = "$(grep -v "^#" "$L"/r0?.tsv | grep -v "^[^:]*:path" | cut -f2 | sort)" ]'
+check "...and its cost the records' (24 packings)" 'grep -q "^actual: 24 of 24 packings finished" "$root/res/cost.txt"'
 
 # Part local: the ledger holds r00 only, the data folder one r01 packing.
 L2=$root/ledger2

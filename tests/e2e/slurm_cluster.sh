@@ -3,6 +3,7 @@
 # on localhost (pipeline/slurm-local.sh: slurmctld + slurmd, auth/none).
 #   1. the tiny scene through SLURM gives the bytes of a local run; each
 #      packing has its job log, the event log its jobs, make status the counts;
+#      with a results ledger, the records of a local run;
 #   2. SIGINT to make while jobs run (make status SLURM=1 sees them queued
 #      and running): the queue is empty within 5 s, the running packings
 #      leave checkpoints, and the rerun resumes to the bytes of a local run;
@@ -82,6 +83,18 @@ check "make status SLURM=1: 24 done, from squeue (got: $st)" \
   'printf "%s\n" "$st" | grep -q "^packings: 24 done of 24, 0 queued, 0 running, 0 failed (queue: squeue"'
 
 lap "checks of the tiny run"
+
+# 1b. The results ledger under SLURM (pipeline/ledger.mk): each packing's
+# record is appended on make's machine as its statistics are extracted, as
+# in a local run; the records are those of the local run's packings.
+rows() { grep -hv '^#' "$1"/r0?.tsv | grep -v '^path' | cut -f1-5,7-41 | LC_ALL=C sort; }
+mk SCENE=tiny DATA="$root/local" LEDGER_DIR="$root/lled" ledger > "$root/lled.log" 2>&1 &&
+  mk SCENE=tiny DATA="$root/sl" LEDGER_DIR="$root/sled" ledger > "$root/sled.log" 2>&1 &&
+  mk SCENE=tiny DATA="$root/sl" LEDGER_DIR="$root/sled" SLURM=1 -j8 tables > "$root/sl.log" 2>&1
+check "SLURM=1 with a ledger: every packing recorded (24)" \
+  '[ $? -eq 0 ] && [ "$(rows "$root/sled" | wc -l)" -eq 24 ] || tail -5 "$root/sl.log"'
+check "...the records of the local run (all but the CPU seconds)" 'diff <(rows "$root/lled") <(rows "$root/sled") > /dev/null'
+lap "the ledger under SLURM"
 
 # 2. SIGINT while jobs run: three packings of a couple of seconds on a
 # node with two CPUs (one waits), checkpointing often.
