@@ -42,8 +42,8 @@ static const char *usage_text =
     "  append   add the packing's record (its statistics S.h5, S.tsv of jam_extract,\n"
     "           steps from P.h5, CPU seconds from the simulator's finish event in\n"
     "           LOG; --scatter keeps the Fig. 2a samples); a record already there\n"
-    "           must be the same.  Only code the head admits may append (the\n"
-    "           first records admit theirs).\n"
+    "           must be the same.  Only code the head admits may add a record\n"
+    "           (the first records admit theirs).\n"
     "  check    whether the ledger's record is what the packing gives.\n"
     "  restore  write the statistics S.h5, S.tsv from the record (atomically).\n"
     "  list     check every block, print the recorded packings, one per line.\n"
@@ -194,13 +194,7 @@ static int cmd_append(const opts_t *o, int check_only)
     jam_status s = head_of(o, !check_only, &h);
     if (s)
         return fail(s);
-    if (!check_only && h.n > 0 && !jam_ledger_head_admits(&h, jam_code_version(), o->simulator)) {
-        fprintf(stderr, "jam_ledger: refused: %s/LEDGER does not admit code %s with simulator "
-                "%s (its records are of other code): run `make check-results SCENE=%s`, "
-                "which re-simulates a sample of them and admits this code if they come out "
-                "the same\n", o->dir, jam_code_version(), o->simulator, o->scene);
-        return 1;
-    }
+    int admitted = h.n == 0 || jam_ledger_head_admits(&h, jam_code_version(), o->simulator);
     if (!check_only && h.n == 0 &&
         (s = jam_ledger_head_admit(o->dir, o->scene, jam_code_version(), o->simulator,
                                    "the first records")))
@@ -230,7 +224,15 @@ static int cmd_append(const opts_t *o, int check_only)
             rc = 1;
         } else if (old)
             rc = 0;   /* the same: nothing to add */
-        else if (!(s = jam_ledger_block_add(&b, &r)))
+        else if (!admitted) {
+            /* a new record only from code the head admits */
+            fprintf(stderr, "jam_ledger: refused: %s/LEDGER does not admit code %s with "
+                    "simulator %s (its records are of other code): run `make check-results "
+                    "SCENE=%s`, which re-simulates a sample of them and admits this code if "
+                    "they come out the same\n", o->dir, jam_code_version(), o->simulator,
+                    o->scene);
+            rc = 1;
+        } else if (!(s = jam_ledger_block_add(&b, &r)))
             s = jam_ledger_block_write(bpath, &b);
         jam_ledger_block_free(&b);
     }

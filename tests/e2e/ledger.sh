@@ -9,8 +9,8 @@
 #    counts the records as done;
 #  - with part of the data local, only what neither has is simulated, and
 #    the tables are again the same;
-#  - the gate: code the head does not admit may not append (exit 1, naming
-#    check-results); `make check-results` re-simulates a sample and the
+#  - the gate: code the head does not admit may not add a record (exit 1,
+#    naming check-results), though it may re-extract one the ledger has; `make check-results` re-simulates a sample and the
 #    costliest packing, finds them the same and admits the code; a record
 #    that differs from its re-simulation is named and refused;
 #  - make publish from the ledger simulates nothing and keeps the ledger;
@@ -90,7 +90,12 @@ cp -r "$L" "$L3"
 sed -i 's/^admit\tsrc-[0-9a-f]*/admit\tsrc-000000000000/' "$L3/LEDGER"
 rm "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5"
 mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate.log" 2>&1
-check "code the head does not admit may not append (refused, naming check-results)" \
+check "other code may extract a packing the ledger has (the same record: nothing added)" \
+  '[ $? -eq 0 ] && [ "$(grep -vc "^#" "$L3/r01.tsv")" -eq 13 ] || tail -3 "$root/gate.log"'
+sed -i '/^points\/mu_10\/p_1e-3\/r01.h5/d' "$L3/r01.tsv"
+rm "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5"
+mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate.log" 2>&1
+check "...but not add a record (refused, naming check-results)" \
   '[ $? -ne 0 ] && grep -q "refused: .*does not admit code" "$root/gate.log" && grep -q "make check-results" "$root/gate.log"'
 mk DATA="$root/f" LEDGER_DIR="$L3" CHECK_COUNT=3 CHECK_SEED=7 check-results > "$root/check.log" 2>&1
 check "make check-results: 3 at random and the costliest re-simulated, all the same" \
@@ -99,7 +104,7 @@ check "...the sample is seeded (the same choice again)" \
   '[ "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" = "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" ]'
 check "...and this code is admitted" 'grep -q "^admit.*check-results: 4 re-simulated packings" "$L3/LEDGER"'
 mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate2.log" 2>&1
-check "...which may then append" '[ $? -eq 0 ] || tail -3 "$root/gate2.log"'
+check "...which may then append" '[ $? -eq 0 ] && [ "$(grep -vc "^#" "$L3/r01.tsv")" -eq 13 ] || tail -3 "$root/gate2.log"'
 
 # A record that is not what its packing gives (a well-formed row, checksum
 # and all, with another content checksum) is named by check-results.
