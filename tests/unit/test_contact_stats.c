@@ -635,21 +635,26 @@ static void test_stats_bad_files(void **state)
     fclose(f);
     expect_refused(p, JAM_ERR_INPUT, "text");
 
-    /* wrong version (2: before the checksums; 1: before the counting rules):
-     * rewrite @format_version in a copy */
-    snprintf(p, sizeof p, "%s/v2.h5", dir);
-    f = fopen(p, "wb");
-    fwrite(b, 1, (size_t)len, f);
-    fclose(f);
-    hid_t h = H5Fopen(p, H5F_ACC_RDWR, H5P_DEFAULT);
-    assert_true(h >= 0);
-    hid_t a = H5Aopen(h, "format_version", H5P_DEFAULT);
-    long two = 2;
-    assert_true(H5Awrite(a, H5T_NATIVE_LONG, &two) >= 0);
-    H5Aclose(a);
-    H5Fclose(h);
-    expect_refused(p, JAM_ERR_INPUT, "version 2");
-    assert_non_null(strstr(jam_last_error(), "version 2"));
+    /* older versions (3: before the summary form; 2: before the checksums;
+     * 1: before the counting rules): rewrite @format_version in a copy */
+    hid_t h, a;
+    for (long old = 3; old >= 2; old--) {
+        char want[32];
+        snprintf(want, sizeof want, "version %ld", old);
+        snprintf(p, sizeof p, "%s/v%ld.h5", dir, old);
+        f = fopen(p, "wb");
+        fwrite(b, 1, (size_t)len, f);
+        fclose(f);
+        h = H5Fopen(p, H5F_ACC_RDWR, H5P_DEFAULT);
+        assert_true(h >= 0);
+        a = H5Aopen(h, "format_version", H5P_DEFAULT);
+        assert_true(H5Awrite(a, H5T_NATIVE_LONG, &old) >= 0);
+        H5Aclose(a);
+        H5Fclose(h);
+        expect_refused(p, JAM_ERR_INPUT, want);
+        assert_non_null(strstr(jam_last_error(), want));
+        assert_non_null(strstr(jam_last_error(), "make the file again"));
+    }
 
     /* a valid HDF5 file of another format (a packing) */
     snprintf(p, sizeof p, "%s/packing.h5", dir);
