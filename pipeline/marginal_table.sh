@@ -26,7 +26,7 @@ header= refs=
 } > "$out.tmp"
 for t in "$@"; do
     [ -f "$t" ] || die "$t: no such table"
-    h=$(grep -v '^#' "$t" | head -1)
+    h=$(awk '!/^#/ { print; exit }' "$t")   # (not grep | head: SIGPIPE under pipefail)
     [ -n "$h" ] || die "$t: no header line"
     if [ -z "$header" ]; then header=$h; printf 'scene\t%s\tref_cpu_s\tcpu_ratio\n' "$h" >> "$out.tmp"; fi
     [ "$h" = "$header" ] || die "$t: its columns differ from $1's"
