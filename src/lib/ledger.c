@@ -671,6 +671,19 @@ static jam_status write_row(FILE *fp, const jam_ledger_record *r)
     return s;
 }
 
+/* The end of every ledger write: close FP (its temporary TMP), then rename it
+ * to PATH unless S or the close failed; on failure nothing is left. */
+static jam_status close_and_commit(FILE *fp, const char *tmp, const char *path, jam_status s)
+{
+    if (fclose(fp) != 0 && !s)
+        s = JAM_FAIL(JAM_ERR_IO, "%s: write failed: %s", tmp, strerror(errno));
+    if (!s)
+        s = jam_atomic_commit(tmp, path);
+    if (s)
+        unlink(tmp);
+    return s;
+}
+
 jam_status jam_ledger_block_write(const char *path, const jam_ledger_block *b)
 {
     char tmp[4096];
@@ -688,13 +701,7 @@ jam_status jam_ledger_block_write(const char *path, const jam_ledger_block *b)
     }
     for (int i = 0; i < b->n && !s; i++)
         s = write_row(fp, &b->rec[i]);
-    if (fclose(fp) != 0 && !s)
-        s = JAM_FAIL(JAM_ERR_IO, "%s: write failed: %s", tmp, strerror(errno));
-    if (!s)
-        s = jam_atomic_commit(tmp, path);
-    if (s)
-        unlink(tmp);
-    return s;
+    return close_and_commit(fp, tmp, path, s);
 }
 
 /* ---- the head file ---------------------------------------------------------- */
@@ -787,11 +794,5 @@ jam_status jam_ledger_head_admit(const char *dir, const char *scene, const char 
                 "scene\t%s\n", scene);
     }
     fprintf(fp, "admit\t%s\t%s\t%s\n", code, simulator, why);
-    if (fclose(fp) != 0)
-        s = JAM_FAIL(JAM_ERR_IO, "%s: write failed: %s", tmp, strerror(errno));
-    if (!s)
-        s = jam_atomic_commit(tmp, path);
-    if (s)
-        unlink(tmp);
-    return s;
+    return close_and_commit(fp, tmp, path, s);
 }
