@@ -1,7 +1,7 @@
 # budget.gp — accuracy against cost (`make budget`, pipeline/budget.mk):
 # the total error sqrt(stat^2 + sys^2) of a headline against the CPU-hours
 # of the paper grid at K = 1..30 realizations, one curve per way to spend
-# the CPU (jam_budget --curves, src/lib/budget.h): more realizations at the
+# the CPU (jam_budget --curves, src/studies/budget.h): more realizations at the
 # default settings, a default setting replaced by its reference, or another
 # setting of a knob; the paper's error bar t as a horizontal line.
 #   (a) z^{0,0} (headline z00)   (b) n_m at small mu (n_m_small_mu)

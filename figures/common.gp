@@ -22,7 +22,7 @@
 #   nicestep(r)                    1, 2 or 5 × 10^k, the first >= r
 #   cix(name), vcol(name)          column index / NaN-safe value, after
 #                                  `call "header.gp" FILE` (see there)
-# Inputs are TSV tables of pipeline/FORMATS.md: '#' lines, one header row.
+# Inputs are TSV tables of docs/FORMATS.md: '#' lines, one header row.
 
 set datafile columnheaders
 set datafile separator "\t"

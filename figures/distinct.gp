@@ -1,5 +1,5 @@
 # distinct.gp — `call "distinct.gp" FILE COLUMN`: the distinct values of a
-# numeric column of a TSV table (pipeline/FORMATS.md layout), ascending.
+# numeric column of a TSV table (docs/FORMATS.md layout), ascending.
 # Sets NDV (their number, 0 for an empty table) and array DV[NDV].  Values
 # within 1e-6 relative of each other count as one (the pipeline prints %.10g).
 # Helper of figures/fig*.gp; expects common.gp to be loaded.

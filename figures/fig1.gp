@@ -22,7 +22,7 @@
 #   BOX.tsv     optional: writes the inset's box in data coordinates of the
 #               main panel (columns z_lo z_hi n_m_lo n_m_hi), for
 #               tests/e2e/figures.sh to check that no data point lies in it
-# Error bars: points X_se, p -> 0 X0_se (95% half-width / 1.96, src/lib/p0fit.h); a
+# Error bars: points X_se, p -> 0 X0_se (95% half-width / 1.96, src/analysis/p0fit.h); a
 # NaN error drops only the bar, not the symbol.
 # Needs figures/common.gp and figures/distinct.gp next to this script.
 if (ARGC < 3) { print "usage: gnuplot -c fig1.gp OUTBASE POINTS.tsv ZERO.tsv [PMAX [BOX.tsv]]"; exit status 2 }

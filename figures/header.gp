@@ -1,5 +1,5 @@
 # header.gp — `call "header.gp" FILE ["NAME NAME ..."]`: read the header row
-# of a TSV table (pipeline/FORMATS.md layout) into HDR[1..NHDR], so that
+# of a TSV table (docs/FORMATS.md layout) into HDR[1..NHDR], so that
 # cix(name) (column index, 0 if absent) and vcol(name) (its value in a using
 # expression; NaN for a "nan" entry instead of dropping the whole row, which
 # is what column(name) does) work on it (both defined in common.gp).  With

@@ -1,5 +1,5 @@
 # budget.mk — `make budget`: the error budget of the headline numbers
-# (src/tools/jam_budget.c, src/lib/budget.h): per headline of a published
+# (src/tools/jam_budget.c, src/studies/budget.h): per headline of a published
 # verify table its statistical error and the realizations it needs, the fit
 # range's shift, and each protocol knob's shift and CPU, measured on the
 # study scenes of `make cost` (time step, stopping rule) and `make protocol`

@@ -12,7 +12,7 @@
 #                  -> $(DATA)/damping/damping.tsv, damping.pdf, damping.png
 # Scenes: pipeline/scenes/cost_*.scene, pipeline/scenes/damping_*.scene.
 # Columns of the tables: jam_study_table cost | damping (src/tools/jam_study_table.c,
-# over src/lib/study.c; jam_study_table --help).
+# over src/studies/study.c; jam_study_table --help).
 
 # SERIES:SCENE:REFERENCE — each level of a series and the level it is
 # compared with (the most expensive one of that series).  All cost scenes

@@ -94,7 +94,7 @@ fuzz-lib:
 	    OPTFLAGS="-O1 $(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_DIR)/lib/libjam.a
 
 $(FUZZ_BINS): $(FUZZ_DIR)/%: tests/fuzz/%.c fuzz-lib
-	$(FUZZ_CC) -std=c11 -D_GNU_SOURCE -g -O1 $(FUZZ_SAN) -fsanitize=fuzzer -Isrc/lib \
+	$(FUZZ_CC) -std=c11 -D_GNU_SOURCE -g -O1 $(FUZZ_SAN) -fsanitize=fuzzer $(ALL_INCLUDES) \
 	    $(shell pkg-config --cflags $(PKGS) 2>/dev/null) $< $(FUZZ_DIR)/lib/libjam.a \
 	    $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lm -o $@
 

@@ -1,5 +1,5 @@
-# ledger.mk — the scene's results ledger (pipeline/FORMATS.md section 10,
-# src/lib/ledger.h): one record per finished packing in
+# ledger.mk — the scene's results ledger (docs/FORMATS.md section 10,
+# src/studies/ledger.h): one record per finished packing in
 # $(LEDGER_DIR) = results/<scene>/ledger/, kept in the repository.
 #   make ledger SCENE=x         append the records of the scene's local
 #                               packings (creates the ledger; later packings

@@ -72,7 +72,7 @@ endef
 $(eval $(call protocol_series,rate,$(PROTOCOL_REF) $(filter-out $(PROTOCOL_REF),$(PROTOCOL_RATE)),))
 $(eval $(call protocol_series,drag,$(PROTOCOL_REF) $(filter-out $(PROTOCOL_REF),$(PROTOCOL_DRAG)),))
 $(eval $(call protocol_series,size,$(PROTOCOL_SIZE_REF) $(filter-out $(PROTOCOL_SIZE_REF),$(PROTOCOL_SIZE)),--unpaired --zero $(PROTOCOL_DIR)/size_zero.tsv))
-# per decade of the varied parameter (src/lib/protocol_trend.h)
+# per decade of the varied parameter (src/studies/protocol_trend.h)
 PROTOCOL_TREND := $(BIN)/jam_protocol_trend
 $(PROTOCOL_DIR)/rate_trend.tsv: $(PROTOCOL_DIR)/rate.tsv $(PROTOCOL_TREND)
 	pipeline/run_step.sh $(PROTOCOL_DIR)/events.jsonl protocol_trend $@ -- $(PROTOCOL_TREND) -o $@ --x omega0 $<

@@ -50,7 +50,7 @@ for s in "$@"; do [ "$(protocol "$s")" = "$ref_protocol" ] || variants+=("$s"); 
 # The simulator's last finish event of each packing of the logs: the
 # default-protocol ones into default.jsonl (jam_plan's model), and each
 # variant's cost ratio to REF, "V RATIO PAIRS" (jam_plan --packings, which
-# reads the logs through src/lib/protocol_plan.h).
+# reads the logs through src/studies/protocol_plan.h).
 args=(--packings "$tmp/default.jsonl" --reference "$ref")
 for l in "${logs[@]}"; do args+=(--events "$l"); done
 for v in "${variants[@]}"; do args+=(--variant "$v"); done

@@ -76,16 +76,7 @@ endif
 endif
 endif
 
-# The simulator's identity: its own sources, not the analysis code's.
-ANALYSIS_SRC := $(wildcard src/lib/contact_stats.* src/lib/point_stats.* src/lib/fits.* src/lib/tsv.* \
-                  src/lib/p0fit.* src/lib/mulaw.* src/lib/verdict.* src/lib/jsonl.*)
-ANALYSIS_SRC += $(wildcard src/lib/targets.* src/lib/verify.* src/lib/extrapolate.* src/lib/muscale.* \
-                  src/lib/event_summary.* src/lib/plan.* src/lib/run_cost.* src/lib/progress.* \
-                  src/lib/aggregate.* src/lib/student_t.* src/lib/strhash.h)
-ANALYSIS_SRC += $(wildcard src/lib/packing_content.* src/lib/ledger.*)
-ANALYSIS_SRC += $(wildcard src/lib/study.* src/lib/study_table.* src/lib/protocol_table.* src/lib/protocol_plan.* \
-                  src/lib/budget.* src/lib/protocol_trend.*)
-SIM_SRC      := $(filter-out $(ANALYSIS_SRC),$(sort $(wildcard src/lib/*.[ch] src/lib/*/*.h))) src/tools/jam_simulate.c
+include pipeline/sim_identity.mk
 SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
 $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simulate
@@ -217,7 +208,7 @@ $(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r
                          $(BIN)/jam_tsvcat | $(PROGRESS)
 	mkdir -p $(@D)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
-# p -> 0 fits (src/lib/p0fit.h).  zero.tsv: the range rule, fixed in
+# p -> 0 fits (src/analysis/p0fit.h).  zero.tsv: the range rule, fixed in
 # advance for every scene (the longest run of lowest pressures, >= 3, that the
 # law fits); the verdict is taken on it.  zero_all.tsv (every pressure) and
 # zero_p5e-4.tsv (every pressure <= 5e-4) show how much the range matters:

@@ -8,8 +8,8 @@ $(BUILD)/tests:
 	mkdir -p $@
 # The bench states are found relative to the repository root, where the
 # tests run (run_tests.sh is started from here).
-$(BUILD)/tests/%: tests/unit/%.c $(LIBJAM) $(wildcard src/lib/*.h tests/unit/*.h) | $(BUILD)/tests
-	$(CC) $(CFLAGS_BASE) -Itests/unit -DJAM_BENCH_STATES='"tests/bench/states"' $< $(LIBJAM) \
+$(BUILD)/tests/%: tests/unit/%.c $(LIBJAM) $(LIB_HDR) $(wildcard tests/unit/*.h) | $(BUILD)/tests
+	$(CC) $(CFLAGS_BASE) $(ALL_INCLUDES) -Itests/unit -DJAM_BENCH_STATES='"tests/bench/states"' $< $(LIBJAM) \
 	  $(LDLIBS_BASE) -lcmocka -o $@
 
 .PHONY: test unit-test e2e-test

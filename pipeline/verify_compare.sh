@@ -7,7 +7,7 @@
 # each scene's counts as `make verify` prints them (a target shown, not
 # counted, column counted = no, is marked "(shown)" and in no count;
 # --counted leaves such targets out of the table).  Columns of VERIFY.tsv:
-# pipeline/FORMATS.md section 6a (pipeline/verify_table.sh renders one).
+# docs/FORMATS.md section 6a (pipeline/verify_table.sh renders one).
 # Run from the repository root.  Exit: 0 ok, 2 usage (or no such table),
 # 3 a column missing.
 set -euo pipefail

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # verify_table.sh [--short] VERIFY.tsv — the verdict table of `make verify`
-# (build/<scene>/verify.tsv, pipeline/FORMATS.md §6a) as a Markdown table for
+# (build/<scene>/verify.tsv, docs/FORMATS.md §6a) as a Markdown table for
 # the docs: target, the paper's v ± t, ours x ± e, Δ/σ, verdict, and (unless
 # --short) the values under the other p -> 0 ranges when the table has them.
 # A target shown, not counted (column counted = no) is marked so and left

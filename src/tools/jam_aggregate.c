@@ -1,8 +1,8 @@
 /* jam_aggregate — statistics of one (mu, p) point over its realizations
- * (pipeline/FORMATS.md §3): POINT.tsv (mean, standard error, bootstrap 95%
+ * (docs/FORMATS.md §3): POINT.tsv (mean, standard error, bootstrap 95%
  * interval), CM.tsv (pooled C(m), P(m)), SC.tsv (normalised force scatter).
- * The computation lives in src/lib/point_stats.c, the tables in
- * src/lib/aggregate.c. */
+ * The computation lives in src/analysis/point_stats.c, the tables in
+ * src/analysis/aggregate.c. */
 #include <getopt.h>
 #include <limits.h>
 #include <stdio.h>

@@ -3,7 +3,7 @@
  * error and the realizations it needs, the shift of the p -> 0 fit range,
  * and the shift and CPU of each protocol knob measured on study scenes;
  * --curves also the accuracy-cost curves (figures/budget.gp).  What it
- * computes, the mapping and every formula: src/lib/budget.h. */
+ * computes, the mapping and every formula: src/studies/budget.h. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
-/* jam_extract — per-packing contact statistics (pipeline/FORMATS.md §2):
+/* jam_extract — per-packing contact statistics (docs/FORMATS.md §2):
  * weak-force cut, iterative rattler removal, z, n_m, phi_pR, phi_mR and the
  * normalised network forces, into a jam-stats HDF5 file and a one-row TSV.
- * The analysis itself lives in src/lib/contact_stats.c. */
+ * The analysis itself lives in src/analysis/contact_stats.c. */
 #include <errno.h>
 #include <getopt.h>
 #include <limits.h>

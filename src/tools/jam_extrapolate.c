@@ -1,7 +1,7 @@
 /* jam_extrapolate — p -> 0 extrapolation per friction coefficient
- * (pipeline/FORMATS.md §5; the lines of Fig. 3d-f and the black squares of
+ * (docs/FORMATS.md §5; the lines of Fig. 3d-f and the black squares of
  * Fig. 1 of Shundyak, van Hecke & van Saarloos 2007): the command line of
- * src/lib/extrapolate.h, which holds the model, the exponents, the
+ * src/analysis/extrapolate.h, which holds the model, the exponents, the
  * grouping of the realizations and the table. */
 #include <getopt.h>
 #include <math.h>
@@ -21,7 +21,7 @@ static const char *usage_text =
     "jump; X0 is written X_0 where X ends in a digit) to p -> 0 for every\n"
     "mu of POINTS.tsv: X(p) = X0 + amp p^beta, beta fixed by the law (hertz 1/3,\n"
     "phi_pR 2/3; linear 1/2), least squares over the converged realizations of\n"
-    "REAL.tsv (src/lib/p0fit.h).  X0_se is the 95% half-width / 1.96, the larger\n"
+    "REAL.tsv (src/analysis/p0fit.h).  X0_se is the 95% half-width / 1.96, the larger\n"
     "of the Student-t least-squares error and the bootstrap over realizations.\n"
     "  --points FILE        scene point table (FORMATS.md §3/§4)\n"
     "  --realizations FILE  scene per-packing table (FORMATS.md §2/§4)\n"

@@ -1,4 +1,4 @@
-/* jam_ledger — a scene's results ledger (src/lib/ledger.h; pipeline/FORMATS.md
+/* jam_ledger — a scene's results ledger (src/studies/ledger.h; docs/FORMATS.md
  * section 10): append a finished packing's record, restore its statistics
  * from the record, list, sample and check the records, admit new code. */
 #include <errno.h>
@@ -36,7 +36,7 @@ static const char *usage_text =
     "       jam_ledger admit  DIR --scene NAME --simulator HASH --why TEXT\n"
     "The results ledger DIR (results/<scene>/ledger): its head DIR/LEDGER and one\n"
     "block DIR/rNN.tsv per realization, one record per finished packing\n"
-    "(pipeline/FORMATS.md 10).  REL: the packing relative to the scene's folder,\n"
+    "(docs/FORMATS.md 10).  REL: the packing relative to the scene's folder,\n"
     "points/mu_<mu>/p_<p>/rNN.h5; SHA: the sha256 of its jam_packing_content text;\n"
     "the stamp: the sha256 of its point's stamp.txt; HASH: the simulator stamp.\n"
     "  append   add the packing's record (its statistics S.h5, S.tsv of jam_extract,\n"
@@ -377,7 +377,7 @@ static int cmd_list_sample(const opts_t *o, int mode)
     } else if (mode == 3) {
         for (size_t i = 0; i < nr; i++) {
             const jam_ledger_record *r = all[i];
-            /* what jam_plan reads of a finish event (src/lib/plan.h) */
+            /* what jam_plan reads of a finish event (src/studies/plan.h) */
             printf("{\"time\":\"ledger\",\"event\":\"finish\",\"tool\":\"jam_simulate\","
                    "\"target\":\"%s\",\"mu\":%.17g,\"p\":%.17g,\"realization\":%ld,\"n\":%d,"
                    "\"steps\":%ld,\"converged\":%d,\"code_version\":\"%s\"", r->path, r->st.mu,

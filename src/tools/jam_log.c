@@ -6,7 +6,7 @@
  *        packings done of N, running (SLURM: queued, running), failed, ETA;
  *        K packings of the results ledger, not in the log, count as done
  *
- * The log's reading and the states of the packings: src/lib/event_summary.h.
+ * The log's reading and the states of the packings: src/studies/event_summary.h.
  * Exit: 0 ok, 2 usage, 3 bad --expect or --ledger, 4 cannot read the log or FILE,
  * 8 out of memory. */
 #include <getopt.h>

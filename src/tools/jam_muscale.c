@@ -1,6 +1,6 @@
 /* jam_muscale — the friction scaling laws of Fig. 4 of Shundyak, van Hecke
- * & van Saarloos 2007 from the zero-pressure table (pipeline/FORMATS.md §6):
- * the command line of src/lib/muscale.h, which holds the laws, the choices
+ * & van Saarloos 2007 from the zero-pressure table (docs/FORMATS.md §6):
+ * the command line of src/analysis/muscale.h, which holds the laws, the choices
  * they are fitted with (recorded in the output) and the table. */
 #include <getopt.h>
 #include <math.h>

@@ -1,5 +1,5 @@
 /* jam_packing_content — print the physical content of a packing file as
- * canonical text (src/lib/packing_content.h): what the simulation produced,
+ * canonical text (src/analysis/packing_content.h): what the simulation produced,
  * without the parameters and provenance the file also carries (code version,
  * kernel name), so that a rerun by other code can be compared exactly with
  * published results (pipeline/results.mk: `make check-results`). */

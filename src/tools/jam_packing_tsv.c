@@ -2,7 +2,7 @@
  * the disks (with the rattlers of docs/MODEL.md, 'Definitions', marked) and
  * the contacts as segments (with F_n, the mobilisation and whether the
  * contact is fully mobilised).  The rattler and network rule is the one of
- * jam_extract (src/lib/contact_stats.c), so the picture shows exactly the
+ * jam_extract (src/analysis/contact_stats.c), so the picture shows exactly the
  * network that the statistics count. */
 #include <errno.h>
 #include <getopt.h>

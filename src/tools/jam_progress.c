@@ -4,7 +4,7 @@
  *
  * pipeline/run_step.sh calls it right after appending the finish (or
  * failure) event of TARGET to the scene's event log LOG; the count, the ETA
- * and what is read of the log: src/lib/progress.h.
+ * and what is read of the log: src/studies/progress.h.
  * Exit: 0 ok, 2 usage, 4 cannot read the log, 8 out of memory. */
 #include <getopt.h>
 #include <stdio.h>

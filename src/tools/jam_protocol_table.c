@@ -4,7 +4,7 @@
  * their differences from a reference scene (the default protocol) at the
  * same point, paired by realization or (--unpaired) differences of means;
  * --zero OUT also the p -> 0 values of each scene's zero.tsv.  What the
- * tables hold and how they are made: src/lib/protocol_table.h. */
+ * tables hold and how they are made: src/studies/protocol_table.h. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,7 +27,7 @@ static const char *usage_text =
     "      --d-se-target E   n_real_needed: realizations for s.e.(d) <= E\n"
     "                        (default 0.03)\n"
     "Reads DIR/realizations.tsv, DIR/points/*/*/stamp.txt, DIR/events.jsonl\n"
-    "(CPU; through src/lib/study.h), DIR/zero.tsv (with --zero).\n"
+    "(CPU; through src/studies/study.h), DIR/zero.tsv (with --zero).\n"
     "exit: 0 ok, 2 usage, 3 bad input (names the file and the problem),\n"
     "      4 I/O error, 8 out of memory; nothing is written on error\n";
 

@@ -1,7 +1,7 @@
 /* jam_protocol_trend — d = z - 3 - n_m, z, n_m and phi_+R per decade of a
  * protocol parameter (`make protocol`: the inflation rate omega0, the
  * drag), from a paired table of jam_protocol_table.  The model and its
- * caveats: src/lib/protocol_trend.h. */
+ * caveats: src/studies/protocol_trend.h. */
 #include <getopt.h>
 #include <stdio.h>
 

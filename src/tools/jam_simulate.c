@@ -26,7 +26,7 @@ static void usage(FILE *f)
 "                    [--mu MU] -o OUT.h5\n"
 "       jam_simulate --help-scene\n"
 "Makes one packing by radius inflation under the pressure controller and\n"
-"writes it as HDF5 (pipeline/FORMATS.md).  --from reads a text configuration\n"
+"writes it as HDF5 (docs/FORMATS.md).  --from reads a text configuration\n"
 "('x y radius' lines, '# ... L = <box>') or a packing .h5, then evaluates its\n"
 "contact forces (--evaluate; tangential forces start at zero) or runs K steps\n"
 "with the scene's damping and no controller.\n"

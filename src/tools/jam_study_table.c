@@ -1,9 +1,9 @@
 /* jam_study_table — the tables of the protocol studies (pipeline/cost.mk):
  *   jam_study_table cost    [-b DIR] -o OUT.tsv SERIES:SCENE:REF...
  *   jam_study_table damping [-b DIR] -o OUT.tsv REF_SCENE [SCENE...]
- * Scenes are read by src/lib/study.c (realizations, last finish event per
+ * Scenes are read by src/studies/study.c (realizations, last finish event per
  * packing, stamps), the tables' columns and arithmetic are
- * src/lib/study_table.c; this file is the arguments and the provenance. */
+ * src/studies/study_table.c; this file is the arguments and the provenance. */
 #include <getopt.h>
 #include <regex.h>
 #include <stdio.h>

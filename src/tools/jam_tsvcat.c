@@ -1,5 +1,5 @@
 /* jam_tsvcat — concatenate tables with identical columns into one scene
- * table (points.tsv, realizations.tsv; pipeline/FORMATS.md section 4).
+ * table (points.tsv, realizations.tsv; docs/FORMATS.md section 4).
  *
  * Rows are sorted by the first two columns (numeric, stable), so the output
  * does not depend on the order in which Make lists the inputs' directories

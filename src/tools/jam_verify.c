@@ -1,6 +1,6 @@
 /* jam_verify — compare a scene's result tables with the paper's numbers
  * (paper_targets/targets.tsv; layout and verdict rule in
- * paper_targets/README.md, the rule itself in src/lib/verdict.h).  A table
+ * paper_targets/README.md, the rule itself in src/analysis/verdict.h).  A table
  * of verdicts (name, paper v +- t, ours x +- e, delta/sigma, verdict,
  * reason), optionally also as TSV, then the summary line
  * "verify: N passed, M failed, K unresolved, J not checked".
@@ -9,8 +9,8 @@
  * the zero and muscale tables once more on other tables (the p -> 0 fits
  * over another pressure range) and prints those values and verdicts next to
  * the main ones: they show how much the range matters, they are not
- * counted.  The targets file: src/lib/targets.h; evaluation and the
- * table: src/lib/verify.h. */
+ * counted.  The targets file: src/analysis/targets.h; evaluation and the
+ * table: src/analysis/verify.h. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,7 +24,7 @@ static const char *usage_text =
     "usage: jam_verify --targets TARGETS.tsv [--points POINTS.tsv] [--zero ZERO.tsv]\n"
     "                  [--muscale MUSCALE.tsv] [--alt LABEL=ZERO.tsv,MUSCALE.tsv]...\n"
     "                  [--tsv OUT.tsv] [--strict]\n"
-    "Compare the scene tables (pipeline/FORMATS.md 4-6) with the paper's numbers.\n"
+    "Compare the scene tables (docs/FORMATS.md 4-6) with the paper's numbers.\n"
     "  -t, --targets FILE    paper_targets/targets.tsv (required)\n"
     "  -p, --points FILE     points.tsv   (targets with table = points)\n"
     "  -z, --zero FILE       zero.tsv     (table = zero)\n"

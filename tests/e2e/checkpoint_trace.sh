@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # checkpoint_trace.sh — a checkpoint event carries the state the stopping
 # rule last saw (time, p_dev, z_all, fres, tres, ke_n, fmean, rs_rate, stage,
-# hold: pipeline/FORMATS.md section 8), so a run's log traces how it
+# hold: docs/FORMATS.md section 8), so a run's log traces how it
 # approaches the rule; checkpointing often does not change the packing (its
 # content equals that of a run that never checkpoints); the trace ends where
 # the run does: the last checkpoint is at or before the final step, its

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # figures.sh — every figures/*.gp script on small synthetic tables in the
-# layouts of pipeline/FORMATS.md (tests/e2e/lib/synth.sh): each must write a
+# layouts of docs/FORMATS.md (tests/e2e/lib/synth.sh): each must write a
 # non-empty PDF and PNG.  Also: a scene with other pressures and few mu (the
 # loops over distinct values), NaN error bars, missing arguments.  Fig. 1's
 # inset: no data point (error bar included) and no stretch of the marginal

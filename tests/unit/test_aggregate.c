@@ -1,4 +1,4 @@
-/* test_aggregate.c — the tables of one point (src/lib/aggregate.h) from
+/* test_aggregate.c — the tables of one point (src/analysis/aggregate.h) from
  * statistics built by hand: the point row (every summary in its column,
  * names and provenance: sorted inputs, dropped ones, analysis parameters,
  * bootstrap), C(m) and P(m) from a pooled histogram with a known answer,

@@ -1,5 +1,5 @@
 /* test_atomic_file.c — outputs appear complete or not at all
- * (src/lib/atomic_file.h): the temporary is "PATH.tmp.<pid>", a name that
+ * (src/base/atomic_file.h): the temporary is "PATH.tmp.<pid>", a name that
  * does not fit is refused naming the path; a commit puts the temporary's
  * bytes at PATH (replacing what was there) and leaves no temporary; a
  * commit that fails (no temporary, PATH a directory) is JAM_ERR_IO naming

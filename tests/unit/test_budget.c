@@ -1,4 +1,4 @@
-/* test_budget.c — the error budget (src/lib/budget.h) on scene folders
+/* test_budget.c — the error budget (src/studies/budget.h) on scene folders
  * written here, against numbers worked out by hand: the mapping (smallest
  * mu, largest mu <= 0.1, lowest p; the other headlines not measured), a
  * knob's paired difference and its s.e., the unpaired one in quadrature, the

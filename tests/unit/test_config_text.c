@@ -1,5 +1,5 @@
 /* test_config_text.c — the reader of plain-text configurations
- * (src/lib/config_text.h): "x y radius" lines, '#' header lines one of
+ * (src/sim/config_text.h): "x y radius" lines, '#' header lines one of
  * which gives "L = <box>", blank lines ignored, velocities from an optional
  * "vx vy" file (zero without one); refused with JAM_ERR_INPUT naming the
  * file (and line): a line that is not three numbers, a radius <= 0 or not

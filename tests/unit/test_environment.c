@@ -1,4 +1,4 @@
-/* test_environment.c — the environment a run records (src/lib/environment.h):
+/* test_environment.c — the environment a run records (src/base/environment.h):
  * the compiler that built this test, the HDF5 and GSL versions it runs with
  * (those of the headers it was built against, one installation here), a
  * glibc version and a CPU model, never an empty string. */

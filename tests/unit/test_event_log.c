@@ -1,4 +1,4 @@
-/* test_event_log.c — the JSON Lines writer (src/lib/event_log.h): one
+/* test_event_log.c — the JSON Lines writer (src/base/event_log.h): one
  * object per line, "time" (UTC, ISO 8601 with milliseconds, the time of the
  * call) then "event" then the fields in the order given; strings escaped
  * (quote, backslash, control characters as \u00XX), numbers as %.9g,

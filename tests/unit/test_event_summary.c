@@ -1,5 +1,5 @@
 /* test_event_summary.c — a scene's event log summed up
- * (src/lib/event_summary.h): per tool only its own end events count (the
+ * (src/studies/event_summary.h): per tool only its own end events count (the
  * wrapper's line for the simulator does not), SLURM job steps, each
  * packing's state from its last event (done, not converged, failed with
  * its message, queued, running), the scheduler's answer overriding the

@@ -1,4 +1,4 @@
-/* test_extrapolate.c — the zero-pressure table (src/lib/extrapolate.h):
+/* test_extrapolate.c — the zero-pressure table (src/analysis/extrapolate.h):
  * grouping of the realizations by point (sorted by p, unconverged ones
  * left out, p_max), data on the law recovered exactly (X0, amp, the free
  * exponent, dml = z - 3 - n_m, the exponents of each law), the bootstrap

@@ -1,4 +1,4 @@
-/* test_h5util.c — the HDF5 patterns of src/lib/h5util.h: a file written
+/* test_h5util.c — the HDF5 patterns of src/base/h5util.h: a file written
  * atomically through a body (temporary, close, rename; no temporary left)
  * reads back attribute by attribute and dataset by dataset, empty datasets
  * included; the same content gives the same bytes (no times recorded); a

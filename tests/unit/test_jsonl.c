@@ -1,4 +1,4 @@
-/* test_jsonl.c — reading flat event-log objects (src/lib/jsonl.h): string
+/* test_jsonl.c — reading flat event-log objects (src/base/jsonl.h): string
  * values without their quotes and with every JSON backslash escape undone
  * (\" \\ \/ \b \f \n \r \t and the \u00XX that event_log.c writes for
  * control characters), raw number values, absent keys; a key is matched

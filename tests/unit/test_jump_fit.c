@@ -1,4 +1,4 @@
-/* test_jump_fit.c — the extrapolated jump of C(m) at m = 1 (src/lib/jump_fit.h)
+/* test_jump_fit.c — the extrapolated jump of C(m) at m = 1 (src/analysis/jump_fit.h)
  * on hand-built contact lists with a known answer: a flat part plus a mass at
  * m = 1 plus an excess just below the cone (the excess belongs to the jump:
  * the line is fitted on 0.2 <= m <= 0.9 only), a flat part that does not

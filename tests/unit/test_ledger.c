@@ -1,4 +1,4 @@
-/* test_ledger.c — the results ledger's records (src/lib/ledger.h): a record
+/* test_ledger.c — the results ledger's records (src/studies/ledger.h): a record
  * written and read back is the same; restored, it aggregates to the same
  * C(m), P(m), scatter and point row as the statistics it came from; a
  * malformed, damaged (checksum), duplicated or misplaced record and a

@@ -1,5 +1,5 @@
 /* test_mulaw.c — the friction scaling laws with their outcomes
- * (src/lib/mulaw.h): X00 - A mu^a and dy = C dx^k recovered exactly from
+ * (src/analysis/mulaw.h): X00 - A mu^a and dy = C dx^k recovered exactly from
  * points generated on them (chi2 ~ 0, errors not scaled); the Birge factor
  * sqrt(chi2/dof) applied to se and covariance when above 1 and never below
  * (hand-computed for a weighted mean, recomputed from the residuals for

@@ -1,5 +1,5 @@
 /* test_muscale.c — the friction scaling laws of Fig. 4 on a zero-pressure
- * table (src/lib/muscale.h): a series built exactly on the four laws gives
+ * table (src/analysis/muscale.h): a series built exactly on the four laws gives
  * their parameters back (the exponent c of the z-phi relation is a/b, its
  * amplitude A / B^c), the plateau gives the limits; rows without an error
  * are left out and said; too few points are "no data" rows, not errors;

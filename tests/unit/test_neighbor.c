@@ -1,4 +1,4 @@
-/* test_neighbor.c — the Verlet pair list (src/lib/neighbor.h): on random
+/* test_neighbor.c — the Verlet pair list (src/sim/neighbor.h): on random
  * configurations in periodic boxes 3, 2 (all pairs) and many cells wide,
  * with grains on and next to the box edges, in a sparse box, the list is
  * exactly the pairs of an O(N^2) minimum-image brute force within

@@ -1,5 +1,5 @@
 /* test_p0fit.c — the p -> 0 extrapolation over realizations
- * (src/lib/p0fit.h): the least-squares numbers against a hand computation,
+ * (src/analysis/p0fit.h): the least-squares numbers against a hand computation,
  * the range rule (keeps every pressure when the law holds, drops the
  * pressures where it does not, flags a law that fits nowhere, refuses to
  * test with too few pressures), the exact case, and the outcomes of data

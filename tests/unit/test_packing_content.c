@@ -1,5 +1,5 @@
 /* test_packing_content.c — the canonical content text of a packing
- * (src/lib/packing_content.h): a hand-made packing written field by field
+ * (src/analysis/packing_content.h): a hand-made packing written field by field
  * in the fixed order, each double as a C99 hex float whose text reads back
  * to the same bits (0.1, 1/3, -0.0, subnormals, the largest double); an empty contact list is bare headers; the parameters and
  * provenance (meta) do not enter; a stream that fails is JAM_ERR_IO. */

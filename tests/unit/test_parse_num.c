@@ -1,4 +1,4 @@
-/* test_parse_num.c — strict number parsing (src/lib/parse_num.h): the whole
+/* test_parse_num.c — strict number parsing (src/base/parse_num.h): the whole
  * string must be the number (trailing blanks allowed, trailing garbage
  * refused), no overflow or underflow to a wrong value, doubles finite (NaN,
  * inf refused); the option parsers check [lo, hi], return JAM_ERR_INPUT

@@ -1,5 +1,5 @@
 /* test_plan.c — the cost of a scene predicted from event logs
- * (src/lib/plan.h): which events count as runs, the steps model recovered
+ * (src/studies/plan.h): which events count as runs, the steps model recovered
  * from runs exactly on it (with and without the N term), the median cost
  * per particle-step, measured points with their analytic mean and variance,
  * model points with the model's numbers, the totals, the order, the report

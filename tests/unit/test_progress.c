@@ -1,5 +1,5 @@
 /* test_progress.c — the progress line of a finished step
- * (src/lib/progress.h): event times, the short name of a step, the ETA
+ * (src/studies/progress.h): event times, the short name of a step, the ETA
  * format, and on a log of one run — two steps ended (one failed), one with
  * a history from an earlier run, one never seen — the count, the expected
  * CPU of each step left, the rate, the ETA, and the line itself. */

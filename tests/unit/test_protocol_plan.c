@@ -1,5 +1,5 @@
 /* test_protocol_plan.c — the event-log side of the protocol study's plan
- * (src/lib/protocol_plan.h) on a hand-written log: which events are
+ * (src/studies/protocol_plan.h) on a hand-written log: which events are
  * packings, a packing run again counts once with its last event (in the
  * place first seen), the cost ratio worked out by hand from the pairs of
  * equal start (mu, p, realization, n), no pair or a reference of no cost

@@ -1,5 +1,5 @@
 /* test_protocol_table.c — a row of the protocol study's table
- * (src/lib/protocol_table.h) from hand-made points, against numbers worked
+ * (src/studies/protocol_table.h) from hand-made points, against numbers worked
  * out by hand: d = z - 3 - n_m per packing, means and standard errors over
  * the converged realizations, the paired differences (realization by
  * realization, converged in both), the unpaired ones (difference of means,

@@ -1,5 +1,5 @@
 /* test_protocol_trend.c — the per-decade trend of the protocol study
- * (src/lib/protocol_trend.h) against numbers worked out by hand: the
+ * (src/studies/protocol_trend.h) against numbers worked out by hand: the
  * weighted line through 0, sum(w x y)/sum(w x^2) with error
  * 1/sqrt(sum(w x^2)), scaled by sqrt(chi2/dof) when that exceeds 1; points
  * without a usable error left out; a table read and written end to end,

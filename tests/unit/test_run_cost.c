@@ -1,4 +1,4 @@
-/* test_run_cost.c — a run's cost against its plan (src/lib/run_cost.h): the
+/* test_run_cost.c — a run's cost against its plan (src/studies/run_cost.h): the
  * finished packings matched to the plan's points (same mu, p and N; others
  * not counted), their mean CPU, its standard error and the sums, computed
  * here by hand; the ratio to the prediction; the table read back; a point

@@ -1,4 +1,6 @@
-/* test_scene_extra.c — NOT COMMITTED (fails on the current src/lib/scene.c). */
+/* test_scene_extra.c — two scene-file readings that once went wrong: a seed
+ * written in exponent notation, and a per-point override followed by a
+ * base line of the same key (src/model/scene.c). */
 #include "sim_fixtures.h"
 
 static char path[400];

@@ -1,5 +1,5 @@
 /* test_sim_dashpot.c — the contact dashpot (scene damp_contact = zeta;
- * src/lib/contact/damping_dashpot.h: eta = 2 zeta sqrt(m* k), normal and
+ * src/sim/contact/damping_dashpot.h: eta = 2 zeta sqrt(m* k), normal and
  * tangential) in a two-grain head-on collision, no global drag, no
  * controller:
  *  - linear law: the pair is a damped oscillator m* x'' = -k_n x - eta x'

@@ -1,5 +1,5 @@
 /* test_sim_run.c — one run of the simulator as jam_simulate makes it
- * (src/lib/sim_run.h), called as a function: a fresh run converges, writes
+ * (src/sim/sim_run.h), called as a function: a fresh run converges, writes
  * its packing, logs start and finish and leaves no checkpoint behind; a run
  * asked to stop returns JAM_INTERRUPTED with its checkpoint and no packing,
  * and the rerun resumes from it to the packing of an uninterrupted run (the

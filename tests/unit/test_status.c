@@ -1,4 +1,4 @@
-/* test_status.c — the error values of src/lib/status.h: every status maps
+/* test_status.c — the error values of src/base/status.h: every status maps
  * to the exit code its comment documents and has its own name; JAM_FAIL
  * returns the status it was given and leaves the message with the caller's
  * file (base name) and line; jam_clear_error empties it; an over-long message

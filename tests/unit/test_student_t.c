@@ -1,4 +1,4 @@
-/* test_student_t.c — the 95% quantiles of src/lib/student_t.h against
+/* test_student_t.c — the 95% quantiles of src/analysis/student_t.h against
  * tabulated values (t tables to 9 digits; z_{0.975} = sqrt(2) erfinv(0.95)),
  * the normal limit, a fractional nu, and NaN below one degree of freedom. */
 #include <setjmp.h>

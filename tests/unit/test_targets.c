@@ -1,4 +1,4 @@
-/* test_targets.c — the targets file of jam_verify (src/lib/targets.h): a
+/* test_targets.c — the targets file of jam_verify (src/analysis/targets.h): a
  * good file parsed field by field, the select forms and mu conditions, and
  * every way a file is refused (status and the message naming the line). */
 #include <setjmp.h>

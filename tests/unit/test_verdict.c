@@ -1,4 +1,4 @@
-/* test_verdict.c — the comparison rule of src/lib/verdict.h at its edges,
+/* test_verdict.c — the comparison rule of src/analysis/verdict.h at its edges,
  * the outcome codes of the fits, and the Student-t factor. */
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,5 +1,5 @@
 /* test_verify.c — targets evaluated on tables built in memory
- * (src/lib/verify.h): the value (a column, A - B), the error (quadrature,
+ * (src/analysis/verify.h): the value (a column, A - B), the error (quadrature,
  * larger of two, Student-t factor), the fit's outcome and its recorded
  * reason, each select rule (row, extreme mu and p, all, weighted mean with
  * the Birge ratio), a value missing where there are data (one row, some rows

@@ -1,5 +1,5 @@
 /* test_version.c — the code version compiled into every tool
- * (src/lib/version.h): "src-" and 12 lowercase hex digits (the first 12 of
+ * (src/base/version.h): "src-" and 12 lowercase hex digits (the first 12 of
  * the sha256 of the sources, pipeline/build.mk), the same text
  * on every call, never the "unknown" of a build without the hash. */
 #include <setjmp.h>

@@ -1,7 +1,7 @@
 # synth.sh — sourced by tests/e2e/figures.sh and verify.sh.
 #
 # synth DIR [PLIST] [NMU]: write small synthetic tables in the layouts of
-# pipeline/FORMATS.md into DIR: points.tsv, zero.tsv, muscale.tsv, and for
+# docs/FORMATS.md into DIR: points.tsv, zero.tsv, muscale.tsv, and for
 # mu = 10^0, 10^-0.5, ..., 10^-3 the C(m) tables cm_J.tsv and scatter tables
 # sc_J.tsv (J = 0..6, mu = 10^(-J/2)).  PLIST: the pressures (default the
 # paper's six); NMU: number of mu = 10^-3, 10^-2.5, ... (default 13, up to

@@ -1,7 +1,7 @@
 /* protocol_table.c — the tables of the protocol study (jam_protocol_table,
  * `make protocol`, docs/STUDIES.md "Protocol study"); what they hold and how
  * the differences are made: protocol_table.h.  The inputs come through
- * src/lib/study.h (as jam_study_table's); means and standard errors:
+ * src/studies/study.h (as jam_study_table's); means and standard errors:
  * jam_study_mean_se (GSL). */
 #include "protocol_table.h"
 

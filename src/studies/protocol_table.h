@@ -6,10 +6,10 @@
  * same point.
  *
  * Each scene is its data folder DATA/<scene>: realizations.tsv
- * (pipeline/FORMATS.md §4) for the values, points/<pt>/stamp.txt for the
+ * (docs/FORMATS.md §4) for the values, points/<pt>/stamp.txt for the
  * protocol parameters (N, omega0, drag: the same at every point of a scene),
  * events.jsonl for the CPU per packing (the last jam_simulate finish event
- * of each packing), all three through src/lib/study.h.
+ * of each packing), all three through src/studies/study.h.
  *
  * Differences.  Paired (the default): the study scenes share their seeds,
  * so realization r of a variant starts from the same dilute state as
@@ -54,7 +54,7 @@
 
 typedef struct {
     const char *dir;                   /* DATA/<scene>, as given             */
-    jam_study_scene st;                /* its points (src/lib/study.h)       */
+    jam_study_scene st;                /* its points (src/studies/study.h)       */
     double n, omega0, damp_initial, damp_final;   /* its protocol            */
 } jam_protocol_table_scene;
 

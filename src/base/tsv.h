@@ -1,6 +1,6 @@
 /* tsv.h — the plain tables that tools exchange and gnuplot reads.
  *
- * Layout (see pipeline/FORMATS.md):
+ * Layout (see docs/FORMATS.md):
  *   # key: value            provenance lines (tool, code version, scene, inputs)
  *   # col NAME: unit, meaning   one per column
  *   NAME1<TAB>NAME2...      exactly one header row with the column names

@@ -115,7 +115,7 @@ typedef struct {
     unsigned char *rattler;    /* 1 if removed                               */
 
     /* The summary form of a statistics file restored from a results ledger
-     * (src/lib/ledger.h): the mobilisations only as counts on the grid of
+     * (src/studies/ledger.h): the mobilisations only as counts on the grid of
      * jam_contact_stats_mhist_alloc(m_count_bins, par.nm_eps), m_count_bins
      * + 1 of them; then net_index, m and rattler are NULL, and fn_norm,
      * ft_mu_norm too unless the record kept the Fig. 2a samples.  NULL and 0

@@ -1,4 +1,4 @@
-/* extrapolate.h — the zero-pressure table of a scene (pipeline/FORMATS.md
+/* extrapolate.h — the zero-pressure table of a scene (docs/FORMATS.md
  * §5; the lines of Fig. 3d-f and the black squares of Fig. 1 of Shundyak,
  * van Hecke & van Saarloos 2007): for each mu and each X in {z, n_m,
  * phi_pR, phi_mR, dml}, dml = z - 3 - n_m per packing (the distance from

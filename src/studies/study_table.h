@@ -1,6 +1,6 @@
 /* study_table.h — the two tables of the protocol studies (make cost, make
  * damping; pipeline/cost.mk; the tool is jam_study_table): their column
- * docs, headers and rows, over scenes read by src/lib/study.h with the
+ * docs, headers and rows, over scenes read by src/studies/study.h with the
  * realizations.tsv columns jam_study_table_cols.
  *
  * cost: one row per level (SERIES, SCENE, REF) and (mu, p) point of SCENE;

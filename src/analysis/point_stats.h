@@ -1,5 +1,5 @@
 /* point_stats.h — statistics of one (mu, p) point over its realizations
- * (pipeline/FORMATS.md §3): mean, standard error and bootstrap 95% interval
+ * (docs/FORMATS.md §3): mean, standard error and bootstrap 95% interval
  * of the per-packing scalars, the pooled mobilisation distribution C(m),
  * P(m), and the normalised force scatter of Fig. 2a.
  *

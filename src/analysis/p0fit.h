@@ -1,5 +1,5 @@
 /* p0fit.h — the p -> 0 extrapolation of one quantity at one friction
- * coefficient, from its realizations (pipeline/FORMATS.md §5; the black
+ * coefficient, from its realizations (docs/FORMATS.md §5; the black
  * squares of Fig. 1 and the p = 0 points of Fig. 3 of Shundyak, van Hecke &
  * van Saarloos 2007).
  *

@@ -1,5 +1,5 @@
 /* ledger.c — the results ledger: block files, records, the head file
- * (ledger.h; pipeline/FORMATS.md section 10). */
+ * (ledger.h; docs/FORMATS.md section 10). */
 #include "ledger.h"
 
 #include <errno.h>
@@ -520,7 +520,7 @@ static jam_status parse_header(char *line, int *col)
         }
         if (k == N_COLS)
             return JAM_FAIL(JAM_ERR_INPUT, "header: column '%s' is not one this code writes "
-                            "(records of other analysis code: pipeline/FORMATS.md 10)", f[i]);
+                            "(records of other analysis code: docs/FORMATS.md 10)", f[i]);
         if (seen[k]++)
             return JAM_FAIL(JAM_ERR_INPUT, "header: column '%s' twice", f[i]);
         col[i] = k;
@@ -529,7 +529,7 @@ static jam_status parse_header(char *line, int *col)
         if (!seen[k]) {
             col_name(k, name, sizeof name);
             return JAM_FAIL(JAM_ERR_INPUT, "header: no column '%s' (records of other analysis "
-                            "code: pipeline/FORMATS.md 10)", name);
+                            "code: docs/FORMATS.md 10)", name);
         }
     if (col[N_COLS - 1] != N_COLS - 1)
         return JAM_FAIL(JAM_ERR_INPUT, "header: 'check' must be the last column");
@@ -612,7 +612,7 @@ jam_status jam_ledger_block_read(const char *path, int missing_ok, jam_ledger_bl
 }
 
 static const char *block_doc =
-    "# " JAM_LEDGER_FORMAT ": one finished packing per row (pipeline/FORMATS.md section 10)\n"
+    "# " JAM_LEDGER_FORMAT ": one finished packing per row (docs/FORMATS.md section 10)\n"
     "# path: the packing, relative to the scene's folder; content_sha256: sha256 of its\n"
     "#   jam_packing_content text; stamp: sha256 of its point's stamp.txt; code_version,\n"
     "#   steps, cpu_s (the simulator's CPU seconds); a: analysis parameters, s: the\n"
@@ -789,7 +789,7 @@ jam_status jam_ledger_head_admit(const char *dir, const char *scene, const char 
             fwrite(buf, 1, n, fp);
         fclose(old);
     } else {
-        fprintf(fp, "# " JAM_LEDGER_FORMAT ": the results ledger of a scene (pipeline/FORMATS.md "
+        fprintf(fp, "# " JAM_LEDGER_FORMAT ": the results ledger of a scene (docs/FORMATS.md "
                 "section 10)\n# admit: code version, simulator stamp, why it may append\n"
                 "scene\t%s\n", scene);
     }

@@ -266,7 +266,7 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
     /* Scatter: every network contact of every used packing, or, if capped,
      * an evenly strided subset (deterministic, spread over all packings). */
     /* (a statistics file restored from a ledger carries no samples unless
-     * a figure uses its point: src/lib/ledger.h) */
+     * a figure uses its point: src/studies/ledger.h) */
     pt->scatter_total = 0;
     for (int i = 0; i < n; i++)
         if (it[i].st.converged && it[i].st.fn_norm)

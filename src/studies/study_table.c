@@ -1,7 +1,7 @@
 /* study_table.c — the tables of the protocol studies (jam_study_table,
  * pipeline/cost.mk): columns, arithmetic and row order; what the columns
  * mean: study_table.h and the docs below (written into each table).  The
- * scenes come through src/lib/study.h. */
+ * scenes come through src/studies/study.h. */
 #include "study_table.h"
 
 #include <math.h>

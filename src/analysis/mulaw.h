@@ -1,6 +1,6 @@
 /* mulaw.h — the friction scaling laws of Fig. 4 (Shundyak, van Hecke & van
  * Saarloos 2007) fitted to the p -> 0 values, each with a verdict on
- * whether the data could be fitted at all (pipeline/FORMATS.md §6):
+ * whether the data could be fitted at all (docs/FORMATS.md §6):
  *
  *   small mu:  X(mu) = X00 - A mu^a           (jam_mulaw_small_mu; fits a, b)
  *   relation:  dy = C dx^k between deviations  (jam_mulaw_offset;   fits c, e)

@@ -1,5 +1,5 @@
 /* aggregate.h — the tables of one (mu, p) point over its realizations
- * (pipeline/FORMATS.md §3), from the statistics of point_stats.h:
+ * (docs/FORMATS.md §3), from the statistics of point_stats.h:
  * POINT.tsv (one row: mean, standard error and bootstrap 95% interval of
  * each quantity), CM.tsv (pooled C(m), P(m)) and SC.tsv (the normalised
  * force scatter).  The inputs are listed sorted in the provenance, so that,

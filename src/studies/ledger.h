@@ -1,4 +1,4 @@
-/* ledger.h — the results ledger of a scene (pipeline/FORMATS.md section
+/* ledger.h — the results ledger of a scene (docs/FORMATS.md section
  * 10): one small, exact record per finished packing, kept in the
  * repository (results/<scene>/ledger/), so that the work of a sitting
  * outlasts it.

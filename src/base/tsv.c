@@ -1,5 +1,5 @@
 /* tsv.c — reader and atomic writer for the plain tables (see tsv.h and
- * pipeline/FORMATS.md section 7).
+ * docs/FORMATS.md section 7).
  *
  * The reader is strict on purpose: a table that does not parse exactly is a
  * bad input, and the message names the file, the line and the problem, so a

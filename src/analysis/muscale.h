@@ -1,5 +1,5 @@
 /* muscale.h — the friction scaling laws of Fig. 4 of Shundyak, van Hecke
- * & van Saarloos 2007 from the zero-pressure table (pipeline/FORMATS.md §6):
+ * & van Saarloos 2007 from the zero-pressure table (docs/FORMATS.md §6):
  *
  *   (a) small mu:  z(mu)      = z00   - A mu^a     (z00, A, a free)
  *   (b) small mu:  phi_pR(mu) = phi00 - B mu^b     (phi00, B, b free)
