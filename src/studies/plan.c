@@ -1,6 +1,5 @@
 /* plan.c — the cost of a scene predicted from the event logs (plan.h). */
 #include "plan.h"
-#include "run_cost.h"
 
 #include <errno.h>
 #include <math.h>
@@ -286,33 +285,6 @@ jam_status jam_plan_write_tsv(const jam_plan *pl, const char *scene_path, const 
         jam_tsv_row(&w, row);
     }
     return jam_tsv_commit(&w);
-}
-
-jam_status jam_plan_report(FILE *out, const char *scene_path, const jam_plan_runs *rs,
-                           long jobs, const char *tsv, const jam_plan_runs *actual)
-{
-    jam_scene sc;
-    jam_plan pl;
-    jam_status st = jam_scene_load(scene_path, &sc, NULL, NULL);
-    if (st) return st;
-    if ((st = jam_plan_make(&sc, rs, &pl))) {
-        jam_plan_free(&pl);
-        return st;
-    }
-    jam_plan_print(out, &pl, scene_path, &sc, jobs);
-    if (actual) {
-        jam_run_cost rc;
-        st = jam_run_cost_make(&pl, actual, sc.n, sc.realizations, &rc);
-        if (!st) {
-            jam_run_cost_print(out, &rc);
-            if (tsv) st = jam_run_cost_write_tsv(&rc, scene_path, tsv);
-        }
-        jam_run_cost_free(&rc);
-    } else if (tsv) {
-        st = jam_plan_write_tsv(&pl, scene_path, tsv);
-    }
-    jam_plan_free(&pl);
-    return st;
 }
 
 void jam_plan_runs_free(jam_plan_runs *rs)

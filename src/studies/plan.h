@@ -93,12 +93,4 @@ void jam_plan_print(FILE *out, const jam_plan *pl, const char *scene_path, const
 /* The per-point table as TSV (atomic). */
 jam_status jam_plan_write_tsv(const jam_plan *pl, const char *scene_path, const char *tsv);
 
-/* The plan of SCENE_PATH from RS at JOBS packings at once: the report on
- * OUT, most expensive points first, and with TSV (may be NULL) the table.
- * With ACTUAL (may be NULL: the scene's own finished runs), the report adds
- * what they cost against the plan and TSV is that comparison
- * (run_cost.h).  JAM_ERR_INPUT: a bad scene, no finished packing in RS. */
-jam_status jam_plan_report(FILE *out, const char *scene_path, const jam_plan_runs *rs,
-                           long jobs, const char *tsv, const jam_plan_runs *actual);
-
 #endif

@@ -12,6 +12,8 @@
 #include "parse_num.h"
 #include "plan.h"
 #include "protocol_plan.h"
+#include "run_cost.h"
+#include "scene.h"
 #include "status.h"
 
 static const char *usage_text =
@@ -40,6 +42,40 @@ static const char *usage_text =
     "packings both ran (RATIO nan without a pair)\n"
     "exit: 0 ok, 2 usage, 3 bad input or no finished packing in the logs,\n"
     "      4 a log cannot be read, 8 out of memory\n";
+
+/* The plan of SCENE_PATH from RS at JOBS packings at once: the report on
+ * OUT, most expensive points first, and with TSV (may be NULL) the table.
+ * With ACTUAL (may be NULL: the scene's own finished runs), the report adds
+ * what they cost against the plan and TSV is that comparison
+ * (run_cost.h).  Here, not in plan.c, because run_cost.h is built on
+ * plan.h: the tool joins the two.  JAM_ERR_INPUT: a bad scene, no finished
+ * packing in RS. */
+static jam_status plan_report(FILE *out, const char *scene_path, const jam_plan_runs *rs,
+                              long jobs, const char *tsv, const jam_plan_runs *actual)
+{
+    jam_scene sc;
+    jam_plan pl;
+    jam_status st = jam_scene_load(scene_path, &sc, NULL, NULL);
+    if (st) return st;
+    if ((st = jam_plan_make(&sc, rs, &pl))) {
+        jam_plan_free(&pl);
+        return st;
+    }
+    jam_plan_print(out, &pl, scene_path, &sc, jobs);
+    if (actual) {
+        jam_run_cost rc;
+        st = jam_run_cost_make(&pl, actual, sc.n, sc.realizations, &rc);
+        if (!st) {
+            jam_run_cost_print(out, &rc);
+            if (tsv) st = jam_run_cost_write_tsv(&rc, scene_path, tsv);
+        }
+        jam_run_cost_free(&rc);
+    } else if (tsv) {
+        st = jam_plan_write_tsv(&pl, scene_path, tsv);
+    }
+    jam_plan_free(&pl);
+    return st;
+}
 
 /* --packings: the default-protocol packings of LOGS into OUT, and each
  * variant's cost ratio to REF on stdout */
@@ -109,7 +145,7 @@ int main(int argc, char **argv)
         st = protocol_packings(logs, nlogs, ref, variants, nvariants, packings);
     else if (!st) {
         for (int i = 0; i < nlogs && !st; i++) st = jam_plan_read_log(logs[i], &rs);
-        if (!st) st = jam_plan_report(stdout, scene, &rs, jobs, tsv, with_actual ? &actual : NULL);
+        if (!st) st = plan_report(stdout, scene, &rs, jobs, tsv, with_actual ? &actual : NULL);
     }
     jam_plan_runs_free(&rs);
     jam_plan_runs_free(&actual);
