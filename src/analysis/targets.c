@@ -99,6 +99,92 @@ void jam_targets_free(jam_target_list *tl)
     tl->n = 0;
 }
 
+/* The header row: the column of each field (all required) and of the
+ * optional "counted". */
+static jam_status read_header(char **field, int nf, const char *path, long lineno,
+                              int col[JAM_TF_N], int *col_counted)
+{
+    for (int k = 0; k < JAM_TF_N; k++) {
+        col[k] = -1;
+        for (int j = 0; j < nf; j++)
+            if (strcmp(field[j], field_name[k]) == 0)
+                col[k] = j;
+        if (col[k] < 0)
+            return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: header row lacks column '%s' "
+                            "(expected: name value tol tol_by table column error "
+                            "status select where hint)", path, lineno, field_name[k]);
+    }
+    *col_counted = -1;
+    for (int j = 0; j < nf; j++)
+        if (strcmp(field[j], "counted") == 0)
+            *col_counted = j;
+    return JAM_OK;
+}
+
+/* One target row into T (zeroed by the caller): its fields copied, then
+ * checked one by one, the first bad one named. */
+static jam_status read_target(char **field, const int col[JAM_TF_N], int col_counted,
+                              const char *path, long lineno, jam_target *t)
+{
+    t->line = lineno;
+    for (int k = 0; k < JAM_TF_N; k++) {
+        t->f[k] = strdup(field[col[k]]);
+        if (!t->f[k])
+            return JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);
+    }
+    if (col_counted >= 0) {
+        const char *c = field[col_counted];
+        if (strcmp(c, "yes") != 0 && strcmp(c, "no") != 0)
+            return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: counted '%s' is neither 'yes' nor 'no'",
+                            path, lineno, c);
+        t->shown_only = strcmp(c, "no") == 0;
+    }
+    if (t->f[JAM_TF_NAME][0] == '\0')
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty name", path, lineno);
+    if (!jam_parse_double(t->f[JAM_TF_VALUE], &t->value))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: value '%s' is not a number", path,
+                        lineno, t->f[JAM_TF_VALUE]);
+    if (!jam_parse_double(t->f[JAM_TF_TOL], &t->tol) || t->tol <= 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: tol '%s' is not a number > 0", path,
+                        lineno, t->f[JAM_TF_TOL]);
+    if (strcmp(t->f[JAM_TF_TOL_BY], "paper") != 0 && strcmp(t->f[JAM_TF_TOL_BY], "ours") != 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: tol_by '%s' is neither 'paper' nor "
+                        "'ours'", path, lineno, t->f[JAM_TF_TOL_BY]);
+    t->table = -1;
+    for (int k = 0; k < JAM_NTABLES; k++)
+        if (strcmp(t->f[JAM_TF_TABLE], jam_targets_table_name[k]) == 0)
+            t->table = k;
+    if (t->table < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: table '%s' is not points, zero or "
+                        "muscale", path, lineno, t->f[JAM_TF_TABLE]);
+    if (!jam_targets_parse_select(t->f[JAM_TF_SELECT], t))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all[,mu>X...], "
+                        "wmean[,mu<=X...] or a list of min_mu<=X, max_mu>=X, min_p<=Y, "
+                        "max_p>=Y", path,
+                        lineno, t->f[JAM_TF_SELECT]);
+    if (t->f[JAM_TF_COLUMN][0] == '\0' || t->f[JAM_TF_ERROR][0] == '\0' ||
+        t->f[JAM_TF_STATUS][0] == '\0')
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty column, error or status field "
+                        "(write '-' for none)", path, lineno);
+    return JAM_OK;
+}
+
+/* A zeroed target at the end of TL, its array grown when full. */
+static jam_status append_target(jam_target_list *tl, int *cap_t, const char *path)
+{
+    if (tl->n == *cap_t) {
+        int cap = *cap_t ? 2 * *cap_t : 32;
+        jam_target *nt = realloc(tl->t, (size_t)cap * sizeof *nt);
+        if (!nt)
+            return JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);
+        tl->t = nt;
+        *cap_t = cap;
+    }
+    memset(&tl->t[tl->n], 0, sizeof tl->t[0]);
+    tl->n++;
+    return JAM_OK;
+}
+
 jam_status jam_targets_read(const char *path, jam_target_list *tl)
 {
     tl->t = NULL;
@@ -113,7 +199,7 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
     long lineno = 0;
     int col[JAM_TF_N], col_counted = -1, have_header = 0, ncols = 0, cap_t = 0;
     jam_status st = JAM_OK;
-    while ((len = getline(&line, &cap, f)) != -1) {
+    while (!st && (len = getline(&line, &cap, f)) != -1) {
         lineno++;
         while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
             line[--len] = '\0';
@@ -123,107 +209,15 @@ jam_status jam_targets_read(const char *path, jam_target_list *tl)
         int nf = jam_tsv_split_tabs(line, field, 64);
         if (nf > 64) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: more than 64 fields", path, lineno);
-            break;
-        }
-        if (!have_header) {
-            for (int k = 0; k < JAM_TF_N; k++) {
-                col[k] = -1;
-                for (int j = 0; j < nf; j++)
-                    if (strcmp(field[j], field_name[k]) == 0)
-                        col[k] = j;
-                if (col[k] < 0) {
-                    st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: header row lacks column '%s' "
-                                  "(expected: name value tol tol_by table column error "
-                                  "status select where hint)", path, lineno, field_name[k]);
-                    break;
-                }
-            }
-            if (st)
-                break;
-            col_counted = -1;
-            for (int j = 0; j < nf; j++)
-                if (strcmp(field[j], "counted") == 0)
-                    col_counted = j;
+        } else if (!have_header) {
+            st = read_header(field, nf, path, lineno, col, &col_counted);
             ncols = nf;
             have_header = 1;
-            continue;
-        }
-        if (nf != ncols) {
+        } else if (nf != ncols) {
             st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: %d fields, the header has %d", path,
                           lineno, nf, ncols);
-            break;
-        }
-        if (tl->n == cap_t) {
-            cap_t = cap_t ? 2 * cap_t : 32;
-            jam_target *nt = realloc(tl->t, (size_t)cap_t * sizeof *nt);
-            if (!nt) {
-                st = JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);
-                break;
-            }
-            tl->t = nt;
-        }
-        jam_target *t = &tl->t[tl->n];
-        memset(t, 0, sizeof *t);
-        tl->n++;
-        t->line = lineno;
-        for (int k = 0; k < JAM_TF_N; k++) {
-            t->f[k] = strdup(field[col[k]]);
-            if (!t->f[k]) {
-                st = JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory", path);
-                break;
-            }
-        }
-        if (st)
-            break;
-        if (col_counted >= 0) {
-            const char *c = field[col_counted];
-            if (strcmp(c, "yes") != 0 && strcmp(c, "no") != 0) {
-                st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: counted '%s' is neither 'yes' nor 'no'",
-                              path, lineno, c);
-                break;
-            }
-            t->shown_only = strcmp(c, "no") == 0;
-        }
-        if (t->f[JAM_TF_NAME][0] == '\0') {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty name", path, lineno);
-            break;
-        }
-        if (!jam_parse_double(t->f[JAM_TF_VALUE], &t->value)) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: value '%s' is not a number", path,
-                          lineno, t->f[JAM_TF_VALUE]);
-            break;
-        }
-        if (!jam_parse_double(t->f[JAM_TF_TOL], &t->tol) || t->tol <= 0) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: tol '%s' is not a number > 0", path,
-                          lineno, t->f[JAM_TF_TOL]);
-            break;
-        }
-        if (strcmp(t->f[JAM_TF_TOL_BY], "paper") != 0 && strcmp(t->f[JAM_TF_TOL_BY], "ours") != 0) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: tol_by '%s' is neither 'paper' nor "
-                          "'ours'", path, lineno, t->f[JAM_TF_TOL_BY]);
-            break;
-        }
-        t->table = -1;
-        for (int k = 0; k < JAM_NTABLES; k++)
-            if (strcmp(t->f[JAM_TF_TABLE], jam_targets_table_name[k]) == 0)
-                t->table = k;
-        if (t->table < 0) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: table '%s' is not points, zero or "
-                          "muscale", path, lineno, t->f[JAM_TF_TABLE]);
-            break;
-        }
-        if (!jam_targets_parse_select(t->f[JAM_TF_SELECT], t)) {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: select '%s' is not row, all[,mu>X...], "
-                          "wmean[,mu<=X...] or a list of min_mu<=X, max_mu>=X, min_p<=Y, "
-                          "max_p>=Y", path,
-                          lineno, t->f[JAM_TF_SELECT]);
-            break;
-        }
-        if (t->f[JAM_TF_COLUMN][0] == '\0' || t->f[JAM_TF_ERROR][0] == '\0' ||
-            t->f[JAM_TF_STATUS][0] == '\0') {
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: empty column, error or status field "
-                          "(write '-' for none)", path, lineno);
-            break;
+        } else if (!(st = append_target(tl, &cap_t, path))) {
+            st = read_target(field, col, col_counted, path, lineno, &tl->t[tl->n - 1]);
         }
     }
     if (!st && ferror(f))

@@ -99,6 +99,70 @@ static int parse_number(const char *s, double *out)
     return 0;
 }
 
+static jam_status out_of_memory(const char *path, long lineno)
+{
+    return JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory while reading line %ld", path, lineno);
+}
+
+/* The header row into NAMES, each name non-empty and unique; *FIELD gets
+ * room for the fields of one row. */
+static jam_status read_header(char *line, const char *path, long lineno, strvec *names,
+                              char ***field)
+{
+    int ncols = count_tabs(line) + 1;
+    *field = malloc((size_t)ncols * sizeof **field);
+    if (!*field) return out_of_memory(path, lineno);
+    char **fld = *field;
+    jam_tsv_split_tabs(line, fld, ncols);
+    for (int c = 0; c < ncols; c++) {
+        if (fld[c][0] == '\0')
+            return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: header column %d has an empty name",
+                            path, lineno, c + 1);
+        for (int k = 0; k < c; k++)
+            if (strcmp(fld[k], fld[c]) == 0)
+                return JAM_FAIL(JAM_ERR_INPUT,
+                                "%s:%ld: duplicate column name '%s' (columns %d and %d)",
+                                path, lineno, fld[c], k + 1, c + 1);
+        /* A header that parses as a number means the header row is
+         * missing and we are looking at data. */
+        double dummy;
+        if (parse_number(fld[c], &dummy) == 0)
+            return JAM_FAIL(JAM_ERR_INPUT,
+                            "%s:%ld: no header row (first non-comment "
+                            "line starts with numbers, e.g. '%s')",
+                            path, lineno, fld[c]);
+        if (strvec_push(names, fld[c])) return out_of_memory(path, lineno);
+    }
+    return JAM_OK;
+}
+
+/* One data row of NAMES->n numbers appended to *V, which holds NROWS rows
+ * in *VCAP doubles; FIELD is the header's room for the fields. */
+static jam_status read_row(char *line, char **field, const strvec *names, int nrows,
+                           double **v, size_t *vcap, const char *path, long lineno)
+{
+    int ncols = names->n;
+    int nf = count_tabs(line) + 1;
+    if (nf != ncols)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: ragged row: %d fields, header has %d columns",
+                        path, lineno, nf, ncols);
+    jam_tsv_split_tabs(line, field, ncols);
+    size_t need = (size_t)(nrows + 1) * (size_t)ncols;
+    if (need > *vcap) {
+        size_t cap = *vcap ? 2 * *vcap : (size_t)ncols * 16;
+        while (cap < need) cap *= 2;
+        double *nv = realloc(*v, cap * sizeof *nv);
+        if (!nv) return out_of_memory(path, lineno);
+        *v = nv;
+        *vcap = cap;
+    }
+    for (int c = 0; c < ncols; c++)
+        if (parse_number(field[c], &(*v)[(size_t)nrows * ncols + c]))
+            return JAM_FAIL(JAM_ERR_INPUT, "%s:%ld: column '%s': not a number: '%s'", path,
+                            lineno, names->s[c], field[c]);
+    return JAM_OK;
+}
+
 jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
 {
     memset(t, 0, sizeof *t);
@@ -111,7 +175,7 @@ jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
     strvec comments = {0}, names = {0};
     double *v = NULL;
     size_t vcap = 0;
-    int nrows = 0, ncols = 0;
+    int nrows = 0;
     char *line = NULL;
     size_t linecap = 0;
     char **field = NULL;
@@ -119,113 +183,44 @@ jam_status jam_tsv_table_read(const char *path, jam_tsv_table *t)
     int have_header = 0;
     ssize_t len;
 
-    while ((len = getline(&line, &linecap, f)) >= 0) {
+    while (!st && (len = getline(&line, &linecap, f)) >= 0) {
         lineno++;
         chomp(line, &len);
         if (line[0] == '#') {
             /* Store the text after "# " (or after "#" if no space follows). */
             const char *text = line + 1;
             if (*text == ' ') text++;
-            if (strvec_push(&comments, text)) goto nomem;
-            continue;
-        }
-        if (len == 0) continue;     /* blank lines carry nothing (gnuplot blocks) */
-
-        if (!have_header) {
-            ncols = count_tabs(line) + 1;
-            field = malloc((size_t)ncols * sizeof *field);
-            if (!field) goto nomem;
-            jam_tsv_split_tabs(line, field, ncols);
-            for (int c = 0; c < ncols; c++) {
-                if (field[c][0] == '\0') {
-                    st = JAM_FAIL(JAM_ERR_INPUT,
-                                  "%s:%ld: header column %d has an empty name",
-                                  path, lineno, c + 1);
-                    goto fail;
-                }
-                for (int k = 0; k < c; k++)
-                    if (strcmp(field[k], field[c]) == 0) {
-                        st = JAM_FAIL(JAM_ERR_INPUT,
-                                      "%s:%ld: duplicate column name '%s' "
-                                      "(columns %d and %d)",
-                                      path, lineno, field[c], k + 1, c + 1);
-                        goto fail;
-                    }
-                /* A header that parses as a number means the header row is
-                 * missing and we are looking at data. */
-                double dummy;
-                if (parse_number(field[c], &dummy) == 0) {
-                    st = JAM_FAIL(JAM_ERR_INPUT,
-                                  "%s:%ld: no header row (first non-comment "
-                                  "line starts with numbers, e.g. '%s')",
-                                  path, lineno, field[c]);
-                    goto fail;
-                }
-                if (strvec_push(&names, field[c])) goto nomem;
-            }
+            if (strvec_push(&comments, text)) st = out_of_memory(path, lineno);
+        } else if (len == 0) {
+            continue;               /* blank lines carry nothing (gnuplot blocks) */
+        } else if (!have_header) {
+            st = read_header(line, path, lineno, &names, &field);
             have_header = 1;
-            continue;
+        } else if (!(st = read_row(line, field, &names, nrows, &v, &vcap, path, lineno))) {
+            nrows++;
         }
-
-        int nf = count_tabs(line) + 1;
-        if (nf != ncols) {
-            st = JAM_FAIL(JAM_ERR_INPUT,
-                          "%s:%ld: ragged row: %d fields, header has %d columns",
-                          path, lineno, nf, ncols);
-            goto fail;
-        }
-        jam_tsv_split_tabs(line, field, ncols);
-        if ((size_t)(nrows + 1) * (size_t)ncols > vcap) {
-            size_t cap = vcap ? 2 * vcap : (size_t)ncols * 16;
-            while (cap < (size_t)(nrows + 1) * (size_t)ncols) cap *= 2;
-            double *nv = realloc(v, cap * sizeof *nv);
-            if (!nv) goto nomem;
-            v = nv;
-            vcap = cap;
-        }
-        for (int c = 0; c < ncols; c++) {
-            if (parse_number(field[c], &v[(size_t)nrows * ncols + c])) {
-                st = JAM_FAIL(JAM_ERR_INPUT,
-                              "%s:%ld: column '%s': not a number: '%s'", path,
-                              lineno, names.s[c], field[c]);
-                goto fail;
-            }
-        }
-        nrows++;
     }
-    if (ferror(f)) {
+    if (!st && ferror(f))
         st = JAM_FAIL(JAM_ERR_IO, "%s: read error: %s", path, strerror(errno));
-        goto fail;
-    }
-    if (!have_header) {
+    if (!st && !have_header)
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: no header row (file has %ld lines, "
                       "all comments or blank)", path, lineno);
-        goto fail;
+    free(line);
+    free(field);
+    fclose(f);
+    if (st) {
+        strvec_free(&comments);
+        strvec_free(&names);
+        free(v);
+        return st;
     }
-
-    t->ncols = ncols;
+    t->ncols = names.n;
     t->nrows = nrows;
     t->name = names.s;
     t->v = v;
     t->ncomments = comments.n;
     t->comment = comments.s;
-    free(line);
-    free(field);
-    fclose(f);
     return JAM_OK;
-
-nomem:
-    st = JAM_FAIL(JAM_ERR_NOMEM, "%s: out of memory while reading line %ld",
-                  path, lineno);
-fail:
-    strvec_free(&comments);
-    strvec_free(&names);
-    free(v);
-    free(line);
-    free(field);
-    fclose(f);
-    memset(t, 0, sizeof *t);
-    return st;
 }
 
 void jam_tsv_table_free(jam_tsv_table *t)
