@@ -428,26 +428,80 @@ static int deviations(int n, const double *x, const double *y, double x0,
     return m;
 }
 
+/* The data of an offset-power fit, as jam_fit_offset_power takes them. */
+typedef struct {
+    int n;
+    const double *x, *sx, *y, *sy;
+    double x0, sx0, y0, sy0;
+    int sign;
+} offset_data;
+
+static jam_status check_offset_data(const offset_data *d)
+{
+    if (d->n < 2)
+        return JAM_FAIL(JAM_ERR_INPUT, "%d points, fewer than the 2 parameters", d->n);
+    jam_status st = check_points(d->n, 0, NULL, 0, d->y, d->sy);
+    if (st) return st;
+    for (int i = 0; i < d->n; i++)
+        if (!isfinite(d->x[i]) || !isfinite(d->sx[i]) || d->sx[i] < 0)
+            return JAM_FAIL(JAM_ERR_INPUT, "point %d: abscissa %g +- %g", i,
+                            d->x[i], d->sx[i]);
+    if (!isfinite(d->x0) || !isfinite(d->y0) || !isfinite(d->sx0) || !isfinite(d->sy0) ||
+        d->sx0 < 0 || d->sy0 < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "bad limits x0 = %g +- %g, y0 = %g +- %g",
+                        d->x0, d->sx0, d->y0, d->sy0);
+    if (d->sign != 1 && d->sign != -1)
+        return JAM_FAIL(JAM_ERR_INPUT, "sign must be +1 or -1, not %d", d->sign);
+    return JAM_OK;
+}
+
+/* Propagate the limits' errors into COV of the fit PAR on the points SEL:
+ * d(k, lnC)/d(x0), d/d(y0) by central differences of size 0.1 sigma (small
+ * enough to be linear, large enough to stay clear of round-off), then add
+ * J diag(s0^2) J^T.  BUF: room for 4 n doubles. */
+static jam_status add_limit_errors(const offset_data *d, const int *sel, double *buf,
+                                   const double par[2],
+                                   double cov[JAM_FIT_MAXPAR][JAM_FIT_MAXPAR])
+{
+    const int n = d->n;
+    double *dx = buf, *dy = buf + n, *sdx = buf + 2 * n, *sdy = buf + 3 * n;
+    const double lim[2] = {d->x0, d->y0}, slim[2] = {d->sx0, d->sy0};
+    for (int which = 0; which < 2; which++) {
+        if (!(slim[which] > 0)) continue;
+        double h = 0.1 * slim[which], g[2];
+        double pp[2][2];
+        for (int s = 0; s < 2; s++) {
+            double l[2] = {lim[0], lim[1]};
+            l[which] += s ? -h : h;
+            int mm = deviations(n, d->x, d->y, l[0], l[1], d->sign, sel, dx, dy, d->sx, d->sy,
+                                sdx, sdy);
+            double c2, cv[JAM_FIT_MAXPAR][JAM_FIT_MAXPAR];
+            int it;
+            pp[s][0] = par[0];
+            pp[s][1] = par[1];
+            if (mm < 2)
+                return JAM_FAIL(JAM_ERR_NUMERIC,
+                                "shifting a limit by 0.1 sigma leaves %d points", mm);
+            jam_status st = dev_fit(mm, dx, sdx, dy, sdy, pp[s], cv, &c2, &it);
+            if (st) return st;
+        }
+        for (int k = 0; k < 2; k++) g[k] = (pp[0][k] - pp[1][k]) / (2 * h);
+        for (int a = 0; a < 2; a++)
+            for (int b = 0; b < 2; b++)
+                cov[a][b] += g[a] * g[b] * slim[which] * slim[which];
+    }
+    return JAM_OK;
+}
+
 jam_status jam_fit_offset_power(int n, const double *x, const double *sx,
                                 const double *y, const double *sy, double x0,
                                 double sx0, double y0, double sy0, int sign,
                                 int *used, jam_fit *fit)
 {
     fit_clear(fit, 2);
-    if (n < 2)
-        return JAM_FAIL(JAM_ERR_INPUT, "%d points, fewer than the 2 parameters", n);
-    jam_status st = check_points(n, 0, NULL, 0, y, sy);
+    const offset_data d = {n, x, sx, y, sy, x0, sx0, y0, sy0, sign};
+    jam_status st = check_offset_data(&d);
     if (st) return st;
-    for (int i = 0; i < n; i++)
-        if (!isfinite(x[i]) || !isfinite(sx[i]) || sx[i] < 0)
-            return JAM_FAIL(JAM_ERR_INPUT, "point %d: abscissa %g +- %g", i,
-                            x[i], sx[i]);
-    if (!isfinite(x0) || !isfinite(y0) || !isfinite(sx0) || !isfinite(sy0) ||
-        sx0 < 0 || sy0 < 0)
-        return JAM_FAIL(JAM_ERR_INPUT, "bad limits x0 = %g +- %g, y0 = %g +- %g",
-                        x0, sx0, y0, sy0);
-    if (sign != 1 && sign != -1)
-        return JAM_FAIL(JAM_ERR_INPUT, "sign must be +1 or -1, not %d", sign);
 
     int *sel = malloc((size_t)n * sizeof *sel);
     double *buf = malloc(4 * (size_t)n * sizeof *buf);
@@ -483,37 +537,7 @@ jam_status jam_fit_offset_power(int n, const double *x, const double *sx,
     double par[2] = {NAN, NAN}, cov[JAM_FIT_MAXPAR][JAM_FIT_MAXPAR], chi2;
     st = dev_fit(m, dx, sdx, dy, sdy, par, cov, &chi2, &fit->iter);
     if (st) goto out;
-
-    /* Propagate the limits' errors: d(k, lnC)/d(x0), d/d(y0) by central
-     * differences of size 0.1 sigma (small enough to be linear, large
-     * enough to stay clear of round-off), then add J diag(s0^2) J^T. */
-    const double lim[2] = {x0, y0}, slim[2] = {sx0, sy0};
-    for (int which = 0; which < 2; which++) {
-        if (!(slim[which] > 0)) continue;
-        double h = 0.1 * slim[which], g[2];
-        double pp[2][2];
-        for (int s = 0; s < 2; s++) {
-            double l[2] = {lim[0], lim[1]};
-            l[which] += s ? -h : h;
-            int mm = deviations(n, x, y, l[0], l[1], sign, sel, dx, dy, sx, sy,
-                                sdx, sdy);
-            double c2, cv[JAM_FIT_MAXPAR][JAM_FIT_MAXPAR];
-            int it;
-            pp[s][0] = par[0];
-            pp[s][1] = par[1];
-            if (mm < 2) {
-                st = JAM_FAIL(JAM_ERR_NUMERIC,
-                              "shifting a limit by 0.1 sigma leaves %d points", mm);
-                goto out;
-            }
-            st = dev_fit(mm, dx, sdx, dy, sdy, pp[s], cv, &c2, &it);
-            if (st) goto out;
-        }
-        for (int k = 0; k < 2; k++) g[k] = (pp[0][k] - pp[1][k]) / (2 * h);
-        for (int a = 0; a < 2; a++)
-            for (int b = 0; b < 2; b++)
-                cov[a][b] += g[a] * g[b] * slim[which] * slim[which];
-    }
+    if ((st = add_limit_errors(&d, sel, buf, par, cov))) goto out;
     /* Report C, not ln C: cov(k, C) = C cov(k, lnC), var C = C^2 var lnC. */
     double C = exp(par[1]);
     fit->par[JAM_OP_K] = par[0];

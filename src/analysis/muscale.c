@@ -223,6 +223,77 @@ static void need(jam_mulaw *law, const char *what, const char *needs)
     snprintf(law->why, sizeof law->why, "%s: needs %s", what, needs);
 }
 
+/* The series' points of one mu range (select_range), and which of them a
+ * relation fit used. */
+typedef struct {
+    double *mu, *z, *sz, *phi, *sphi;
+    int *used;
+} picked;
+
+static int pick(const jam_muscale_series *s, double lo, double hi, int hi_open, picked *b)
+{
+    return select_range(s, lo, hi, hi_open, b->mu, b->z, b->sz, b->phi, b->sphi);
+}
+
+/* Fit c or e: z0 against phi_pR0 as deviations from a pair of limits. */
+typedef struct {
+    const char *name;          /* "c", "e" */
+    int phi_lim, z_lim;        /* the limits' columns, each followed by its se */
+    int sign, mono_sign;       /* jam_mulaw_offset's */
+    int col, col_amp, col_n;   /* put_relation's */
+    const char *side;          /* where a point it uses lies: below or above both limits */
+} relation;
+_Static_assert(JAM_MS_PHI00_SE == JAM_MS_PHI00 + 1 && JAM_MS_Z00_SE == JAM_MS_Z00 + 1 &&
+               JAM_MS_PHIINF_SE == JAM_MS_PHIINF + 1 && JAM_MS_ZINF_SE == JAM_MS_ZINF + 1,
+               "relation: a limit's se follows it in JAM_MS_*");
+static const relation fit_c = {"c", JAM_MS_PHI00, JAM_MS_Z00, +1, 0,
+                               JAM_MS_C, JAM_MS_C_AMP, JAM_MS_N_C, "below"};
+static const relation fit_e = {"e", JAM_MS_PHIINF, JAM_MS_ZINF, -1, -1,
+                               JAM_MS_E, JAM_MS_E_AMP, JAM_MS_N_LARGE, "above"};
+
+/* The relation R on the M points of B into ROW, every point it left out
+ * named in W. */
+static jam_status fit_relation(const relation *r, const char *what, int m, const picked *b,
+                               jam_tsv_writer *w, double *row, jam_mulaw *law)
+{
+    jam_status st = jam_mulaw_offset(m, b->mu, b->phi, b->sphi, b->z, b->sz, row[r->phi_lim],
+                                     row[r->phi_lim + 1], row[r->z_lim], row[r->z_lim + 1],
+                                     r->sign, r->mono_sign, what, b->used, law);
+    if (st) return st;
+    if (put_relation(row, law, r->col, r->col_amp, r->col_n)) {
+        for (int k = 0; k < m; k++)
+            if (!b->used[k])
+                jam_tsv_comment(w, "fit %s: mu = %g left out (z0 = %.6g, phi_pR0 "
+                                "= %.6g not %s both limits)", r->name, b->mu[k], b->z[k],
+                                b->phi[k], r->side);
+    }
+    return JAM_OK;
+}
+
+/* The plateau means zinf, phiinf into ROW; the law whose outcome counts
+ * (z's unless z's is fitted) into *LINF. */
+static jam_status fit_plateau(const jam_muscale_series *s, const jam_muscale_params *o,
+                              picked *b, jam_tsv_writer *w, double *row, jam_mulaw *linf)
+{
+    jam_mulaw linf_z, linf_p;
+    int m = pick(s, o->plateau_mu_min, INFINITY, 0, b);
+    row[JAM_MS_N_PLATEAU] = m;
+    jam_status st;
+    if ((st = jam_mulaw_plateau(m, b->z, b->sz, "zinf: z0 at mu >= plateau_mu_min", &linf_z)) ||
+        (st = jam_mulaw_plateau(m, b->phi, b->sphi, "phiinf: phi_pR0 at mu >= plateau_mu_min",
+                                &linf_p)))
+        return st;
+    *linf = linf_z.status != JAM_LAW_OK ? linf_z : linf_p;
+    record(w, row, JAM_MS_INF_FIT, "inf_fit", linf);
+    if (linf_z.status == JAM_LAW_OK && linf_p.status == JAM_LAW_OK) {
+        row[JAM_MS_ZINF] = linf_z.fit.par[0];
+        row[JAM_MS_ZINF_SE] = linf_z.fit.se[0];
+        row[JAM_MS_PHIINF] = linf_p.fit.par[0];
+        row[JAM_MS_PHIINF_SE] = linf_p.fit.se[0];
+    }
+    return JAM_OK;
+}
+
 jam_status jam_muscale_fit(const jam_muscale_series *s, const jam_muscale_params *o,
                            jam_tsv_writer *w, double *row)
 {
@@ -242,16 +313,16 @@ jam_status jam_muscale_fit(const jam_muscale_series *s, const jam_muscale_params
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
-    double *mu = buf, *z = buf + n, *sz = buf + 2 * n, *phi = buf + 3 * n,
-           *sphi = buf + 4 * n;
-    jam_mulaw la, lb, lc, linf_z, linf_p, le;
+    picked b = {buf, buf + n, buf + 2 * n, buf + 3 * n, buf + 4 * n, used};
+    jam_mulaw la, lb, lc, linf, le;
     int m;
+    char what[96];
 
     /* (a), (b): small mu. */
-    m = select_range(s, 0, o->small_mu_max, 0, mu, z, sz, phi, sphi);
+    m = pick(s, 0, o->small_mu_max, 0, &b);
     row[JAM_MS_N_SMALL] = m;
-    if ((st = jam_mulaw_small_mu(m, mu, z, sz, "z0", &la)) ||
-        (st = jam_mulaw_small_mu(m, mu, phi, sphi, "phi_pR0", &lb)))
+    if ((st = jam_mulaw_small_mu(m, b.mu, b.z, b.sz, "z0", &la)) ||
+        (st = jam_mulaw_small_mu(m, b.mu, b.phi, b.sphi, "phi_pR0", &lb)))
         goto done;
     record(w, row, JAM_MS_A_FIT, "a_fit", &la);
     record(w, row, JAM_MS_B_FIT, "b_fit", &lb);
@@ -260,19 +331,10 @@ jam_status jam_muscale_fit(const jam_muscale_series *s, const jam_muscale_params
 
     /* (c): z-phi relation against the small-mu limits. */
     if (la.status == JAM_LAW_OK && lb.status == JAM_LAW_OK) {
-        m = select_range(s, 0, o->c_mu_max, 0, mu, z, sz, phi, sphi);
-        char what[96];
+        m = pick(s, 0, o->c_mu_max, 0, &b);
         snprintf(what, sizeof what, "z00 - z0 vs phi00 - phi_pR0 (mu <= %g)", o->c_mu_max);
-        if ((st = jam_mulaw_offset(m, mu, phi, sphi, z, sz, row[JAM_MS_PHI00],
-                                   row[JAM_MS_PHI00_SE], row[JAM_MS_Z00], row[JAM_MS_Z00_SE],
-                                   +1, 0, what, used, &lc)))
+        if ((st = fit_relation(&fit_c, what, m, &b, w, row, &lc)))
             goto done;
-        if (put_relation(row, &lc, JAM_MS_C, JAM_MS_C_AMP, JAM_MS_N_C)) {
-            for (int k = 0; k < m; k++)
-                if (!used[k])
-                    jam_tsv_comment(w, "fit c: mu = %g left out (z0 = %.6g, phi_pR0 "
-                                    "= %.6g not below both limits)", mu[k], z[k], phi[k]);
-        }
     } else if (la.status == JAM_LAW_REFUSED || lb.status == JAM_LAW_REFUSED) {
         memset(&lc, 0, sizeof lc);
         lc.status = JAM_LAW_REFUSED;
@@ -282,39 +344,17 @@ jam_status jam_muscale_fit(const jam_muscale_series *s, const jam_muscale_params
     }
     record(w, row, JAM_MS_C_FIT, "c_fit", &lc);
 
-    /* Plateau: zinf, phiinf. */
-    m = select_range(s, o->plateau_mu_min, INFINITY, 0, mu, z, sz, phi, sphi);
-    row[JAM_MS_N_PLATEAU] = m;
-    if ((st = jam_mulaw_plateau(m, z, sz, "zinf: z0 at mu >= plateau_mu_min", &linf_z)) ||
-        (st = jam_mulaw_plateau(m, phi, sphi, "phiinf: phi_pR0 at mu >= plateau_mu_min",
-                              &linf_p)))
+    if ((st = fit_plateau(s, o, &b, w, row, &linf)))
         goto done;
-    jam_mulaw *linf = linf_z.status != JAM_LAW_OK ? &linf_z : &linf_p;
-    record(w, row, JAM_MS_INF_FIT, "inf_fit", linf);
-    if (linf_z.status == JAM_LAW_OK && linf_p.status == JAM_LAW_OK) {
-        row[JAM_MS_ZINF] = linf_z.fit.par[0];
-        row[JAM_MS_ZINF_SE] = linf_z.fit.se[0];
-        row[JAM_MS_PHIINF] = linf_p.fit.par[0];
-        row[JAM_MS_PHIINF_SE] = linf_p.fit.se[0];
-    }
 
-    /* (d): large-mu relation against the plateau limits; z0 and phi_pR0 must
+    /* (e): large-mu relation against the plateau limits; z0 and phi_pR0 must
      * fall with mu there (3 sigma). */
-    if (linf->status == JAM_LAW_OK) {
-        m = select_range(s, o->large_mu_min, o->plateau_mu_min, 1, mu, z, sz, phi, sphi);
-        char what[96];
+    if (linf.status == JAM_LAW_OK) {
+        m = pick(s, o->large_mu_min, o->plateau_mu_min, 1, &b);
         snprintf(what, sizeof what, "z0 - zinf vs phi_pR0 - phiinf (%g <= mu < %g)",
                  o->large_mu_min, o->plateau_mu_min);
-        if ((st = jam_mulaw_offset(m, mu, phi, sphi, z, sz, row[JAM_MS_PHIINF],
-                                   row[JAM_MS_PHIINF_SE], row[JAM_MS_ZINF], row[JAM_MS_ZINF_SE],
-                                   -1, -1, what, used, &le)))
+        if ((st = fit_relation(&fit_e, what, m, &b, w, row, &le)))
             goto done;
-        if (put_relation(row, &le, JAM_MS_E, JAM_MS_E_AMP, JAM_MS_N_LARGE)) {
-            for (int k = 0; k < m; k++)
-                if (!used[k])
-                    jam_tsv_comment(w, "fit e: mu = %g left out (z0 = %.6g, phi_pR0 "
-                                    "= %.6g not above both limits)", mu[k], z[k], phi[k]);
-        }
     } else {
         need(&le, "fit e", "the plateau limits zinf, phiinf");
     }

@@ -142,13 +142,11 @@ static void no_data(jam_p0fit *out, const char *why)
     snprintf(out->why, sizeof out->why, "%s", why);
 }
 
-jam_status jam_p0fit_run(int np, const double *p, const int *nr,
-                         const double *const *y, const jam_p0fit_params *par,
-                         jam_p0fit *out)
+/* The parameters and the data are usable: pressures > 0 and increasing,
+ * every one with a realization, every value finite. */
+static jam_status check_input(int np, const double *p, const int *nr,
+                              const double *const *y, const jam_p0fit_params *par)
 {
-    memset(out, 0, sizeof *out);
-    out->x0 = out->x0_se = out->x0_se_fit = out->x0_se_boot = NAN;
-    out->amp = out->amp_se = out->lof_p = out->sigma = out->p_hi = NAN;
     if (!(par->beta > 0) || !isfinite(par->beta) || par->n_boot < 2 ||
         (par->choose_range && par->min_pressures < 3))
         return JAM_FAIL(JAM_ERR_INPUT, "p0fit: bad parameters (beta %g, boot %ld, "
@@ -164,21 +162,17 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
                 return JAM_FAIL(JAM_ERR_INPUT, "p0fit: p = %g, realization %d: value %g",
                                 p[j], r, y[j][r]);
     }
-    if (np < 2) {
-        no_data(out, np == 1 ? "one pressure: no extrapolation" : "no pressure");
-        return JAM_OK;
-    }
+    return JAM_OK;
+}
 
-    /* Every realization equal (n_m = 0 at mu -> infinity, say): exact. */
-    int exact = 1;
-    for (int j = 0; j < np && exact; j++)
-        for (int r = 0; r < nr[j]; r++)
-            if (y[j][r] != y[0][0]) exact = 0;
-
-    /* The range: the longest run of lowest pressures the law fits. */
+/* The range: the longest run of lowest pressures the law fits (or all of
+ * them, where the rule is off or cannot be applied), with its status and
+ * why into OUT.  *HAVE_O: O is already the fit on the *K_OUT chosen. */
+static jam_status choose_range(int np, const double *p, const int *nr,
+                               const double *const *y, const jam_p0fit_params *par, int exact,
+                               jam_p0fit *out, int *k_out, jam_p0ols *o, int *have_o)
+{
     int k = np;
-    jam_p0ols o;
-    int have_o = 0;        /* o already fitted on the k chosen */
     jam_status st;
     out->status = JAM_P0_OK;
     if (exact) {
@@ -193,8 +187,8 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
     } else {
         double first_p = NAN;
         for (k = np; k >= par->min_pressures; k--) {
-            if ((st = jam_p0fit_ols(k, p, nr, y, par->beta, &o))) return st;
-            double q = lof_pvalue(&o, k);
+            if ((st = jam_p0fit_ols(k, p, nr, y, par->beta, o))) return st;
+            double q = lof_pvalue(o, k);
             if (k == np) first_p = q;
             if (isnan(q)) {
                 k = np;
@@ -204,7 +198,7 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
                 break;
             }
             if (q >= par->accept_p) {
-                have_o = 1;
+                *have_o = 1;
                 snprintf(out->why, sizeof out->why, "lowest %d of %d pressures (p <= %g): "
                          "lack-of-fit p = %.3g%s", k, np, p[k - 1], q,
                          k < np ? "" : " with every pressure");
@@ -219,6 +213,35 @@ jam_status jam_p0fit_run(int np, const double *p, const int *nr,
                      "lowest %d used", par->beta, par->min_pressures, first_p, np, k);
         }
     }
+    *k_out = k;
+    return JAM_OK;
+}
+
+jam_status jam_p0fit_run(int np, const double *p, const int *nr,
+                         const double *const *y, const jam_p0fit_params *par,
+                         jam_p0fit *out)
+{
+    memset(out, 0, sizeof *out);
+    out->x0 = out->x0_se = out->x0_se_fit = out->x0_se_boot = NAN;
+    out->amp = out->amp_se = out->lof_p = out->sigma = out->p_hi = NAN;
+    jam_status st = check_input(np, p, nr, y, par);
+    if (st) return st;
+    if (np < 2) {
+        no_data(out, np == 1 ? "one pressure: no extrapolation" : "no pressure");
+        return JAM_OK;
+    }
+
+    /* Every realization equal (n_m = 0 at mu -> infinity, say): exact. */
+    int exact = 1;
+    for (int j = 0; j < np && exact; j++)
+        for (int r = 0; r < nr[j]; r++)
+            if (y[j][r] != y[0][0]) exact = 0;
+
+    int k = np;
+    jam_p0ols o;
+    int have_o = 0;        /* o already fitted on the k chosen */
+    st = choose_range(np, p, nr, y, par, exact, out, &k, &o, &have_o);
+    if (st) return st;
     if (!have_o && (st = jam_p0fit_ols(k, p, nr, y, par->beta, &o))) return st;
     out->np = k;
     out->n = o.n;
