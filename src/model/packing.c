@@ -229,29 +229,13 @@ static jam_status check_finite(const char *path, const char *name, const double 
     return JAM_OK;
 }
 
-static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
+/* The N grains' state into PK, every value finite. */
+static jam_status read_grains(hid_t f, const char *path, int n, jam_packing *pk)
 {
     jam_status st = JAM_OK;
-    int n, cols, nc;
-    double *xy = NULL, *v = NULL;
-    int *pairs = NULL;
-    hid_t g = -1;
-
-    TRY(jam_h5_check_format(f, path, JAM_PACKING_FORMAT, JAM_PACKING_VERSION));
-    TRY(jam_h5_read_dims(f, "/particles/grains/radius", &n, &cols));
-    TRY(jam_h5_read_dims(f, "/connectivity/contacts", &nc, &cols));
-    if (nc > 0 && cols != 2) {
-        st = JAM_FAIL(JAM_ERR_INPUT, "%s: /connectivity/contacts is not Nc x 2", path);
-        goto done;
-    }
-    TRY(jam_packing_alloc(pk, n, nc));
-    double edges[2];
-    TRY(jam_h5_read_dbl(f, "/particles/grains/box/edges", edges, 2, 1));
-    pk->box = edges[0];
-    xy = malloc(2 * (size_t)(n + 1) * sizeof *xy);
-    v = malloc(2 * (size_t)(n + 1) * sizeof *v);
-    pairs = malloc(2 * (size_t)(nc + 1) * sizeof *pairs);
-    if (!xy || !v || !pairs) {
+    double *xy = malloc(2 * (size_t)(n + 1) * sizeof *xy);
+    double *v = malloc(2 * (size_t)(n + 1) * sizeof *v);
+    if (!xy || !v) {
         st = JAM_FAIL(JAM_ERR_NOMEM, "%s: read buffers", path);
         goto done;
     }
@@ -269,6 +253,19 @@ static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
         pk->vx[i] = v[2 * i];
         pk->vy[i] = v[2 * i + 1];
     }
+done:
+    free(xy);
+    free(v);
+    return st;
+}
+
+/* The NC contacts between the N grains into PK: finite forces and
+ * overlaps, each pair i < j of existing grains. */
+static jam_status read_contacts(hid_t f, const char *path, int n, int nc, jam_packing *pk)
+{
+    jam_status st = JAM_OK;
+    int *pairs = malloc(2 * (size_t)(nc + 1) * sizeof *pairs);
+    if (!pairs) return JAM_FAIL(JAM_ERR_NOMEM, "%s: read buffers", path);
     if (nc > 0)
         TRY(jam_h5_read_int(f, "/connectivity/contacts", pairs, nc, 2));
     TRY(jam_h5_read_dbl(f, "/contacts/normal_force", pk->fn, nc, 1));
@@ -286,15 +283,18 @@ static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
             goto done;
         }
     }
-    if (!(pk->box > 0) || !isfinite(pk->box)) {
-        st = JAM_FAIL(JAM_ERR_INPUT, "%s: box edge %g is not positive", path, pk->box);
-        goto done;
-    }
-    g = H5Gopen2(f, "/observables", H5P_DEFAULT);
-    if (g < 0) {
-        st = JAM_FAIL(JAM_ERR_INPUT, "%s: /observables missing", path);
-        goto done;
-    }
+done:
+    free(pairs);
+    return st;
+}
+
+/* /observables (required) and /parameters (optional: its attributes into
+ * pk->meta, in creation order where the file tracks it). */
+static jam_status read_attributes(hid_t f, const char *path, jam_packing *pk)
+{
+    jam_status st = JAM_OK;
+    hid_t g = H5Gopen2(f, "/observables", H5P_DEFAULT);
+    if (g < 0) return JAM_FAIL(JAM_ERR_INPUT, "%s: /observables missing", path);
     long conv = 0;
     TRY(jam_h5_get_attr_dbl(g, "pressure", &pk->pressure));
     TRY(jam_h5_get_attr_dbl(g, "mu", &pk->mu));
@@ -317,7 +317,33 @@ static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
 done:
     if (g >= 0)
         H5Gclose(g);
-    free(xy); free(v); free(pairs);
+    return st;
+}
+
+static jam_status read_body(hid_t f, const char *path, jam_packing *pk)
+{
+    jam_status st = JAM_OK;
+    int n, cols, nc;
+
+    TRY(jam_h5_check_format(f, path, JAM_PACKING_FORMAT, JAM_PACKING_VERSION));
+    TRY(jam_h5_read_dims(f, "/particles/grains/radius", &n, &cols));
+    TRY(jam_h5_read_dims(f, "/connectivity/contacts", &nc, &cols));
+    if (nc > 0 && cols != 2) {
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: /connectivity/contacts is not Nc x 2", path);
+        goto done;
+    }
+    TRY(jam_packing_alloc(pk, n, nc));
+    double edges[2];
+    TRY(jam_h5_read_dbl(f, "/particles/grains/box/edges", edges, 2, 1));
+    pk->box = edges[0];
+    TRY(read_grains(f, path, n, pk));
+    TRY(read_contacts(f, path, n, nc, pk));
+    if (!(pk->box > 0) || !isfinite(pk->box)) {
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: box edge %g is not positive", path, pk->box);
+        goto done;
+    }
+    TRY(read_attributes(f, path, pk));
+done:
     return jam_h5_in_file(st, path);
 }
 
