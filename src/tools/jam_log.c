@@ -24,15 +24,21 @@ static const char usage[] =
     "       jam_log status --events LOG [--expect N] [--ledger K] [--slurm [--jobs FILE]"
     " [--queue-source TEXT]]\n";
 
-int main(int argc, char **argv)
+/* The command line. */
+typedef struct {
+    const char *cmd, *events, *jobs_path, *queue_source;
+    long expect, ledger;
+    int slurm;
+} log_args;
+
+/* Read the command line into A: -1 when it is good, else the exit code. */
+static int read_args(int argc, char **argv, log_args *a)
 {
     if (argc < 2) {
         fputs(usage, stderr);
         return 2;
     }
-    const char *cmd = argv[1], *events = NULL, *jobs_path = NULL, *queue_source = NULL;
-    long expect = -1, ledger = 0;
-    int slurm = 0;
+    *a = (log_args){.cmd = argv[1], .expect = -1};
     static const struct option lo[] = {{"events", required_argument, 0, 'e'},
                                        {"expect", required_argument, 0, 'n'},
                                        {"slurm", no_argument, 0, 's'},
@@ -43,13 +49,13 @@ int main(int argc, char **argv)
     int c;
     optind = 2;
     while ((c = getopt_long(argc, argv, "e:n:sj:q:l:", lo, NULL)) != -1) {
-        if (c == 'e') events = optarg;
-        else if (c == 's') slurm = 1;
-        else if (c == 'j') jobs_path = optarg, slurm = 1;
-        else if (c == 'q') queue_source = optarg;
+        if (c == 'e') a->events = optarg;
+        else if (c == 's') a->slurm = 1;
+        else if (c == 'j') a->jobs_path = optarg, a->slurm = 1;
+        else if (c == 'q') a->queue_source = optarg;
         else if (c == 'n' || c == 'l') {
             jam_status st = jam_parse_option_long(c == 'n' ? "--expect" : "--ledger", optarg, 0,
-                                                  LONG_MAX, c == 'n' ? &expect : &ledger);
+                                                  LONG_MAX, c == 'n' ? &a->expect : &a->ledger);
             if (st) {   /* bad input, exit 3, like every tool's bad number */
                 fprintf(stderr, "jam_log: error: %s\n", jam_last_error());
                 return jam_exit_code(st);
@@ -59,22 +65,49 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (!events || optind < argc || (strcmp(cmd, "summary") && strcmp(cmd, "status"))) {
+    if (!a->events || optind < argc || (strcmp(a->cmd, "summary") && strcmp(a->cmd, "status"))) {
         fputs(usage, stderr);
         return 2;
     }
-    int status = strcmp(cmd, "status") == 0;
+    return -1;
+}
+
+/* `status`: the packings' states settled against the log's folder (where
+ * packings are looked up), the SLURM JOBS and the ledger. */
+static void print_status(jam_event_summary *sum, const log_args *a, jam_job_state *jobs,
+                         size_t njobs)
+{
+    char logdir[4096];
+    snprintf(logdir, sizeof logdir, "%s", a->events);
+    char *slash = strrchr(logdir, '/');
+    if (slash) *slash = '\0';
+    else snprintf(logdir, sizeof logdir, ".");
+    jam_event_summary_counts counts;
+    jam_event_summary_settle(sum, a->slurm, jobs, njobs, logdir, &counts);
+    counts.from_ledger = (int)a->ledger;
+    counts.done += (int)a->ledger;
+    jam_event_summary_print_status(stdout, sum, &counts, a->expect, a->slurm, a->queue_source,
+                                   jobs != NULL);
+}
+
+int main(int argc, char **argv)
+{
+    log_args a;
+    int rc = read_args(argc, argv, &a);
+    if (rc >= 0) return rc;
+    const char *events = a.events;
+    int status = strcmp(a.cmd, "status") == 0;
     size_t njobs = 0;
     jam_job_state *jobs = NULL;
-    if (status && jobs_path && !(jobs = jam_event_summary_read_jobs(jobs_path, &njobs))) {
-        fprintf(stderr, "jam_log: error: %s: cannot read\n", jobs_path);
+    if (status && a.jobs_path && !(jobs = jam_event_summary_read_jobs(a.jobs_path, &njobs))) {
+        fprintf(stderr, "jam_log: error: %s: cannot read\n", a.jobs_path);
         return 4;
     }
     FILE *f = fopen(events, "r");
     if (!f) {
         if (status) {
-            printf("no events yet (%s): %ld of %ld packings done", events, ledger, expect);
-            printf(ledger ? " (%ld from the ledger)\n" : "\n", ledger);
+            printf("no events yet (%s): %ld of %ld packings done", events, a.ledger, a.expect);
+            printf(a.ledger ? " (%ld from the ledger)\n" : "\n", a.ledger);
             free(jobs);
             return 0;
         }
@@ -89,23 +122,10 @@ int main(int argc, char **argv)
         free(jobs);
         return jam_exit_code(st);
     }
-    if (!status) {
+    if (status)
+        print_status(&sum, &a, jobs, njobs);
+    else
         jam_event_summary_print(stdout, &sum, events);
-        jam_event_summary_free(&sum);
-        return 0;
-    }
-    /* the log's folder: packings are looked up under it */
-    char logdir[4096];
-    snprintf(logdir, sizeof logdir, "%s", events);
-    char *slash = strrchr(logdir, '/');
-    if (slash) *slash = '\0';
-    else snprintf(logdir, sizeof logdir, ".");
-    jam_event_summary_counts counts;
-    jam_event_summary_settle(&sum, slurm, jobs, njobs, logdir, &counts);
-    counts.from_ledger = (int)ledger;
-    counts.done += (int)ledger;
-    jam_event_summary_print_status(stdout, &sum, &counts, expect, slurm, queue_source,
-                                   jobs != NULL);
     free(jobs);
     jam_event_summary_free(&sum);
     return 0;

@@ -49,6 +49,53 @@ static jam_status scene(const char *dir, const char *name, jam_study_scene *sc, 
     return st;
 }
 
+/* Every argument is SERIES:SCENE:REF (cost) or a scene name (damping). */
+static jam_status check_args(int na, char **arg, int cost)
+{
+    regex_t re;
+    regcomp(&re, cost ? "^[A-Za-z0-9_.-]+:[A-Za-z0-9_.-]+:[A-Za-z0-9_.-]+$" : "^[A-Za-z0-9_.-]+$",
+            REG_EXTENDED | REG_NOSUB);
+    jam_status st = JAM_OK;
+    for (int a = 0; a < na && !st; a++)
+        if (regexec(&re, arg[a], 0, NULL, 0) != 0)
+            st = JAM_FAIL(JAM_ERR_INPUT, "argument '%s' is not %s", arg[a],
+                          cost ? "SERIES:SCENE:REF" : "a scene name");
+    regfree(&re);
+    return st;
+}
+
+/* The table's '#' lines: the tool and KIND, the scenes' folder DIR, the
+ * arguments, each scene's versions and the columns' doc.  LV, RF: each
+ * argument's level (or scene) and reference, both among the scenes SC. */
+static void write_provenance(jam_tsv_writer *w, const char *kind, const char *dir, int na,
+                             char **arg, int cost, jam_study_scene *const *lv,
+                             jam_study_scene *const *rf, const jam_study_scene *sc)
+{
+    jam_tsv_comment(w, "tool: jam_study_table %s", kind);
+    /* the scenes' folder relative to the table ("DIR/.": relpath.h keeps the
+     * last name as given, so the folder itself must be the parent), not the
+     * machine's path */
+    char build_dir[4096];
+    snprintf(build_dir, sizeof build_dir, "%s/.", dir);
+    jam_tsv_input(w, "build", build_dir, "");
+    char joined[8192] = "";
+    for (int a = 0; a < na; a++)
+        snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s%s", a ? " " : "", arg[a]);
+    jam_tsv_comment(w, "%s: %s", cost ? "levels" : "scenes", joined);
+    if (!cost) jam_tsv_comment(w, "reference: %s", arg[0]);
+    /* provenance: cost names each scene once (level, then reference, in
+     * order), damping each argument */
+    char named[2 * na];
+    memset(named, 0, sizeof named);
+    for (int a = 0; a < na; a++)
+        for (int j = 0; j < (cost ? 2 : 1); j++) {
+            const jam_study_scene *s = j ? rf[a] : lv[a];
+            if (cost && named[s - sc]++) continue;
+            jam_tsv_comment(w, "scene %s:%s", s->name, s->versions ? s->versions : "");
+        }
+    jam_tsv_comment(w, "%s", cost ? jam_study_table_cost_doc : jam_study_table_damping_doc);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = "build", *out = NULL;
@@ -69,23 +116,15 @@ int main(int argc, char **argv)
     int na = argc - optind;
     char **arg = argv + optind;
     if (!out || na < 1) return fputs(usage_text, stderr), 2;
-    regex_t re;
-    regcomp(&re, cost ? "^[A-Za-z0-9_.-]+:[A-Za-z0-9_.-]+:[A-Za-z0-9_.-]+$" : "^[A-Za-z0-9_.-]+$",
-            REG_EXTENDED | REG_NOSUB);
-    for (int a = 0; a < na; a++)
-        if (regexec(&re, arg[a], 0, NULL, 0) != 0) {
-            regfree(&re);
-            return fail(JAM_FAIL(JAM_ERR_INPUT, "argument '%s' is not %s", arg[a],
-                                 cost ? "SERIES:SCENE:REF" : "a scene name"));
-        }
-    regfree(&re);
+    jam_status st = check_args(na, arg, cost);
+    if (st) return fail(st);
 
     /* every scene is read, and every level checked, before a byte is written */
     jam_study_scene *sc = calloc((size_t)(2 * na), sizeof *sc), *lv[na], *rf[na];
     char ser[na][256];
     const char *series[na];
     int nsc = 0;
-    jam_status st = sc ? JAM_OK : JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    st = sc ? JAM_OK : JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     for (int a = 0; !st && a < na; a++) {
         char lname[256] = "", rname[256] = "";
         if (cost) sscanf(arg[a], "%255[^:]:%255[^:]:%255s", ser[a], lname, rname);
@@ -104,29 +143,7 @@ int main(int argc, char **argv)
         free(sc);
         return fail(st);
     }
-    jam_tsv_comment(&w, "tool: jam_study_table %s", argv[1]);
-    /* the scenes' folder relative to the table ("DIR/.": relpath.h keeps the
-     * last name as given, so the folder itself must be the parent), not the
-     * machine's path */
-    char build_dir[4096];
-    snprintf(build_dir, sizeof build_dir, "%s/.", dir);
-    jam_tsv_input(&w, "build", build_dir, "");
-    char joined[8192] = "";
-    for (int a = 0; a < na; a++)
-        snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s%s", a ? " " : "", arg[a]);
-    jam_tsv_comment(&w, "%s: %s", cost ? "levels" : "scenes", joined);
-    if (!cost) jam_tsv_comment(&w, "reference: %s", arg[0]);
-    /* provenance: cost names each scene once (level, then reference, in
-     * order), damping each argument */
-    char named[2 * na];
-    memset(named, 0, sizeof named);
-    for (int a = 0; a < na; a++)
-        for (int j = 0; j < (cost ? 2 : 1); j++) {
-            const jam_study_scene *s = j ? rf[a] : lv[a];
-            if (cost && named[s - sc]++) continue;
-            jam_tsv_comment(&w, "scene %s:%s", s->name, s->versions ? s->versions : "");
-        }
-    jam_tsv_comment(&w, "%s", cost ? jam_study_table_cost_doc : jam_study_table_damping_doc);
+    write_provenance(&w, argv[1], dir, na, arg, cost, lv, rf, sc);
     fprintf(w.f, "%s\n", cost ? jam_study_table_cost_header : jam_study_table_damping_header);
     if (cost)
         jam_study_table_cost_rows(w.f, na, series, lv, rf);

@@ -68,6 +68,72 @@ static int has_comment(const jam_tsv_table *t, const char *text)
     return 0;
 }
 
+/* Read the NIN inputs into T (*NREAD of them read, to be freed), each with
+ * the first one's columns; *NROWS: their rows in all. */
+static jam_status read_inputs(int nin, char **in, jam_tsv_table *t, int *nread, size_t *nrows)
+{
+    *nrows = 0;
+    for (int i = 0; i < nin; i++) {
+        jam_status st = jam_tsv_table_read(in[i], &t[i]);
+        if (st) return st;
+        (*nread)++;
+        if (t[i].ncols != t[0].ncols)
+            return JAM_FAIL(JAM_ERR_INPUT,
+                            "%s: %d columns, but %s has %d (inputs must have "
+                            "identical columns)",
+                            in[i], t[i].ncols, in[0], t[0].ncols);
+        for (int c = 0; c < t[0].ncols; c++)
+            if (strcmp(t[i].name[c], t[0].name[c]) != 0)
+                return JAM_FAIL(JAM_ERR_INPUT,
+                                "%s: column %d is '%s', but in %s it is '%s' "
+                                "(inputs must have identical columns)",
+                                in[i], c + 1, t[i].name[c], in[0], t[0].name[c]);
+        *nrows += (size_t)t[i].nrows;
+    }
+    return JAM_OK;
+}
+
+/* Provenance shared by every input (scene, analysis parameters, column
+ * docs) is still true of the concatenation, so keep it; per-input lines
+ * (their own inputs, and the ones they dropped: named relative to each
+ * input's folder, so the same text in every input can still mean other
+ * files) are not, so drop them. */
+static void write_common_comments(jam_tsv_writer *w, const jam_tsv_table *t, int nin)
+{
+    for (int k = 0; k < t[0].ncomments; k++) {
+        const char *c = t[0].comment[k];
+        if (starts_with(c, "inputs:") || starts_with(c, "dropped:") || starts_with(c, "col "))
+            continue;
+        int common = 1;
+        for (int i = 1; i < nin && common; i++) common = has_comment(&t[i], c);
+        if (!common) continue;
+        if (starts_with(c, "tool:") || starts_with(c, "code_version:"))
+            jam_tsv_comment(w, "input_%s", c);
+        else
+            jam_tsv_comment(w, "%s", c);
+    }
+}
+
+/* Column docs from the first input T (written by jam_tsv_columns so they
+ * sit right above the header, as every table in the pipeline has them). */
+static jam_status write_columns(jam_tsv_writer *w, const jam_tsv_table *t)
+{
+    const char **docs = calloc((size_t)t->ncols, sizeof *docs);
+    if (!docs) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    for (int c = 0; c < t->ncols; c++) {
+        char prefix[512];
+        snprintf(prefix, sizeof prefix, "col %s: ", t->name[c]);
+        for (int k = 0; k < t->ncomments; k++)
+            if (starts_with(t->comment[k], prefix)) {
+                docs[c] = t->comment[k] + strlen(prefix);
+                break;
+            }
+    }
+    jam_tsv_columns(w, t->ncols, (const char *const *)t->name, docs);
+    free(docs);
+    return JAM_OK;
+}
+
 static jam_status run(const char *out, int nin, char **in)
 {
     jam_status st = JAM_OK;
@@ -78,28 +144,8 @@ static jam_status run(const char *out, int nin, char **in)
     int nread = 0;
     if (!t) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
 
-    size_t nrows = 0;
-    for (int i = 0; i < nin; i++) {
-        st = jam_tsv_table_read(in[i], &t[i]);
-        if (st) goto done;
-        nread++;
-        if (t[i].ncols != t[0].ncols) {
-            st = JAM_FAIL(JAM_ERR_INPUT,
-                          "%s: %d columns, but %s has %d (inputs must have "
-                          "identical columns)",
-                          in[i], t[i].ncols, in[0], t[0].ncols);
-            goto done;
-        }
-        for (int c = 0; c < t[0].ncols; c++)
-            if (strcmp(t[i].name[c], t[0].name[c]) != 0) {
-                st = JAM_FAIL(JAM_ERR_INPUT,
-                              "%s: column %d is '%s', but in %s it is '%s' "
-                              "(inputs must have identical columns)",
-                              in[i], c + 1, t[i].name[c], in[0], t[0].name[c]);
-                goto done;
-            }
-        nrows += (size_t)t[i].nrows;
-    }
+    size_t nrows;
+    if ((st = read_inputs(nin, in, t, &nread, &nrows))) goto done;
 
     const int ncols = t[0].ncols;
     all = malloc((nrows ? nrows : 1) * (size_t)ncols * sizeof *all);
@@ -124,41 +170,8 @@ static jam_status run(const char *out, int nin, char **in)
     jam_tsv_comment(&w, "tool: jam_tsvcat");
     jam_tsv_comment(&w, "code_version: %s", jam_code_version());
     for (int i = 0; i < nin; i++) jam_tsv_input(&w, "inputs", in[i], "");
-    /* Provenance shared by every input (scene, analysis parameters, column
-     * docs) is still true of the concatenation, so keep it; per-input lines
-     * (their own inputs, and the ones they dropped: named relative to each
-     * input's folder, so the same text in every input can still mean other
-     * files) are not, so drop them. */
-    for (int k = 0; k < t[0].ncomments; k++) {
-        const char *c = t[0].comment[k];
-        if (starts_with(c, "inputs:") || starts_with(c, "dropped:") || starts_with(c, "col "))
-            continue;
-        int common = 1;
-        for (int i = 1; i < nin && common; i++) common = has_comment(&t[i], c);
-        if (!common) continue;
-        if (starts_with(c, "tool:") || starts_with(c, "code_version:"))
-            jam_tsv_comment(&w, "input_%s", c);
-        else
-            jam_tsv_comment(&w, "%s", c);
-    }
-    /* Column docs from the first input (written by jam_tsv_columns so they
-     * sit right above the header, as every table in the pipeline has them). */
-    const char **docs = calloc((size_t)ncols, sizeof *docs);
-    if (!docs) {
-        st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
-        goto done;
-    }
-    for (int c = 0; c < ncols; c++) {
-        char prefix[512];
-        snprintf(prefix, sizeof prefix, "col %s: ", t[0].name[c]);
-        for (int k = 0; k < t[0].ncomments; k++)
-            if (starts_with(t[0].comment[k], prefix)) {
-                docs[c] = t[0].comment[k] + strlen(prefix);
-                break;
-            }
-    }
-    jam_tsv_columns(&w, ncols, (const char *const *)t[0].name, docs);
-    free(docs);
+    write_common_comments(&w, t, nin);
+    if ((st = write_columns(&w, &t[0]))) goto done;
     for (size_t k = 0; k < nrows; k++) jam_tsv_row(&w, all + order[k] * ncols);
     st = jam_tsv_commit(&w);
 

@@ -52,7 +52,20 @@ static const char *usage_text =
     "      file, missing column, table that does not parse), 4 a file cannot\n"
     "      be read or written, 8 out of memory.\n";
 
-int main(int argc, char **argv)
+/* The command line. */
+typedef struct {
+    const char *targets_path, *tsv_path;
+    jam_verify_tables main_set, alt[JAM_VERIFY_MAXALT];
+    int nalt, strict;
+} verify_args;
+
+static void free_alts(verify_args *a)
+{
+    for (int k = 0; k < a->nalt; k++) jam_verify_tables_free(&a->alt[k]);
+}
+
+/* Read the command line into A: -1 when it is good, else the exit code. */
+static int read_args(int argc, char **argv, verify_args *a)
 {
     static const struct option opts[] = {
         {"targets", required_argument, NULL, 't'},
@@ -65,65 +78,82 @@ int main(int argc, char **argv)
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *targets_path = NULL, *tsv_path = NULL;
-    jam_verify_tables main_set = {0}, alt[JAM_VERIFY_MAXALT];
-    int nalt = 0, strict = 0, c;
+    memset(a, 0, sizeof *a);
+    int c;
     jam_status st = JAM_OK;
     while (!st && (c = getopt_long(argc, argv, "t:p:z:m:a:o:sh", opts, NULL)) != -1) {
         switch (c) {
-        case 't': targets_path = optarg; break;
-        case 'p': main_set.path[JAM_TABLE_POINTS] = optarg; break;
-        case 'z': main_set.path[JAM_TABLE_ZERO] = optarg; break;
-        case 'm': main_set.path[JAM_TABLE_MUSCALE] = optarg; break;
+        case 't': a->targets_path = optarg; break;
+        case 'p': a->main_set.path[JAM_TABLE_POINTS] = optarg; break;
+        case 'z': a->main_set.path[JAM_TABLE_ZERO] = optarg; break;
+        case 'm': a->main_set.path[JAM_TABLE_MUSCALE] = optarg; break;
         case 'a':
-            if (nalt == JAM_VERIFY_MAXALT)
+            if (a->nalt == JAM_VERIFY_MAXALT)
                 st = JAM_FAIL(JAM_ERR_USAGE, "--alt: at most %d", JAM_VERIFY_MAXALT);
-            else
-                st = jam_verify_tables_parse_alt(optarg, &alt[nalt++]);   /* counted: freed below */
+            else   /* counted: freed by free_alts */
+                st = jam_verify_tables_parse_alt(optarg, &a->alt[a->nalt++]);
             break;
-        case 'o': tsv_path = optarg; break;
-        case 's': strict = 1; break;
+        case 'o': a->tsv_path = optarg; break;
+        case 's': a->strict = 1; break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
     }
     if (st) {
         fprintf(stderr, "jam_verify: error: %s\n", jam_last_error());
-        for (int a = 0; a < nalt; a++) jam_verify_tables_free(&alt[a]);
+        free_alts(a);
         return jam_exit_code(st);
     }
-    if (!targets_path || optind < argc) {
+    if (!a->targets_path || optind < argc) {
         fprintf(stderr, "jam_verify: error: %s\n",
-                !targets_path ? "missing --targets FILE" : "unexpected argument");
+                !a->targets_path ? "missing --targets FILE" : "unexpected argument");
         fputs(usage_text, stderr);
-        for (int a = 0; a < nalt; a++) jam_verify_tables_free(&alt[a]);
+        free_alts(a);
         return jam_exit_code(JAM_ERR_USAGE);
     }
+    return -1;
+}
 
+/* Every target judged on the main tables and on each --alt set: the table
+ * on stdout (and as TSV), the counted verdicts into COUNT. */
+static jam_status verify(verify_args *a, int count[4])
+{
     jam_target_list tl = {0};
     jam_verify_result *res[1 + JAM_VERIFY_MAXALT] = {0};
-    int count[4] = {0, 0, 0, 0};
-    st = jam_targets_read(targets_path, &tl);
-    if (!st) st = jam_verify_tables_load(&main_set);
-    for (int a = 0; a < nalt && !st; a++) st = jam_verify_tables_load(&alt[a]);
-    for (int a = 0; a <= nalt && !st; a++)
-        if (!(res[a] = calloc((size_t)tl.n, sizeof *res[a])))
+    const int nalt = a->nalt;
+    jam_status st = jam_targets_read(a->targets_path, &tl);
+    if (!st) st = jam_verify_tables_load(&a->main_set);
+    for (int k = 0; k < nalt && !st; k++) st = jam_verify_tables_load(&a->alt[k]);
+    for (int k = 0; k <= nalt && !st; k++)
+        if (!(res[k] = calloc((size_t)tl.n, sizeof *res[k])))
             st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
     /* Evaluate all before printing, so that a bad-input error prints no
      * partial verdict list that could be mistaken for a result. */
-    if (!st) st = jam_verify_evaluate_all(&tl, &main_set, res[0]);
-    for (int a = 0; a < nalt && !st; a++) st = jam_verify_evaluate_all(&tl, &alt[a], res[1 + a]);
+    if (!st) st = jam_verify_evaluate_all(&tl, &a->main_set, res[0]);
+    for (int k = 0; k < nalt && !st; k++)
+        st = jam_verify_evaluate_all(&tl, &a->alt[k], res[1 + k]);
     const jam_verify_result *const *ares = (const jam_verify_result *const *)(res + 1);
-    if (!st && tsv_path) st = jam_verify_write_tsv(tsv_path, &tl, res[0], nalt, alt, ares);
+    if (!st && a->tsv_path)
+        st = jam_verify_write_tsv(a->tsv_path, &tl, res[0], nalt, a->alt, ares);
     if (!st) {
-        printf("jam_verify: %d targets from %s\n", tl.n, targets_path);
-        jam_verify_print(stdout, &tl, res[0], nalt, alt, ares);
+        printf("jam_verify: %d targets from %s\n", tl.n, a->targets_path);
+        jam_verify_print(stdout, &tl, res[0], nalt, a->alt, ares);
         jam_verify_count(tl.n, res[0], count);
     }
-    for (int a = 0; a <= nalt; a++) free(res[a]);
-    jam_verify_tables_free(&main_set);
-    for (int a = 0; a < nalt; a++) jam_verify_tables_free(&alt[a]);
+    for (int k = 0; k <= nalt; k++) free(res[k]);
+    jam_verify_tables_free(&a->main_set);
+    free_alts(a);
     jam_targets_free(&tl);
+    return st;
+}
+
+int main(int argc, char **argv)
+{
+    verify_args a;
+    int rc = read_args(argc, argv, &a);
+    if (rc >= 0) return rc;
+    int count[4] = {0, 0, 0, 0};
+    jam_status st = verify(&a, count);
     if (st) {
         fprintf(stderr, "jam_verify: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());
@@ -133,6 +163,6 @@ int main(int argc, char **argv)
            count[JAM_V_PASS], count[JAM_V_FAIL], count[JAM_V_UNRESOLVED],
            count[JAM_V_NOT_CHECKED]);
     int bad = count[JAM_V_FAIL] > 0 ||
-              (strict && (count[JAM_V_UNRESOLVED] > 0 || count[JAM_V_NOT_CHECKED] > 0));
+              (a.strict && (count[JAM_V_UNRESOLVED] > 0 || count[JAM_V_NOT_CHECKED] > 0));
     return bad ? 1 : 0;
 }
