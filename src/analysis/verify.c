@@ -341,6 +341,27 @@ static jam_status judge_all(const jam_target *t, const jam_tsv_table *tb, const 
  * outcome says so) does not count; every other row left out (refused or
  * undetermined fit, no value, no error) is named, and when fewer than half
  * the rows with data are used, the mean cannot speak for them: UNRESOLVED. */
+/* Why row R (of OUTCOME), the first with data that a weighted mean leaves
+ * out, is left out: as the row's own verdict says, or no weight where only
+ * its error is wrong; into WHY, prefixed with the row's mu (or number). */
+static jam_status left_out_reason(const jam_target *t, const jam_tsv_table *tb,
+                                  const char *tpath, const expr *e, int cmu, int r,
+                                  int outcome, char *why, size_t size)
+{
+    jam_judgement j1;
+    jam_status st = judge_row(t, tb, tpath, e, r, &j1);
+    if (st) return st;
+    double x = expr_value(tb, e, r), s = expr_error(tb, e, r);
+    int zero_error = (outcome == JAM_OUTCOME_OK || outcome == JAM_OUTCOME_LAW_REJECTED) &&
+                     isfinite(x) && isfinite(s);
+    const char *reason = zero_error ? "error <= 0: no weight" : j1.reason;
+    if (cmu >= 0)
+        snprintf(why, size, "mu = %g: %.280s", jam_tsv_table_get(tb, r, cmu), reason);
+    else
+        snprintf(why, size, "row %d: %.280s", r + 1, reason);
+    return JAM_OK;
+}
+
 static jam_status judge_wmean(const jam_target *t, const jam_tsv_table *tb, const char *tpath,
                               const expr *e, int cmu, jam_verify_result *res)
 {
@@ -364,20 +385,9 @@ static jam_status judge_wmean(const jam_target *t, const jam_tsv_table *tb, cons
             if (pass == 0) {
                 ndata++;
                 if (!usable) {
-                    if (nleft++ == 0) {   /* its reason, as the row's own verdict says */
-                        jam_judgement j1;
-                        if ((st = judge_row(t, tb, tpath, e, r, &j1)))
-                            return st;
-                        int zero_error = (outcome == JAM_OUTCOME_OK ||
-                                          outcome == JAM_OUTCOME_LAW_REJECTED) &&
-                                         isfinite(x) && isfinite(s);
-                        const char *why = zero_error ? "error <= 0: no weight" : j1.reason;
-                        if (cmu >= 0)
-                            snprintf(first_why, sizeof first_why, "mu = %g: %.280s",
-                                     jam_tsv_table_get(tb, r, cmu), why);
-                        else
-                            snprintf(first_why, sizeof first_why, "row %d: %.280s", r + 1, why);
-                    }
+                    if (nleft++ == 0 && (st = left_out_reason(t, tb, tpath, e, cmu, r, outcome,
+                                                              first_why, sizeof first_why)))
+                        return st;
                     list_mu(left_mu, sizeof left_mu, tb, cmu, r);
                     continue;
                 }

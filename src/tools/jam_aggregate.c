@@ -57,6 +57,21 @@ static void notes(int n, const jam_point_stats *pt)
                 "C, P and ft_mu are nan\n");
 }
 
+/* What is wrong with the files named: the output OUT (required), the
+ * optional CM and SC, the NIN inputs IN; NULL when nothing is. */
+static const char *wrong_files(const char *out, const char *cm, const char *sc, int nin,
+                               char **in)
+{
+    if (!out) return "missing -o POINT.tsv";
+    if (nin <= 0) return "no input stats files";
+    if ((cm && (!strcmp(cm, out) || (sc && !strcmp(cm, sc)))) || (sc && !strcmp(sc, out)))
+        return "the outputs must be different files";
+    for (int i = 0; i < nin; i++)
+        if (!strcmp(in[i], out) || (cm && !strcmp(in[i], cm)) || (sc && !strcmp(in[i], sc)))
+            return "an output is also an input";
+    return NULL;
+}
+
 int main(int argc, char **argv)
 {
     enum { OPT_BINS = 1000, OPT_SCMAX };
@@ -107,18 +122,7 @@ int main(int argc, char **argv)
             return jam_exit_code(st);
         }
     }
-    const char *why = NULL;
-    if (!out)
-        why = "missing -o POINT.tsv";
-    else if (optind >= argc)
-        why = "no input stats files";
-    else if ((cm && (!strcmp(cm, out) || (sc && !strcmp(cm, sc)))) ||
-             (sc && !strcmp(sc, out)))
-        why = "the outputs must be different files";
-    for (int i = optind; i < argc && !why; i++)
-        if (!strcmp(argv[i], out) || (cm && !strcmp(argv[i], cm)) ||
-            (sc && !strcmp(argv[i], sc)))
-            why = "an output is also an input";
+    const char *why = wrong_files(out, cm, sc, argc - optind, argv + optind);
     if (why) {
         fprintf(stderr, "jam_aggregate: error: %s\n", why);
         fputs(usage_text, stderr);

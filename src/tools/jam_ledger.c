@@ -311,6 +311,44 @@ static int cmp_rec(const void *a, const void *b)
 }
 
 /* MODE: 0 list, 1 sample, 2 sums, 3 events. */
+/* `sample`: K = o->count distinct records of the NR (in path order) drawn
+ * with the seed o->seed, the costliest among them, in path order. */
+static jam_status print_sample(const opts_t *o, const jam_ledger_record *const *all, size_t nr)
+{
+    size_t k = (size_t)o->count < nr ? (size_t)o->count : nr, top = 0;
+    size_t *idx = malloc(nr * sizeof *idx), *pick = malloc((k + 1) * sizeof *pick);
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!idx || !pick || !rng) {
+        free(idx); free(pick);
+        if (rng) gsl_rng_free(rng);
+        return JAM_FAIL(JAM_ERR_NOMEM, "sample");
+    }
+    gsl_rng_set(rng, (unsigned long)o->seed);
+    for (size_t i = 0; i < nr; i++) {
+        idx[i] = i;
+        if (!(all[i]->cpu_s <= all[top]->cpu_s) && !isnan(all[i]->cpu_s))
+            top = i;
+    }
+    if (k > 0)
+        gsl_ran_choose(rng, pick, k, idx, nr, sizeof *idx);
+    int have_top = 0;
+    for (size_t i = 0; i < k; i++)
+        have_top |= pick[i] == top;
+    for (size_t i = 0; i < k; i++) {
+        if (!have_top && top < pick[i]) {
+            printf("%s\n", all[top]->path);
+            have_top = 1;
+        }
+        printf("%s\n", all[pick[i]]->path);
+    }
+    if (!have_top)
+        printf("%s\n", all[top]->path);
+    gsl_rng_free(rng);
+    free(idx);
+    free(pick);
+    return JAM_OK;
+}
+
 static int cmd_list_sample(const opts_t *o, int mode)
 {
     jam_ledger_head h;
@@ -335,39 +373,7 @@ static int cmd_list_sample(const opts_t *o, int mode)
             all[nr++] = &blocks[i].rec[k];
     qsort(all, nr, sizeof *all, cmp_rec);
     if (mode == 1 && nr > 0) {
-        /* K distinct records in path order, then the costliest */
-        size_t k = (size_t)o->count < nr ? (size_t)o->count : nr, top = 0;
-        size_t *idx = malloc(nr * sizeof *idx), *pick = malloc((k + 1) * sizeof *pick);
-        gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-        if (!idx || !pick || !rng) {
-            free(idx); free(pick); free(all);
-            if (rng) gsl_rng_free(rng);
-            free_all(blocks, nb);
-            return fail(JAM_FAIL(JAM_ERR_NOMEM, "sample"));
-        }
-        gsl_rng_set(rng, (unsigned long)o->seed);
-        for (size_t i = 0; i < nr; i++) {
-            idx[i] = i;
-            if (!(all[i]->cpu_s <= all[top]->cpu_s) && !isnan(all[i]->cpu_s))
-                top = i;
-        }
-        if (k > 0)
-            gsl_ran_choose(rng, pick, k, idx, nr, sizeof *idx);
-        int have_top = 0;
-        for (size_t i = 0; i < k; i++)
-            have_top |= pick[i] == top;
-        for (size_t i = 0; i < k; i++) {
-            if (!have_top && top < pick[i]) {
-                printf("%s\n", all[top]->path);
-                have_top = 1;
-            }
-            printf("%s\n", all[pick[i]]->path);
-        }
-        if (!have_top)
-            printf("%s\n", all[top]->path);
-        gsl_rng_free(rng);
-        free(idx);
-        free(pick);
+        s = print_sample(o, all, nr);
     } else if (mode == 0) {
         for (size_t i = 0; i < nr; i++)
             printf("%s\n", all[i]->path);
@@ -387,6 +393,8 @@ static int cmd_list_sample(const opts_t *o, int mode)
     }
     free(all);
     free_all(blocks, nb);
+    if (s)
+        return fail(s);
     if (fflush(stdout) != 0)
         return fail(JAM_FAIL(JAM_ERR_IO, "writing to stdout failed"));
     return 0;
