@@ -1,6 +1,6 @@
 /* packing.h — one static (or in-progress) 2D packing in memory, and its
- * self-describing HDF5 file (format "jam-packing", version 1; layout in
- * docs/FORMATS.md).
+ * self-describing HDF5 file (format "jam-packing", version
+ * JAM_PACKING_VERSION; layout in docs/FORMATS.md section 1).
  *
  * A packing owns its arrays.  Contacts are stored with ci < cj, sorted by
  * (ci, cj); forces are the elastic parts only (no dashpot contribution). */

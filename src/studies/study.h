@@ -7,7 +7,7 @@
  *                             packing: steps, cpu_s, wall_s (a rerun's event
  *                             replaces an earlier one; run_step.sh's own
  *                             finish line has no steps and is skipped)
- *   points/<mu>/<p>/stamp.txt the point's physics, "key = value" lines
+ *   points/mu_<mu>/p_<p>/stamp.txt the point's physics, "key = value" lines
  *                             (jam_scene stamp), in sorted path order
  * The three are matched on the key "%.6g|%.6g" of (mu, p), so that the
  * JSON's 0.10000000000000001 and the table's 0.1 are one point. */

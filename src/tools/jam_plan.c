@@ -1,7 +1,8 @@
 /* jam_plan — predict the CPU and wall time of a scene before running it,
  * from the packings the event logs already hold (`make plan SCENE=name`):
  * the command line of src/studies/plan.h, which holds the cost model and its
- * uncertainty.  --packings: the protocol study's inputs instead
+ * uncertainty; --actual: what the scene's own runs cost against that plan
+ * (src/studies/run_cost.h).  --packings: the protocol study's inputs instead
  * (pipeline/protocol_plan.sh; src/studies/protocol_plan.h).
  * Exit: 0 ok, 2 usage, 3 bad input (scene, no usable event), 4 unreadable
  * log, 8 out of memory. */
