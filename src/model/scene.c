@@ -21,7 +21,10 @@ typedef struct {
     const char *def;
     const char *unit;
     double min, max;
-    int physics;            /* 1: changes a packing (goes into the stamp) */
+    int physics;            /* 1: changes a packing (goes into the stamp);
+                             * 2: the same, but in the stamp only when not
+                             * its default (a piece that is off by default
+                             * leaves the stamps of scenes without it alone) */
     const char *choices;    /* T_ENUM: space-separated, index = value     */
     const char *doc;
 } param_row;
@@ -43,6 +46,10 @@ static const param_row TABLE[] = {
      "tangential/normal stiffness k_t/k_n (1 = Mindlin at nu=0)"},
     {"mindlin_rescale", T_INT, OFF(mindlin_rescale), "1", "1", 0, 1, 1, NULL,
      "hertz: on unloading scale F_t by a/a_prev (no energy gain; LAMMPS mindlin_rescale/force)"},
+    {"mu_roll", T_DBL, OFF(mu_roll), "0", "1", 0, 1e12, 2, NULL,
+     "rolling friction: contact torque capped at mu_roll R* F_n (elastic-plastic rolling spring; 0 = none; only where mu > 0)"},
+    {"kr_ratio", T_DBL, OFF(kr_ratio), "1", "1", 1e-6, 10, 2, NULL,
+     "rolling spring stiffness k_r / (k R*^2), k the normal stiffness (mu_roll > 0 only)"},
     {"damp_initial", T_DBL, OFF(damp_initial), "0.1", "1/t_c", 0, 10, 1, NULL,
      "global viscous drag gamma*t_c while the packing forms (default: one drag throughout)"},
     {"damp_final", T_DBL, OFF(damp_final), "0.1", "1/t_c", 0, 10, 1, NULL,
@@ -192,6 +199,25 @@ jam_status jam_scene_set(jam_scene *s, const char *key, const char *value)
     return set_row(s, r, value);
 }
 
+jam_status jam_scene_number(const jam_scene *s, const char *key, double *v)
+{
+    if (strcmp(key, "mu") == 0 || strcmp(key, "p_target") == 0) {
+        *v = key[0] == 'm' ? s->mu : s->p_target;
+        return JAM_OK;
+    }
+    const param_row *r = find_row(key);
+    if (!r || r->type == T_LIST)
+        return JAM_FAIL(JAM_ERR_INPUT, "'%s' is not a numeric scene key", key);
+    const char *base = (const char *)s + r->offset;
+    switch (r->type) {
+    case T_INT: case T_ENUM: *v = *(const int *)base; break;
+    case T_LONG: *v = (double)*(const long *)base; break;
+    case T_ULONG: *v = (double)*(const unsigned long *)base; break;
+    default: *v = *(const double *)base; break;
+    }
+    return JAM_OK;
+}
+
 jam_status jam_scene_parse_arg(const char *option, const char *key, const char *text,
                                double *v)
 {
@@ -270,6 +296,53 @@ static jam_status assign(jam_scene *s, const char *path, int lineno, char *text,
     return JAM_OK;
 }
 
+/* The override lines for the point being loaded, applied after every base
+ * line, so that a base line further down cannot undo an override. */
+enum { MAX_OVERRIDES = 32 };
+typedef struct {
+    int want;                   /* a point was asked for */
+    double mu, p;               /* ... this one */
+    int n, line[MAX_OVERRIDES];
+    char (*text)[512];
+} point_overrides;
+
+/* An 'override MU P key = value' line (rest: what follows the word):
+ * checked whatever its point, kept when it is the one asked for. */
+static jam_status override_line(const jam_scene *s, const char *path, int lineno,
+                                const char *rest, point_overrides *o)
+{
+    char mus[64], ps[64];
+    int used = 0;
+    double omu, op;
+    if (sscanf(rest, "%63s %63s %n", mus, ps, &used) != 2 || !jam_parse_double(mus, &omu) ||
+        !jam_parse_double(ps, &op))
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'override MU P key = value'", path,
+                        lineno);
+    char text[512], probe_text[512];
+    snprintf(text, sizeof text, "%s", rest + used);  /* assign() cuts its input */
+    snprintf(probe_text, sizeof probe_text, "%s", rest + used);
+    jam_scene probe = *s;   /* check the assignment even if not ours */
+    jam_status st = assign(&probe, path, lineno, probe_text, NULL);
+    if (st || !(o->want && omu == o->mu && op == o->p))
+        return st;
+    if (o->n == MAX_OVERRIDES)
+        return JAM_FAIL(JAM_ERR_INPUT, "%s:%d: more than %d overrides for one point", path,
+                        lineno, MAX_OVERRIDES);
+    o->line[o->n] = lineno;
+    snprintf(o->text[o->n++], sizeof o->text[0], "%s", text);
+    return JAM_OK;
+}
+
+/* The scene's name: its file name without folder and extension. */
+static void name_from_path(jam_scene *s, const char *path)
+{
+    const char *base = strrchr(path, '/');
+    snprintf(s->name, sizeof s->name, "%s", base ? base + 1 : path);
+    char *dot = strrchr(s->name, '.');
+    if (dot)
+        *dot = '\0';
+}
+
 jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
                           const char *point_p)
 {
@@ -277,22 +350,15 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
     FILE *f = fopen(path, "r");
     if (!f)
         return JAM_FAIL(JAM_ERR_IO, "%s: cannot open scene file: %s", path, strerror(errno));
-    const char *base = strrchr(path, '/');
-    snprintf(s->name, sizeof s->name, "%s", base ? base + 1 : path);
-    char *dot = strrchr(s->name, '.');
-    if (dot)
-        *dot = '\0';
+    name_from_path(s, path);
     char line[8192];
-    int lineno = 0;
+    int lineno = 0, n_lines = 0;
     jam_status st = JAM_OK;
-    double pmu = 0, pp = 0;
-    int want_point = point_mu && point_p;
-    enum { MAX_OVERRIDES = 32 };
     static _Thread_local char over_text[MAX_OVERRIDES][512];
-    int over_line[MAX_OVERRIDES], n_over = 0, n_lines = 0;
+    point_overrides o = {.want = point_mu && point_p, .text = over_text};
     int set_at[NROWS] = {0};
-    if (want_point && ((st = jam_scene_parse_arg("point mu", "mu", point_mu, &pmu)) ||
-                       (st = jam_scene_parse_arg("point p", "p", point_p, &pp)))) {
+    if (o.want && ((st = jam_scene_parse_arg("point mu", "mu", point_mu, &o.mu)) ||
+                   (st = jam_scene_parse_arg("point p", "p", point_p, &o.p)))) {
         fclose(f);
         return st;
     }
@@ -309,36 +375,11 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
         if (!*p)
             continue;
         n_lines++;
-        if (strncmp(p, "override", 8) == 0 && isspace((unsigned char)p[8])) {
-            char mus[64], ps[64];
-            int used = 0;
-            double omu, op;
-            if (sscanf(p + 8, "%63s %63s %n", mus, ps, &used) != 2 ||
-                !jam_parse_double(mus, &omu) || !jam_parse_double(ps, &op)) {
-                st = JAM_FAIL(JAM_ERR_INPUT,
-                              "%s:%d: expected 'override MU P key = value'", path, lineno);
-                break;
-            }
-            char text[512];
-            snprintf(text, sizeof text, "%s", p + 8 + used);  /* assign() cuts its input */
-            jam_scene probe = *s;   /* check the assignment even if not ours */
-            st = assign(&probe, path, lineno, p + 8 + used, NULL);
-            if (st)
-                break;
-            /* Applied after every base line, so that a base line further
-             * down cannot undo an override. */
-            if (want_point && omu == pmu && op == pp) {
-                if (n_over == MAX_OVERRIDES) {
-                    st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: more than %d overrides for one point",
-                                  path, lineno, MAX_OVERRIDES);
-                    break;
-                }
-                over_line[n_over] = lineno;
-                snprintf(over_text[n_over++], sizeof over_text[0], "%s", text);
-            }
-            continue;
-        }
-        if ((st = assign(s, path, lineno, p, set_at)) != JAM_OK)
+        if (strncmp(p, "override", 8) == 0 && isspace((unsigned char)p[8]))
+            st = override_line(s, path, lineno, p + 8, &o);
+        else
+            st = assign(s, path, lineno, p, set_at);
+        if (st)
             break;
     }
     if (!st && ferror(f))
@@ -349,13 +390,13 @@ jam_status jam_scene_load(const char *path, jam_scene *s, const char *point_mu,
         st = JAM_FAIL(JAM_ERR_INPUT,
                       "%s: no 'key = value' line (the file is empty or only comments)", path);
     fclose(f);
-    for (int k = 0; k < n_over && !st; k++)
-        st = assign(s, path, over_line[k], over_text[k], NULL);
+    for (int k = 0; k < o.n && !st; k++)
+        st = assign(s, path, o.line[k], o.text[k], NULL);
     if (!st)
         st = jam_scene_validate(s);
-    if (!st && want_point) {
-        s->mu = pmu;
-        s->p_target = pp;
+    if (!st && o.want) {
+        s->mu = o.mu;
+        s->p_target = o.p;
     }
     return st;
 }
@@ -419,11 +460,22 @@ static void format_row(char *buf, size_t size, const jam_scene *s, const param_r
     }
 }
 
+/* Row r of s holds its default value (as written). */
+static int at_default(const jam_scene *s, const param_row *r)
+{
+    jam_scene d;
+    char now[4096], def[4096];
+    set_row(&d, r, r->def);
+    format_row(now, sizeof now, s, r);
+    format_row(def, sizeof def, &d, r);
+    return strcmp(now, def) == 0;
+}
+
 void jam_scene_write_physics(FILE *f, const jam_scene *s)
 {
     char buf[4096];
     for (int k = 0; k < NROWS; k++) {
-        if (!TABLE[k].physics)
+        if (!TABLE[k].physics || (TABLE[k].physics == 2 && at_default(s, &TABLE[k])))
             continue;
         format_row(buf, sizeof buf, s, &TABLE[k]);
         fprintf(f, "%s = %s\n", TABLE[k].name, buf);
@@ -431,18 +483,22 @@ void jam_scene_write_physics(FILE *f, const jam_scene *s)
     fprintf(f, "mu = %.17g\np_target = %.17g\n", s->mu, s->p_target);
 }
 
-jam_status jam_scene_to_meta(const jam_scene *s, jam_packing_meta *m)
+jam_status jam_scene_each_value(const jam_scene *s, jam_scene_put_fn put, void *ctx)
 {
     char buf[4096];
-    jam_status st = jam_packing_meta_set(m, "scene", s->name);
+    jam_status st = put(ctx, "scene", s->name);
     for (int k = 0; k < NROWS && !st; k++) {
         format_row(buf, sizeof buf, s, &TABLE[k]);
-        st = jam_packing_meta_set(m, TABLE[k].name, buf);
+        st = put(ctx, TABLE[k].name, buf);
     }
-    if (!st)
-        st = jam_packing_meta_setf(m, "mu", "%.17g", s->mu);
-    if (!st)
-        st = jam_packing_meta_setf(m, "p_target", "%.17g", s->p_target);
+    if (!st) {
+        snprintf(buf, sizeof buf, "%.17g", s->mu);
+        st = put(ctx, "mu", buf);
+    }
+    if (!st) {
+        snprintf(buf, sizeof buf, "%.17g", s->p_target);
+        st = put(ctx, "p_target", buf);
+    }
     return st;
 }
 

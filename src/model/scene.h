@@ -10,7 +10,6 @@
 
 #include <stdio.h>
 
-#include "packing.h"
 #include "status.h"
 
 #define JAM_MAX_GRID 64
@@ -34,6 +33,8 @@ typedef struct {
     double kt_ratio;        /* k_t / k_n                                  */
     int mindlin_rescale;    /* 1: scale F_t by a/a_prev on unloading      */
     double mu;              /* friction (set per point)                   */
+    double mu_roll;         /* rolling friction mu_r (0 = off)            */
+    double kr_ratio;        /* rolling stiffness k_r / (k R*^2)           */
     double p_target;        /* target pressure p/(E<d>) (set per point)   */
     /* damping */
     double damp_initial;    /* global drag gamma * t_c, first stage       */
@@ -85,6 +86,10 @@ jam_status jam_scene_load(const char *path, jam_scene *s,
  * refusal is JAM_ERR_INPUT with a message naming OPTION and TEXT. */
 jam_status jam_scene_parse_arg(const char *option, const char *key, const char *text,
                                double *v);
+/* The value of a numeric key (an enum: its index), or of "mu" / "p_target"
+ * (the point's): what a contact piece reads (sim_contact.h).  An unknown or
+ * non-numeric key is bad input. */
+jam_status jam_scene_number(const jam_scene *s, const char *key, double *v);
 /* Set one key from text (range-checked). */
 jam_status jam_scene_set(jam_scene *s, const char *key, const char *value);
 /* Range checks that involve several keys. */
@@ -93,8 +98,12 @@ jam_status jam_scene_validate(const jam_scene *s);
 /* Write every physics parameter as "key = value" lines: the per-point stamp
  * (same content => same bytes, so Make reruns a point only when it changed). */
 void jam_scene_write_physics(FILE *f, const jam_scene *s);
-/* Record every parameter into packing metadata. */
-jam_status jam_scene_to_meta(const jam_scene *s, jam_packing_meta *m);
+/* Every parameter as text, for a packing's metadata (sim_run.c): "scene"
+ * (its name), each key of the table in order, then "mu" and "p_target";
+ * put(ctx, key, value) for each, stopping at its first error.  (The scene
+ * does not know the packing file: the caller puts them there.) */
+typedef jam_status (*jam_scene_put_fn)(void *ctx, const char *key, const char *value);
+jam_status jam_scene_each_value(const jam_scene *s, jam_scene_put_fn put, void *ctx);
 /* --help text: one line per key with type, default, unit, range and doc. */
 void jam_scene_print_help(FILE *f);
 

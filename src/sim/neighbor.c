@@ -6,30 +6,32 @@
 #include <stdlib.h>
 #include <string.h>
 
-jam_status jam_neighbor_init(jam_neighbor_list *nl, int n, int with_history)
+jam_status jam_neighbor_init(jam_neighbor_list *nl, int n, int nhist, int torques)
 {
     memset(nl, 0, sizeof *nl);
+    if (nhist < 0 || nhist > JAM_NLIST_HISTORY_MAX)
+        return JAM_FAIL(JAM_ERR_INPUT, "neighbor list: %d history doubles per pair (at most %d)",
+                        nhist, JAM_NLIST_HISTORY_MAX);
     nl->n = n;
+    nl->nhist = nhist;
+    nl->torques = torques;
     nl->x0 = calloc((size_t)n, sizeof *nl->x0);
     nl->y0 = calloc((size_t)n, sizeof *nl->y0);
     nl->next = calloc((size_t)n, sizeof *nl->next);
     if (!nl->x0 || !nl->y0 || !nl->next)
         return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list for %d grains", n);
-    if (with_history)
-    {
-        nl->ft = calloc(1, sizeof *nl->ft);   /* marks "history wanted" */
-        nl->ap = calloc(1, sizeof *nl->ap);
-        if (!nl->ft || !nl->ap)
-            return JAM_FAIL(JAM_ERR_NOMEM, "contact history");
-    }
     return JAM_OK;
 }
 
 void jam_neighbor_free(jam_neighbor_list *nl)
 {
-    free(nl->pi); free(nl->pj); free(nl->ft); free(nl->ap); free(nl->touch);
+    free(nl->pi); free(nl->pj); free(nl->touch);
     free(nl->x0); free(nl->y0); free(nl->head); free(nl->next); free(nl->cand);
-    free(nl->old_pi); free(nl->old_pj); free(nl->old_ft); free(nl->old_ap); free(nl->old_touch);
+    free(nl->old_pi); free(nl->old_pj); free(nl->old_touch);
+    for (int k = 0; k < nl->nhist; k++) {
+        free(nl->hist[k]);
+        free(nl->old_hist[k]);
+    }
     free(nl->slot_fx); free(nl->slot_fy); free(nl->slot_tq); free(nl->adj_start); free(nl->adj);
     memset(nl, 0, sizeof *nl);
 }
@@ -64,10 +66,11 @@ static int reserve(jam_neighbor_list *nl, int need)
         nc = need + JAM_NLIST_PAD;
     if (!grow((void **)&nl->pi, sizeof(int), nc) ||
         !grow((void **)&nl->pj, sizeof(int), nc) ||
-        !grow((void **)&nl->touch, 1, nc) ||
-        (nl->ft && (!grow((void **)&nl->ft, sizeof(double), nc) ||
-                    !grow((void **)&nl->ap, sizeof(double), nc))))
+        !grow((void **)&nl->touch, 1, nc))
         return 0;
+    for (int k = 0; k < nl->nhist; k++)
+        if (!grow((void **)&nl->hist[k], sizeof(double), nc))
+            return 0;
     nl->cap = nc;
     return 1;
 }
@@ -80,8 +83,8 @@ static int push_pair(jam_neighbor_list *nl, int i, int j)
     nl->pi[nl->npairs] = i;
     nl->pj[nl->npairs] = j;
     nl->touch[nl->npairs] = 0;
-    if (nl->ft)
-        nl->ft[nl->npairs] = nl->ap[nl->npairs] = 0.0;
+    for (int k = 0; k < nl->nhist; k++)
+        nl->hist[k][nl->npairs] = 0.0;
     nl->npairs++;
     return 1;
 }
@@ -97,14 +100,14 @@ static int finish_list(jam_neighbor_list *nl)
         nl->pi[p] = np ? nl->pi[np - 1] : 0;
         nl->pj[p] = np ? nl->pj[np - 1] : (n > 1);
         nl->touch[p] = 0;
-        if (nl->ft)
-            nl->ft[p] = nl->ap[p] = 0.0;
+        for (int k = 0; k < nl->nhist; k++)
+            nl->hist[k][p] = 0.0;
     }
     if (nl->slot_cap < nl->cap) {
         size_t ns = 2 * (size_t)nl->cap;
         if (!grow((void **)&nl->slot_fx, sizeof(double), (int)ns) ||
             !grow((void **)&nl->slot_fy, sizeof(double), (int)ns) ||
-            (nl->ft && !grow((void **)&nl->slot_tq, sizeof(double), (int)ns)))
+            (nl->torques && !grow((void **)&nl->slot_tq, sizeof(double), (int)ns)))
             return 0;
         nl->slot_cap = nl->cap;
     }
@@ -134,37 +137,38 @@ static int finish_list(jam_neighbor_list *nl)
     return 1;
 }
 
-jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const double *y,
-                           const double *r0, double rs, double r0max,
-                           double L, double skin_abs)
+/* Keep the list as it is in old_*, for the history transfer. */
+static int keep_old_list(jam_neighbor_list *nl)
 {
-    int n = nl->n;
-    /* Keep the old list for the history transfer. */
-    int old_n = nl->npairs;
+    const int old_n = nl->npairs;
     if (old_n > nl->old_cap) {
         if (!grow((void **)&nl->old_pi, sizeof(int), old_n) ||
             !grow((void **)&nl->old_pj, sizeof(int), old_n) ||
-            !grow((void **)&nl->old_touch, 1, old_n) ||
-            (nl->ft && (!grow((void **)&nl->old_ft, sizeof(double), old_n) ||
-                        !grow((void **)&nl->old_ap, sizeof(double), old_n))))
-            return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list copy");
+            !grow((void **)&nl->old_touch, 1, old_n))
+            return 0;
+        for (int k = 0; k < nl->nhist; k++)
+            if (!grow((void **)&nl->old_hist[k], sizeof(double), old_n))
+                return 0;
         nl->old_cap = old_n;
     }
     if (old_n > 0) {
         memcpy(nl->old_pi, nl->pi, (size_t)old_n * sizeof(int));
         memcpy(nl->old_pj, nl->pj, (size_t)old_n * sizeof(int));
         memcpy(nl->old_touch, nl->touch, (size_t)old_n);
-        if (nl->ft) {
-            memcpy(nl->old_ft, nl->ft, (size_t)old_n * sizeof(double));
-            memcpy(nl->old_ap, nl->ap, (size_t)old_n * sizeof(double));
-        }
+        for (int k = 0; k < nl->nhist; k++)
+            memcpy(nl->old_hist[k], nl->hist[k], (size_t)old_n * sizeof(double));
     }
+    return 1;
+}
 
-    double cut = 2.0 * rs * r0max + skin_abs;
-    /* Cells at least cut wide, but no more than a few per grain: a sparse
-     * box (2 grains, L = 1e6) would otherwise ask for ~1e12 cells, and nc * nc
-     * overflows int.  Wider cells find the same pairs, only testing more
-     * candidates; counted in long long and double so nothing wraps. */
+/* The side of the cell grid: cells at least cut wide, but no more than a
+ * few per grain: a sparse box (2 grains, L = 1e6) would otherwise ask for
+ * ~1e12 cells, and nc * nc overflows int.  Wider cells find the same pairs,
+ * only testing more candidates; counted in long long and double so nothing
+ * wraps.  Too few cells to be distinct (or L / cut not a number): 1, i.e.
+ * test all pairs. */
+static int grid_side(int n, double L, double cut)
+{
     long long max_cells = 4LL * n;
     if (max_cells > INT_MAX)
         max_cells = INT_MAX;
@@ -173,19 +177,28 @@ jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const doub
         nc_max -= 1.0;
     if (ncd > nc_max)
         ncd = nc_max;
-    /* too few cells to be distinct (or L / cut not a number): test all pairs */
-    int nc = ncd >= 3.0 ? (int)ncd : 1;
-    double invL = 1.0 / L, cell = L / nc;
+    return ncd >= 3.0 ? (int)ncd : 1;
+}
+
+static inline int cell_of(double v, double cell, int nc)
+{
+    int c = (int)(v / cell);
+    return c < 0 ? 0 : (c >= nc ? nc - 1 : c);
+}
+
+/* The new list: for each i in order, its partners j > i within range, sorted. */
+static jam_status find_pairs(jam_neighbor_list *nl, const double *x, const double *y,
+                             const double *r0, double rs, double L, double skin_abs, int nc)
+{
+    const int n = nl->n;
+    const double invL = 1.0 / L, cell = L / nc;
     if (!grow((void **)&nl->head, sizeof(int), nc * nc))
         return JAM_FAIL(JAM_ERR_NOMEM, "cell grid %dx%d", nc, nc);
     for (int c = 0; c < nc * nc; c++)
         nl->head[c] = -1;
     /* Insert in reverse so each cell lists its grains in increasing order. */
     for (int i = n - 1; i >= 0; i--) {
-        int cx = (int)(x[i] / cell), cy = (int)(y[i] / cell);
-        cx = cx < 0 ? 0 : (cx >= nc ? nc - 1 : cx);
-        cy = cy < 0 ? 0 : (cy >= nc ? nc - 1 : cy);
-        int c = cy * nc + cx;
+        int c = cell_of(y[i], cell, nc) * nc + cell_of(x[i], cell, nc);
         nl->next[i] = nl->head[c];
         nl->head[c] = i;
     }
@@ -195,12 +208,10 @@ jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const doub
         nl->ncand_cap = n;
     }
     nl->npairs = 0;
+    const int span = nc == 1 ? 0 : 1;
     for (int i = 0; i < n; i++) {
-        int cx = (int)(x[i] / cell), cy = (int)(y[i] / cell);
-        cx = cx < 0 ? 0 : (cx >= nc ? nc - 1 : cx);
-        cy = cy < 0 ? 0 : (cy >= nc ? nc - 1 : cy);
+        const int cx = cell_of(x[i], cell, nc), cy = cell_of(y[i], cell, nc);
         int ncand = 0;
-        int span = nc == 1 ? 0 : 1;
         for (int oy = -span; oy <= span; oy++)
             for (int ox = -span; ox <= span; ox++) {
                 int c = ((cy + oy + nc) % nc) * nc + (cx + ox + nc) % nc;
@@ -219,7 +230,14 @@ jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const doub
             if (!push_pair(nl, i, nl->cand[k]))
                 return JAM_FAIL(JAM_ERR_NOMEM, "pair list");
     }
-    /* Carry the history over: both lists are sorted by (i, j). */
+    return JAM_OK;
+}
+
+/* Carry the history over from the old_n pairs kept: both lists are sorted
+ * by (i, j). */
+static void carry_history(jam_neighbor_list *nl, int old_n)
+{
+    const long n = nl->n;
     for (int a = 0, b = 0; a < old_n && b < nl->npairs;) {
         long ka = (long)nl->old_pi[a] * n + nl->old_pj[a];
         long kb = (long)nl->pi[b] * n + nl->pj[b];
@@ -229,14 +247,26 @@ jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const doub
             b++;
         else {
             nl->touch[b] = nl->old_touch[a];
-            if (nl->ft) {
-                nl->ft[b] = nl->old_ft[a];
-                nl->ap[b] = nl->old_ap[a];
-            }
+            for (int k = 0; k < nl->nhist; k++)
+                nl->hist[k][b] = nl->old_hist[k][a];
             a++;
             b++;
         }
     }
+}
+
+jam_status jam_neighbor_build(jam_neighbor_list *nl, const double *x, const double *y,
+                           const double *r0, double rs, double r0max,
+                           double L, double skin_abs)
+{
+    const int n = nl->n, old_n = nl->npairs;
+    if (!keep_old_list(nl))
+        return JAM_FAIL(JAM_ERR_NOMEM, "neighbor list copy");
+    const int nc = grid_side(n, L, 2.0 * rs * r0max + skin_abs);
+    jam_status st = find_pairs(nl, x, y, r0, rs, L, skin_abs, nc);
+    if (st)
+        return st;
+    carry_history(nl, old_n);
     if (!finish_list(nl))
         return JAM_FAIL(JAM_ERR_NOMEM, "force slots for %d pairs", nl->npairs);
     memcpy(nl->x0, x, (size_t)n * sizeof *x);

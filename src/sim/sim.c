@@ -176,7 +176,7 @@ static jam_status common_setup(jam_sim *s)
         return JAM_FAIL(JAM_ERR_INPUT,
                         "n = %d is too small for its box (L = %.3g < 2 x interaction range %.3g)",
                         s->n, s->L, cut);
-    st = jam_neighbor_init(&s->nl, s->n, s->friction);
+    st = jam_neighbor_init(&s->nl, s->n, s->contact.history, s->spin);
     if (!st)
         st = jam_sim_evaluate(s);
     if (!st)
@@ -642,6 +642,12 @@ jam_status jam_sim_advance(jam_sim *s, long nsteps)
 
 /* ---- output ----------------------------------------------------------- */
 
+double *jam_sim_history(const jam_sim *s, jam_contact_slot slot, int k)
+{
+    const int has = jam_sim_contact_piece_history(slot, s->contact.piece[slot]);
+    return k >= 0 && k < has ? s->nl.hist[s->contact.history_at[slot] + k] : NULL;
+}
+
 jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk)
 {
     int nc = 0;
@@ -653,6 +659,7 @@ jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk)
     const double rs = s->rs, inv = 1.0 / rs, L = s->L, invL = 1.0 / L;
     /* Hertz forces scale as length^2, linear ones as length. */
     const double fscale = s->sc.normal_law == JAM_LAW_HERTZ ? inv * inv : inv;
+    const double *ft = jam_sim_history(s, JAM_SLOT_TANGENTIAL, JAM_MINDLIN_COULOMB_FT);
     pk->box = L * inv;
     for (int i = 0; i < s->n; i++) {
         pk->x[i] = s->x[i] * inv;
@@ -678,7 +685,7 @@ jam_status jam_sim_packing(const jam_sim *s, jam_packing *pk)
         pk->ci[c] = i;
         pk->cj[c] = j;
         pk->fn[c] = fn * fscale;
-        pk->ft[c] = s->friction ? s->nl.ft[p] * fscale : 0.0;
+        pk->ft[c] = ft ? ft[p] * fscale : 0.0;
         pk->overlap[c] = delta * inv;
         c++;
     }

@@ -4,7 +4,8 @@
 #ifndef JAM_SIM_KERNELS_H
 #define JAM_SIM_KERNELS_H
 
-#include "sim.h"
+#include "sim_state.h"
+#include "status.h"
 
 /* The scene's contact model (s->contact, its name s->force_kernel), and the
  * kernels for it at the widest vector width here, capped by JAM_SIMD=1|2|4|8

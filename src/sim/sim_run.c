@@ -212,6 +212,12 @@ static jam_status advance(run_state *r)
     return JAM_OK;
 }
 
+/* One scene parameter into the packing's metadata (jam_scene_each_value). */
+static jam_status put_meta(void *meta, const char *key, const char *value)
+{
+    return jam_packing_meta_set(meta, key, value);
+}
+
 static jam_status write_packing(const run_state *r)
 {
     const jam_sim *s = &r->sim;
@@ -223,7 +229,7 @@ static jam_status write_packing(const run_state *r)
     jam_packing_meta *m = &pk.meta;
     const char *tangential =
         jam_sim_contact_piece_name(JAM_SLOT_TANGENTIAL, s->contact.piece[JAM_SLOT_TANGENTIAL]);
-    st = jam_scene_to_meta(r->sc, m);
+    st = jam_scene_each_value(r->sc, put_meta, m);
     if (!st) st = jam_packing_meta_setf(m, "realization", "%d", o->realization);
     if (!st) st = jam_packing_meta_setf(m, "rng_seed", "%lu", r->seed);
     if (!st) st = jam_packing_meta_set(m, "rng_type", "gsl_rng_mt19937");

@@ -20,10 +20,7 @@
 #define INLINE static inline __attribute__((always_inline)) ATTR
 #define VM __typeof__((V){0} < (V){0})   /* lane mask: all ones or zero */
 
-#include "contact/normal_hertz.h"
-#include "contact/normal_linear.h"
-#include "contact/tangential_mindlin_coulomb.h"
-#include "contact/damping_dashpot.h"
+#include "contact/pieces.h"
 #include "contact/pairs.h"
 #include "sim_motion.h"
 

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "packing.h"
 #include "scene.h"
 
 static char path[256];
@@ -33,6 +34,12 @@ static void write_input(const uint8_t *data, size_t size)
         abort();
 }
 
+/* One parameter into packing metadata, as sim_run.c puts them. */
+static jam_status put_meta(void *meta, const char *key, const char *value)
+{
+    return jam_packing_meta_set(meta, key, value);
+}
+
 static void exercise(const jam_scene *s)
 {
     FILE *null = fopen("/dev/null", "w");
@@ -41,7 +48,7 @@ static void exercise(const jam_scene *s)
         fclose(null);
     }
     jam_packing_meta m = {0};
-    jam_scene_to_meta(s, &m);
+    jam_scene_each_value(s, put_meta, &m);
     jam_packing_meta_free(&m);
     (void)jam_scene_point_seed(s, s->mu, s->p_target, 3);
 }

@@ -62,9 +62,9 @@ static void hc_state_finite(const jam_sim *s, const char *file, int line)
     assert_finite_at(isfinite(s->p_hat) && isfinite(s->rs) && s->rs > 0 && isfinite(s->dt) &&
                          s->dt >= 0 && isfinite(s->kmax),
                      "p, rs, dt or k_max", -1, file, line);
-    if (s->friction)
+    for (int k = 0; k < s->nl.nhist; k++)   /* every piece's history */
         for (int p = 0; p < s->nl.npairs; p++)
-            assert_finite_at(isfinite(s->nl.ft[p]), "tangential history", p, file, line);
+            assert_finite_at(isfinite(s->nl.hist[k][p]), "contact history", p, file, line);
 }
 
 /* The written packing: finite, sorted contacts, the Coulomb cone to rounding,
@@ -256,8 +256,9 @@ static double mech_energy(const jam_sim *s, double *tangential)
             u += 0.5 * s->sc.k_n * delta * delta;
             k = s->sc.k_n;
         }
-        if (s->friction && k > 0)
-            ut += s->nl.ft[p] * s->nl.ft[p] / (2.0 * s->sc.kt_ratio * k);
+        const double *ft = jam_sim_history(s, JAM_SLOT_TANGENTIAL, JAM_MINDLIN_COULOMB_FT);
+        if (ft && k > 0)
+            ut += ft[p] * ft[p] / (2.0 * s->sc.kt_ratio * k);
     }
     *tangential = ut;
     return jam_sim_kinetic(s) + u + ut;

@@ -106,7 +106,7 @@ static void build_and_check(int n, double L, double rs, double skin, int trials)
     for (int t = 0; t < trials; t++) {
         random_config(&c, n, L, rs, skin);
         jam_neighbor_list nl;
-        assert_int_equal(jam_neighbor_init(&nl, n, t % 2), JAM_OK);
+        assert_int_equal(jam_neighbor_init(&nl, n, 2 * (t % 2), t % 2), JAM_OK);
         assert_int_equal(jam_neighbor_build(&nl, c.x, c.y, c.r0, rs, c.r0max, L, skin), JAM_OK);
         check_against_brute_force(&c, &nl);
         assert_int_equal(nl.rebuilt, 1);
@@ -151,7 +151,7 @@ static void test_sparse_box(void **state)
     (void)state;
     const double L = 1e6, x[] = {0.1, L - 0.2}, y[] = {5.0, 5.5}, r0[] = {0.5, 0.5};
     jam_neighbor_list nl;
-    assert_int_equal(jam_neighbor_init(&nl, 2, 0), JAM_OK);
+    assert_int_equal(jam_neighbor_init(&nl, 2, 0, 0), JAM_OK);
     assert_int_equal(jam_neighbor_build(&nl, x, y, r0, 1.0, 0.5, L, 0.1), JAM_OK);
     assert_int_equal(nl.npairs, 1);   /* |l| = sqrt(0.09 + 0.25) < 1.1 */
     assert_int_equal(nl.pi[0], 0);
@@ -159,38 +159,67 @@ static void test_sparse_box(void **state)
     jam_neighbor_free(&nl);
 }
 
+/* History double k of pair (i, j), as the test writes it. */
+static double hist_value(int i, int j, int k)
+{
+    return 1000.0 * i + j + 0.125 * (k + 1);
+}
+
+/* Every history double a list carries (as many as the pieces declare: here
+ * 1, 2 and the most there may be) survives a rebuild with its pair; new
+ * pairs start at zero. */
 static void test_history_carried(void **state)
 {
     (void)state;
-    static config c;
-    random_config(&c, 60, 8.0, 1.0, 0.3);
-    jam_neighbor_list nl;
-    assert_int_equal(jam_neighbor_init(&nl, c.n, 1), JAM_OK);
-    assert_int_equal(jam_neighbor_build(&nl, c.x, c.y, c.r0, 1.0, c.r0max, c.L, 0.3), JAM_OK);
-    for (int p = 0; p < nl.npairs; p++) {
-        assert_true(nl.ft[p] == 0 && nl.ap[p] == 0 && nl.touch[p] == 0);
-        nl.ft[p] = 1000.0 * nl.pi[p] + nl.pj[p];
-        nl.ap[p] = -nl.ft[p];
-        nl.touch[p] = 1;
-    }
-    static int before[NMAX][NMAX];
-    memset(before, 0, sizeof before);
-    for (int p = 0; p < nl.npairs; p++) before[nl.pi[p]][nl.pj[p]] = 1;
-    for (int i = 0; i < c.n; i++) c.x[i] = fmod(c.x[i] + 0.2 * uniform(), c.L);
-    assert_int_equal(jam_neighbor_build(&nl, c.x, c.y, c.r0, 1.0, c.r0max, c.L, 0.3), JAM_OK);
-    check_against_brute_force(&c, &nl);
-    int kept = 0, fresh = 0;
-    for (int p = 0; p < nl.npairs; p++) {
-        int i = nl.pi[p], j = nl.pj[p];
-        if (before[i][j]) {
-            kept++;
-            assert_true(nl.ft[p] == 1000.0 * i + j && nl.ap[p] == -nl.ft[p] && nl.touch[p] == 1);
-        } else {
-            fresh++;
-            assert_true(nl.ft[p] == 0 && nl.ap[p] == 0 && nl.touch[p] == 0);
+    const int counts[] = {1, 2, JAM_NLIST_HISTORY_MAX};
+    for (int t = 0; t < 3; t++) {
+        const int nh = counts[t];
+        static config c;
+        random_config(&c, 60, 8.0, 1.0, 0.3);
+        jam_neighbor_list nl;
+        assert_int_equal(jam_neighbor_init(&nl, c.n, nh, 1), JAM_OK);
+        assert_int_equal(nl.nhist, nh);
+        assert_int_equal(jam_neighbor_build(&nl, c.x, c.y, c.r0, 1.0, c.r0max, c.L, 0.3), JAM_OK);
+        for (int p = 0; p < nl.npairs; p++) {
+            assert_true(nl.touch[p] == 0);
+            for (int k = 0; k < nh; k++) {
+                assert_true(nl.hist[k][p] == 0);
+                nl.hist[k][p] = hist_value(nl.pi[p], nl.pj[p], k);
+            }
+            nl.touch[p] = 1;
         }
+        static int before[NMAX][NMAX];
+        memset(before, 0, sizeof before);
+        for (int p = 0; p < nl.npairs; p++) before[nl.pi[p]][nl.pj[p]] = 1;
+        for (int i = 0; i < c.n; i++) c.x[i] = fmod(c.x[i] + 0.2 * uniform(), c.L);
+        assert_int_equal(jam_neighbor_build(&nl, c.x, c.y, c.r0, 1.0, c.r0max, c.L, 0.3), JAM_OK);
+        check_against_brute_force(&c, &nl);
+        int kept = 0, fresh = 0;
+        for (int p = 0; p < nl.npairs; p++) {
+            int i = nl.pi[p], j = nl.pj[p];
+            if (before[i][j]) {
+                kept++;
+                assert_true(nl.touch[p] == 1);
+                for (int k = 0; k < nh; k++)
+                    assert_true(nl.hist[k][p] == hist_value(i, j, k));
+            } else {
+                fresh++;
+                assert_true(nl.touch[p] == 0);
+                for (int k = 0; k < nh; k++)
+                    assert_true(nl.hist[k][p] == 0);
+            }
+        }
+        assert_true(kept > 0 && fresh > 0);   /* the move made both kinds */
+        jam_neighbor_free(&nl);
     }
-    assert_true(kept > 0 && fresh > 0);   /* the move made both kinds */
+}
+
+/* More history than a list holds is refused, not overrun. */
+static void test_history_bound(void **state)
+{
+    (void)state;
+    jam_neighbor_list nl;
+    assert_int_equal(jam_neighbor_init(&nl, 4, JAM_NLIST_HISTORY_MAX + 1, 1), JAM_ERR_INPUT);
     jam_neighbor_free(&nl);
 }
 
@@ -200,7 +229,7 @@ static void test_stale(void **state)
     const double L = 10, skin = 0.3, r0max = 0.5, rs = 1.0;
     double x[] = {1, 5, 9.99}, y[] = {1, 5, 5}, r0[] = {0.5, 0.5, 0.5};
     jam_neighbor_list nl;
-    assert_int_equal(jam_neighbor_init(&nl, 3, 0), JAM_OK);
+    assert_int_equal(jam_neighbor_init(&nl, 3, 0, 0), JAM_OK);
     assert_int_equal(jam_neighbor_stale(&nl, x, y, rs, r0max, L), 1);   /* never built */
     assert_int_equal(jam_neighbor_build(&nl, x, y, r0, rs, r0max, L, skin), JAM_OK);
     assert_int_equal(jam_neighbor_stale(&nl, x, y, rs, r0max, L), 0);
@@ -237,6 +266,7 @@ int main(void)
         cmocka_unit_test(test_many_cells),
         cmocka_unit_test(test_sparse_box),
         cmocka_unit_test(test_history_carried),
+        cmocka_unit_test(test_history_bound),
         cmocka_unit_test(test_stale),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -374,6 +374,12 @@ static void test_stamp(void **state)
     free(s0);
 }
 
+/* One parameter into packing metadata, as sim_run.c puts them. */
+static jam_status put_meta(void *meta, const char *key, const char *value)
+{
+    return jam_packing_meta_set(meta, key, value);
+}
+
 /* Provenance: every key in the metadata, numbers exact. */
 static void test_meta_and_help(void **state)
 {
@@ -382,7 +388,7 @@ static void test_meta_and_help(void **state)
     jam_scene s;
     assert_ok(jam_scene_load(path, &s, "0.01", "2.385e-4"));
     jam_packing_meta m = {0};
-    assert_ok(jam_scene_to_meta(&s, &m));
+    assert_ok(jam_scene_each_value(&s, put_meta, &m));
     assert_string_equal(jam_packing_meta_get(&m, "scene"), "meta");
     assert_string_equal(jam_packing_meta_get(&m, "n"), "64");
     assert_true(strtod(jam_packing_meta_get(&m, "omega0"), NULL) == 0.0617);

@@ -29,9 +29,11 @@ static void test_names_round_trip(void **state)
             for (int d = 0; d < 2; d++) {
                 jam_sim_contact m, back;
                 char name[JAM_CONTACT_NAME_MAX];
-                assert_ok(jam_sim_contact_make(n ? JAM_NORMAL_LINEAR : JAM_NORMAL_HERTZ,
-                                               t ? JAM_TANGENTIAL_MINDLIN_COULOMB : JAM_TANGENTIAL_NONE,
-                                               d ? JAM_DAMPING_DASHPOT : JAM_DAMPING_NONE, &m));
+                const int piece[JAM_NSLOTS] = {
+                    n ? JAM_NORMAL_LINEAR : JAM_NORMAL_HERTZ,
+                    t ? JAM_TANGENTIAL_MINDLIN_COULOMB : JAM_TANGENTIAL_NONE,
+                    d ? JAM_DAMPING_DASHPOT : JAM_DAMPING_NONE, JAM_ROLLING_NONE};
+                assert_ok(jam_sim_contact_make(piece, &m));
                 assert_string_equal(jam_sim_contact_name(&m, name, sizeof name), want[n][t][d]);
                 assert_ok(jam_sim_contact_parse(want[n][t][d], &back));
                 assert_memory_equal(back.piece, m.piece, sizeof m.piece);
@@ -39,6 +41,27 @@ static void test_names_round_trip(void **state)
                 rows_seen |= 1 << m.row;
             }
     assert_int_equal(rows_seen, 0xff);   /* eight models, eight distinct kernels */
+    /* with rolling resistance: on a tangential piece only, named in full */
+    for (int n = 0; n < 2; n++)
+        for (int d = 0; d < 2; d++) {
+            jam_sim_contact m, back;
+            char name[JAM_CONTACT_NAME_MAX], want_name[JAM_CONTACT_NAME_MAX];
+            const int piece[JAM_NSLOTS] = {n ? JAM_NORMAL_LINEAR : JAM_NORMAL_HERTZ,
+                                           JAM_TANGENTIAL_MINDLIN_COULOMB,
+                                           d ? JAM_DAMPING_DASHPOT : JAM_DAMPING_NONE,
+                                           JAM_ROLLING_ELASTIC_PLASTIC};
+            assert_ok(jam_sim_contact_make(piece, &m));
+            snprintf(want_name, sizeof want_name, "%s+elastic-plastic", want[n][1][d]);
+            assert_string_equal(jam_sim_contact_name(&m, name, sizeof name), want_name);
+            assert_ok(jam_sim_contact_parse(want_name, &back));
+            assert_memory_equal(back.piece, m.piece, sizeof m.piece);
+            rows_seen |= 1 << m.row;
+            const int none[JAM_NSLOTS] = {piece[0], JAM_TANGENTIAL_NONE, piece[2],
+                                          JAM_ROLLING_ELASTIC_PLASTIC};
+            assert_int_equal(jam_sim_contact_make(none, &m), JAM_ERR_INPUT);
+            assert_non_null(strstr(jam_last_error(), "is not one that is built"));
+        }
+    assert_int_equal(rows_seen, 0xfff);
     assert_string_equal(jam_sim_contact_slot_name(JAM_SLOT_DAMPING), "damping");
     assert_null(jam_sim_contact_piece_name(JAM_SLOT_NORMAL, 7));
 }
@@ -47,7 +70,8 @@ static void test_bad_models_refused(void **state)
 {
     (void)state;
     jam_sim_contact m;
-    const char *bad[] = {"hertz+none", "hertz+none+none+none", "hooke+none+none",
+    const char *bad[] = {"hertz+none", "hertz+none+none+spring", "hertz+none+none+",
+                         "hertz+none+none+none+none", "hooke+none+none",
                          "hertz+viscoelastic+none", "hertz+none+dashpot ", ""};
     for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
         assert_int_equal(jam_sim_contact_parse(bad[k], &m), JAM_ERR_INPUT);
@@ -55,9 +79,12 @@ static void test_bad_models_refused(void **state)
     }
     assert_int_equal(jam_sim_contact_parse("hertz+viscoelastic+none", &m), JAM_ERR_INPUT);
     assert_non_null(strstr(jam_last_error(), "tangential"));
-    assert_int_equal(jam_sim_contact_make(JAM_NORMAL_HERTZ, 5, JAM_DAMPING_NONE, &m),
-                     JAM_ERR_INPUT);
-    assert_non_null(strstr(jam_last_error(), "tangential piece number 5"));
+    const int bad_piece[JAM_NSLOTS] = {JAM_NORMAL_HERTZ, JAM_DAMPING_DASHPOT, JAM_DAMPING_NONE,
+                                       JAM_ROLLING_NONE};
+    assert_int_equal(jam_sim_contact_make(bad_piece, &m), JAM_ERR_INPUT);
+    char want_msg[64];
+    snprintf(want_msg, sizeof want_msg, "tangential piece number %d", JAM_DAMPING_DASHPOT);
+    assert_non_null(strstr(jam_last_error(), want_msg));
     assert_int_equal(m.row, -1);
 }
 
@@ -119,8 +146,9 @@ static void test_frictionless_kernel_has_no_tangential_code_or_spin_pass(void **
     assert_int_equal(b.contact.piece[JAM_SLOT_TANGENTIAL], JAM_TANGENTIAL_NONE);
     assert_int_equal(b.spin, 0);
     /* no tangential history, no torque slots */
-    assert_null(b.nl.ft);
-    assert_null(b.nl.ap);
+    assert_int_equal(b.nl.nhist, 0);
+    assert_null(b.nl.hist[0]);
+    assert_null(jam_sim_history(&b, JAM_SLOT_TANGENTIAL, JAM_MINDLIN_COULOMB_FT));
     assert_null(b.nl.slot_tq);
     assert_true(b.nl.npairs > b.n);
     /* spins and torques as they were set: never written */
@@ -150,11 +178,71 @@ static void test_frictional_kernel_spins(void **state)
     jam_packing_free(&pk);
     assert_string_equal(s.force_kernel, "hertz+mindlin-coulomb+none");
     assert_int_equal(s.spin, 1);
-    assert_non_null(s.nl.ft);
+    assert_int_equal(s.nl.nhist, 2);   /* F_t and a_prev: what mindlin-coulomb declares */
+    assert_non_null(jam_sim_history(&s, JAM_SLOT_TANGENTIAL, JAM_MINDLIN_COULOMB_FT));
+    assert_non_null(jam_sim_history(&s, JAM_SLOT_TANGENTIAL, JAM_MINDLIN_COULOMB_APREV));
+    assert_null(jam_sim_history(&s, JAM_SLOT_TANGENTIAL, 2));
     double w0 = s.w[3] = 0.3;
     assert_ok(jam_sim_advance(&s, 10));
     assert_true(s.w[3] != w0);
     jam_sim_free(&s);
+}
+
+/* Every piece's registration: the keys it declares are numeric scene keys
+ * (their values reach param[] in the order declared), and its history is
+ * what the model's layout reserves for it, slot after slot. */
+static void test_pieces_declare_keys_and_history(void **state)
+{
+    (void)state;
+    jam_scene sc = fx_scene(0.37);
+    sc.normal_law = JAM_LAW_LINEAR;
+    sc.k_n = 2.5;
+    sc.kt_ratio = 0.75;
+    sc.damp_contact = 0.125;
+    sc.mu_roll = 0.0625;
+    sc.kr_ratio = 0.5;
+    jam_sim_contact m;
+    assert_ok(jam_sim_contact_for_scene(&sc, &m));
+    assert_int_equal(m.piece[JAM_SLOT_ROLLING], JAM_ROLLING_ELASTIC_PLASTIC);
+    int at = 0;
+    for (int slot = 0; slot < JAM_NSLOTS; slot++) {
+        const char *keys = jam_sim_contact_piece_keys(slot, m.piece[slot]);
+        assert_non_null(keys);
+        char buf[256], *save = NULL;
+        snprintf(buf, sizeof buf, "%s", keys);
+        int k = 0;
+        for (char *key = strtok_r(buf, " ", &save); key; key = strtok_r(NULL, " ", &save), k++) {
+            double v;
+            assert_ok(jam_scene_number(&sc, key, &v));
+            assert_true(m.param[slot][k] == v);
+        }
+        assert_int_equal(m.history_at[slot], at);
+        at += jam_sim_contact_piece_history(slot, m.piece[slot]);
+    }
+    assert_int_equal(m.history, at);
+    assert_int_equal(m.history, 3);   /* F_t, a_prev; theta_r */
+    /* spelled here: what each piece reads */
+    assert_true(m.param[JAM_SLOT_NORMAL][JAM_NORMAL_LINEAR_KN] == 2.5);
+    assert_true(m.param[JAM_SLOT_TANGENTIAL][JAM_MINDLIN_COULOMB_MU] == 0.37);
+    assert_true(m.param[JAM_SLOT_TANGENTIAL][JAM_MINDLIN_COULOMB_KT_RATIO] == 0.75);
+    assert_true(m.param[JAM_SLOT_DAMPING][JAM_DAMPING_DASHPOT_ZETA] == 0.125);
+    assert_true(m.param[JAM_SLOT_ROLLING][JAM_ROLLING_ELASTIC_PLASTIC_MU] == 0.0625);
+    assert_true(m.param[JAM_SLOT_ROLLING][JAM_ROLLING_ELASTIC_PLASTIC_KR_RATIO] == 0.5);
+    assert_int_equal(jam_sim_contact_piece_history(JAM_SLOT_ROLLING, JAM_ROLLING_NONE), 0);
+    assert_int_equal(jam_sim_contact_piece_history(JAM_SLOT_NORMAL, JAM_ROLLING_NONE), -1);
+    /* rolling resistance needs friction: at mu = 0, or mu_roll = 0, no piece */
+    sc.mu = 0.0;
+    assert_ok(jam_sim_contact_for_scene(&sc, &m));
+    assert_int_equal(m.piece[JAM_SLOT_ROLLING], JAM_ROLLING_NONE);
+    assert_int_equal(m.history, 0);
+    sc.mu = 0.37;
+    sc.mu_roll = 0.0;
+    assert_ok(jam_sim_contact_for_scene(&sc, &m));
+    assert_int_equal(m.piece[JAM_SLOT_ROLLING], JAM_ROLLING_NONE);
+    assert_int_equal(m.history, 2);
+    double v;
+    assert_int_equal(jam_scene_number(&sc, "mu_list", &v), JAM_ERR_INPUT);
+    assert_int_equal(jam_scene_number(&sc, "no_such_key", &v), JAM_ERR_INPUT);
 }
 
 int main(void)
@@ -162,6 +250,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_names_round_trip),
         cmocka_unit_test(test_bad_models_refused),
+        cmocka_unit_test(test_pieces_declare_keys_and_history),
         cmocka_unit_test(test_scene_picks_pieces),
         cmocka_unit_test(test_frictionless_kernel_has_no_tangential_code_or_spin_pass),
         cmocka_unit_test(test_frictional_kernel_spins),

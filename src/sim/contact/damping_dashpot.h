@@ -4,8 +4,18 @@
  * scene's damp_contact, m* the pair's reduced mass and k the normal
  * stiffness.  The damped tangential force stays within the Coulomb bound.
  *
- * Included once per vector width by sim_width.h (no include guard): V, FN and
- * INLINE come from there. */
+ * Included by contact/pieces.h (no include guard): for its registration
+ * alone (sim_contact.h), then once per vector width (sim_width.h), where
+ * V, FN and INLINE come from. */
+
+#ifndef JAM_PIECE_DAMPING_DASHPOT
+/* registration: name, doubles of history per contact, the scene keys it
+ * reads, in the order of its parameters (contact/pieces.h) */
+#define JAM_PIECE_DAMPING_DASHPOT "dashpot", 0, "damp_contact"
+enum { JAM_DAMPING_DASHPOT_ZETA };
+#endif
+
+#ifdef FN   /* the code, once per vector width */
 
 INLINE V FN(damping_dashpot_eta)(V mstar, V k, double zeta2)   /* zeta2 = 2 zeta */
 {
@@ -24,3 +34,5 @@ INLINE V FN(damping_dashpot_tangential)(V ft, V eta, V vt, V cap)
     ft = VMIN(cap, ft);
     return VMAX(-cap, ft);
 }
+
+#endif

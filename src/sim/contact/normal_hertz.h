@@ -3,8 +3,17 @@
  *     F_n = (4/3) E* sqrt(R*) delta^1.5 = (2/3) a delta,  a = sqrt(R* delta),
  * with stiffness dF_n/d delta = 2 E* a = a.  R* = rs R*0 (R*0 per pair, at rs = 1).
  *
- * Included once per vector width by sim_width.h (no include guard): V, FN and
- * INLINE come from there. */
+ * Included by contact/pieces.h (no include guard): for its registration
+ * alone (sim_contact.h), then once per vector width (sim_width.h), where
+ * V, FN and INLINE come from. */
+
+#ifndef JAM_PIECE_NORMAL_HERTZ
+/* registration: name, doubles of history per contact, the scene keys it
+ * reads (contact/pieces.h) */
+#define JAM_PIECE_NORMAL_HERTZ "hertz", 0, ""
+#endif
+
+#ifdef FN   /* the code, once per vector width */
 
 INLINE void FN(normal_hertz)(V delta, V rstar0, double rs, V *fn, V *k)
 {
@@ -24,3 +33,5 @@ INLINE double FN(normal_hertz_pressure_slope)(double dp_virial, double p_hat, do
 {
     return dp_virial / rs - p_hat;
 }
+
+#endif

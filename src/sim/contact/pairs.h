@@ -1,7 +1,10 @@
 /* contact/pairs.h — the force loop, for one combination of contact pieces
  * (sim_contact.h).  The pieces are compile-time constants in each kernel
  * below, so a piece that is `none` costs nothing: with tangential none no
- * tangential history, torque or spin is touched.
+ * tangential history, torque or spin is touched, with rolling none no
+ * rolling code runs.  Each piece reads its own parameters (the scene keys
+ * it declares, s->contact.param) and its own history doubles (from
+ * s->contact.history_at: one array per double in the neighbour list).
  *
  * Pass 1 runs over every listed pair, W pairs at a time (SSE2/AVX2/AVX-512
  * lanes, or W = 1), without compaction: it gathers both grains' state,
@@ -16,7 +19,7 @@
  * — which pairs are listed, i.e. when the list was rebuilt — change nothing.
  *
  * Included once per vector width by sim_width.h (no include guard), after
- * the pieces' headers: V, VI, VM, W, FN, INLINE, VSQRT, VMIN, VMAX, VGATHER,
+ * the pieces' code (contact/pieces.h): V, VI, VM, W, FN, INLINE, VSQRT, VMIN, VMAX, VGATHER,
  * VNEAR(base, off) = base[off] for an index vector 0 <= off < W (base[0 .. W)
  * readable: the grain arrays are padded) and VFLAGS(mask) = the lanes as
  * bytes 0/1 of a little-endian word (lane l in byte l) come from there. */
@@ -25,28 +28,41 @@
 #define JAM_PAIRS_BLOCK 64      /* pairs per block of the force loop */
 #endif
 
-INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const int DAMPING)
+INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const int DAMPING,
+                      const int ROLLING)
 {
     const int HERTZ = NORMAL == JAM_NORMAL_HERTZ;
     const int FRIC = TANGENTIAL == JAM_TANGENTIAL_MINDLIN_COULOMB;
     const int DASH = DAMPING == JAM_DAMPING_DASHPOT;
+    const int ROLL = ROLLING == JAM_ROLLING_ELASTIC_PLASTIC;
     enum { BLK = JAM_PAIRS_BLOCK };
     jam_neighbor_list *nl = &s->nl;
     const int np = nl->npairs, jslot = nl->jslot;
     const double L = s->L, hL = 0.5 * L, rs = s->rs;
-    const double kn_lin = s->sc.k_n, kt_ratio = s->sc.kt_ratio, mu = s->sc.mu;
-    const double dt = s->dt, zeta2 = 2.0 * s->sc.damp_contact, inv_mscale = 1.0 / s->m_scale;
+    /* each piece's parameters, in the order its registration declares them */
+    const jam_sim_contact *cm = &s->contact;
+    const double *pt = cm->param[JAM_SLOT_TANGENTIAL], *pr = cm->param[JAM_SLOT_ROLLING];
+    const double kn_lin = cm->param[JAM_SLOT_NORMAL][JAM_NORMAL_LINEAR_KN];
+    const double kt_ratio = pt[JAM_MINDLIN_COULOMB_KT_RATIO], mu = pt[JAM_MINDLIN_COULOMB_MU];
+    const double mu_r = pr[JAM_ROLLING_ELASTIC_PLASTIC_MU];
+    const double kr_ratio = pr[JAM_ROLLING_ELASTIC_PLASTIC_KR_RATIO];
+    const double zeta2 = 2.0 * cm->param[JAM_SLOT_DAMPING][JAM_DAMPING_DASHPOT_ZETA];
+    const double dt = s->dt, inv_mscale = 1.0 / s->m_scale;
     const double *restrict x = s->x, *restrict y = s->y;
     const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
     const double *restrict pr0i = s->pair_r0i, *restrict pr0j = s->pair_r0j;
     const double *restrict prs = s->pair_rstar0, *restrict pms = s->pair_mstar0;
     const int *restrict pi = nl->pi, *restrict pj = nl->pj;
-    double *restrict hist = nl->ft, *restrict aprev = nl->ap;
+    /* each piece's history doubles, from the index the registry gave it */
+    const int ht = cm->history_at[JAM_SLOT_TANGENTIAL], hr = cm->history_at[JAM_SLOT_ROLLING];
+    double *restrict hist = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_FT] : NULL;
+    double *restrict aprev = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_APREV] : NULL;
+    double *restrict theta_r = ROLL ? nl->hist[hr] : NULL;
     unsigned char *restrict touch = nl->touch;
     double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
     double *restrict stq = nl->slot_tq;
     /* the rescale follows a contact radius that changes: Hertz only */
-    const int rescale = HERTZ && FRIC && s->sc.mindlin_rescale;
+    const int rescale = HERTZ && FRIC && pt[JAM_MINDLIN_COULOMB_RESCALE] != 0;
     const int sums = s->sums_due;
     const V zero = (V){0};
     VM lane;
@@ -151,8 +167,18 @@ INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const 
                                                      kt_ratio, dt, rescale);
                 if (DASH)
                     ftt = FN(damping_dashpot_tangential)(ftt, eta, vt, cap);
-                VSTORE(stq + p, VSEL(t, ri * ftt, zero));
-                VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));
+                if (ROLL) {   /* a couple: M on i, -M on j */
+                    const V rstar = rs * VLOAD(V, prs + p);
+                    const V kr = kr_ratio * k * rstar * rstar;
+                    const V mr = FN(rolling_elastic_plastic)(theta_r + p, t, kr,
+                                                             wi - VGATHER(w, pj + p),
+                                                             mu_r * rstar * fn, dt);
+                    VSTORE(stq + p, VSEL(t, ri * ftt + mr, zero));
+                    VSTORE(stq + jslot + p, VSEL(t, rj * ftt - mr, zero));
+                } else {
+                    VSTORE(stq + p, VSEL(t, ri * ftt, zero));
+                    VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));
+                }
             }
             /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */
             const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);
@@ -208,14 +234,14 @@ INLINE void FN(sum_slots)(jam_sim *s, const int TORQUE)
 
 /* One kernel per row of JAM_CONTACT_MODELS, and the table of them in the
  * registry's order. */
-#define JAM_PAIRS_KERNEL(N, T, D)                                                      \
-    static ATTR void FN(forces_##N##_##T##_##D)(jam_sim *s)                            \
+#define JAM_PAIRS_KERNEL(N, T, D, R)                                                   \
+    static ATTR void FN(forces_##N##_##T##_##D##_##R)(jam_sim *s)                      \
     {                                                                                  \
-        FN(pairs)(s, JAM_NORMAL_##N, JAM_TANGENTIAL_##T, JAM_DAMPING_##D);             \
+        FN(pairs)(s, JAM_NORMAL_##N, JAM_TANGENTIAL_##T, JAM_DAMPING_##D, JAM_ROLLING_##R); \
         FN(sum_slots)(s, JAM_TANGENTIAL_##T != JAM_TANGENTIAL_NONE);                   \
     }
 JAM_CONTACT_MODELS(JAM_PAIRS_KERNEL)
 #undef JAM_PAIRS_KERNEL
-#define JAM_PAIRS_ENTRY(N, T, D) FN(forces_##N##_##T##_##D),
+#define JAM_PAIRS_ENTRY(N, T, D, R) FN(forces_##N##_##T##_##D##_##R),
 static const jam_force_fn FN(force_kernels)[] = {JAM_CONTACT_MODELS(JAM_PAIRS_ENTRY)};
 #undef JAM_PAIRS_ENTRY

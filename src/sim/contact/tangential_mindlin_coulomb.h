@@ -6,8 +6,19 @@
  * The piece keeps per-pair history (F_t, and a_prev for the rescale) and
  * gives the grains torques, hence a spin pass in the integrator.
  *
- * Included once per vector width by sim_width.h (no include guard): V, VM,
- * FN and INLINE come from there. */
+ * Included by contact/pieces.h (no include guard): for its registration
+ * alone (sim_contact.h), then once per vector width (sim_width.h), where
+ * V, VM, FN and INLINE come from. */
+
+#ifndef JAM_PIECE_TANGENTIAL_MINDLIN_COULOMB
+/* registration: name, doubles of history per contact (F_t, then a_prev), the
+ * scene keys it reads, in the order of its parameters (contact/pieces.h) */
+#define JAM_PIECE_TANGENTIAL_MINDLIN_COULOMB "mindlin-coulomb", 2, "mu kt_ratio mindlin_rescale"
+enum { JAM_MINDLIN_COULOMB_FT, JAM_MINDLIN_COULOMB_APREV };   /* its history */
+enum { JAM_MINDLIN_COULOMB_MU, JAM_MINDLIN_COULOMB_KT_RATIO, JAM_MINDLIN_COULOMB_RESCALE };
+#endif
+
+#ifdef FN   /* the code, once per vector width */
 
 /* The stiffest spring of the contact, for the step bound. */
 INLINE V FN(tangential_mindlin_coulomb_stiffest)(V k, double kt_ratio)
@@ -38,3 +49,5 @@ INLINE V FN(tangential_mindlin_coulomb)(double *hist, double *aprev, VM t, V k, 
     VSTORE(hist, VSEL(t, f, zero));
     return f;
 }
+
+#endif
