@@ -7,23 +7,21 @@
 #include <stdlib.h>
 #include <string.h>
 
-jam_status jam_config_text_read(const char *path, const char *vel_path, jam_packing *pk)
+/* The 'x y radius' lines of f, as triples in *out (n of them), and the box
+ * from a '# ... L = <box>' line (NAN without one). */
+static jam_status read_grains(FILE *f, const char *path, double **out, int *n_out, double *L)
 {
-    memset(pk, 0, sizeof *pk);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-    double L = NAN;
     int cap = 1024, n = 0, lineno = 0;
     double *buf = malloc(3 * (size_t)cap * sizeof *buf);
     char line[1024];
     jam_status st = JAM_OK;
+    *L = NAN;
     while (buf && fgets(line, sizeof line, f)) {
         lineno++;
         if (line[0] == '#') {
             char *p = strstr(line, "L = ");
             if (p)
-                L = strtod(p + 4, NULL);
+                *L = strtod(p + 4, NULL);
             continue;
         }
         double a, b, c;
@@ -51,9 +49,56 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
         buf[3 * n + 2] = c;
         n++;
     }
-    fclose(f);
     if (!buf)
         return JAM_FAIL(JAM_ERR_NOMEM, "%s: too many grains", path);
+    *out = buf;
+    *n_out = n;
+    return st;
+}
+
+/* The 'vx vy' lines of vel_path, one per grain of pk. */
+static jam_status read_velocities(const char *vel_path, jam_packing *pk)
+{
+    FILE *v = fopen(vel_path, "r");
+    if (!v)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open: %s", vel_path, strerror(errno));
+    const int n = pk->n;
+    int i = 0, lineno = 0;
+    char line[1024];
+    jam_status st = JAM_OK;
+    while (fgets(line, sizeof line, v)) {
+        lineno++;
+        if (line[0] == '#')
+            continue;
+        double a, b;
+        int k = sscanf(line, "%lf %lf", &a, &b);
+        if (k < 0)  /* a blank line */
+            continue;
+        if (k != 2 || i >= n || !isfinite(a) || !isfinite(b)) {
+            st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'vx vy' (one line per grain, %d grains)",
+                          vel_path, lineno, n);
+            break;
+        }
+        pk->vx[i] = a;
+        pk->vy[i] = b;
+        i++;
+    }
+    fclose(v);
+    if (!st && i != n)
+        st = JAM_FAIL(JAM_ERR_INPUT, "%s: %d velocities for %d grains", vel_path, i, n);
+    return st;
+}
+
+jam_status jam_config_text_read(const char *path, const char *vel_path, jam_packing *pk)
+{
+    memset(pk, 0, sizeof *pk);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    double L, *buf = NULL;
+    int n = 0;
+    jam_status st = read_grains(f, path, &buf, &n, &L);
+    fclose(f);
     if (!st && !(L > 0 && isfinite(L)))
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: no '# ... L = <box>' header line with a finite box > 0", path);
     if (!st && n < 2)
@@ -71,36 +116,7 @@ jam_status jam_config_text_read(const char *path, const char *vel_path, jam_pack
         pk->r[i] = buf[3 * i + 2];
     }
     free(buf);
-    if (vel_path) {
-        FILE *v = fopen(vel_path, "r");
-        if (!v) {
-            jam_packing_free(pk);
-            return JAM_FAIL(JAM_ERR_IO, "%s: cannot open: %s", vel_path, strerror(errno));
-        }
-        int i = 0;
-        lineno = 0;
-        while (fgets(line, sizeof line, v)) {
-            lineno++;
-            if (line[0] == '#')
-                continue;
-            double a, b;
-            int k = sscanf(line, "%lf %lf", &a, &b);
-            if (k < 0)  /* a blank line */
-                continue;
-            if (k != 2 || i >= n || !isfinite(a) || !isfinite(b)) {
-                st = JAM_FAIL(JAM_ERR_INPUT, "%s:%d: expected 'vx vy' (one line per grain, %d grains)",
-                              vel_path, lineno, n);
-                break;
-            }
-            pk->vx[i] = a;
-            pk->vy[i] = b;
-            i++;
-        }
-        fclose(v);
-        if (!st && i != n)
-            st = JAM_FAIL(JAM_ERR_INPUT, "%s: %d velocities for %d grains", vel_path, i, n);
-        if (st)
-            jam_packing_free(pk);
-    }
+    if (vel_path && (st = read_velocities(vel_path, pk)))
+        jam_packing_free(pk);
     return st;
 }

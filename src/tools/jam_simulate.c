@@ -92,10 +92,11 @@ static int fail(jam_status st, const options *o)
 static volatile sig_atomic_t stop_requested;
 static void on_signal(int sig) { stop_requested = sig; }
 
-int main(int argc, char **argv)
+/* The command line into o: -1 to go on, else the exit code (help: 0,
+ * usage: 2). */
+static int parse_args(int argc, char **argv, options *o)
 {
-    options o = {.run = {.tool = "jam_simulate", .report = stderr, .stop = &stop_requested}};
-    jam_sim_run_opts *run = &o.run;
+    jam_sim_run_opts *run = &o->run;
     static const struct option longopts[] = {
         {"scene", required_argument, 0, 's'}, {"mu", required_argument, 0, 'm'},
         {"p", required_argument, 0, 'p'}, {"realization", required_argument, 0, 'r'},
@@ -108,30 +109,73 @@ int main(int argc, char **argv)
     int c;
     while ((c = getopt_long(argc, argv, "s:m:p:r:o:c:l:f:v:ek:qT:E:hH", longopts, NULL)) != -1) {
         switch (c) {
-        case 's': o.scene = optarg; break;
-        case 'm': o.mu = optarg; break;
-        case 'p': o.p = optarg; break;
-        case 'r': o.realization_text = optarg; break;
+        case 's': o->scene = optarg; break;
+        case 'm': o->mu = optarg; break;
+        case 'p': o->p = optarg; break;
+        case 'r': o->realization_text = optarg; break;
         case 'o': run->out = optarg; break;
         case 'c': run->checkpoint = optarg; break;
         case 'l': run->event_log = optarg; break;
         case 'f': run->from = optarg; break;
         case 'v': run->vel = optarg; break;
         case 'e': run->evaluate = 1; break;
-        case 'k': o.steps_text = optarg; break;
+        case 'k': o->steps_text = optarg; break;
         case 'q': run->quiet = 1; break;
-        case 'T': o.cone_trace = optarg; break;
-        case 'E': o.cone_every_text = optarg; break;
+        case 'T': o->cone_trace = optarg; break;
+        case 'E': o->cone_every_text = optarg; break;
         case 'h': usage(stdout); return 0;
         case 'H': jam_scene_print_help(stdout); return 0;
         default: usage(stderr); return 2;
         }
     }
-    if (optind < argc || !o.scene || !run->out || (!run->from && (!o.mu || !o.p)) ||
-        (run->from && !run->evaluate && !o.steps_text) || (o.cone_every_text && !o.cone_trace)) {
+    if (optind < argc || !o->scene || !run->out || (!run->from && (!o->mu || !o->p)) ||
+        (run->from && !run->evaluate && !o->steps_text) || (o->cone_every_text && !o->cone_trace)) {
         usage(stderr);
         return 2;
     }
+    return -1;
+}
+
+/* --cone-trace: its schedule, and its file opened under a temporary name
+ * (tmp) that close_cone_trace renames into place. */
+static jam_status open_cone_trace(options *o, char *tmp, size_t size)
+{
+    jam_sim_run_opts *run = &o->run;
+    run->cone_every = 100;
+    if (o->cone_every_text) {
+        char *end;
+        long k = strtol(o->cone_every_text, &end, 10);
+        if (*end || k <= 0 || 1000 % k != 0)
+            return JAM_FAIL(JAM_ERR_INPUT, "--cone-every %s: not a divisor of 1000",
+                            o->cone_every_text);
+        run->cone_every = k;
+    }
+    snprintf(tmp, size, "%s.tmp.%ld", o->cone_trace, (long)getpid());
+    if (!(run->cone_trace = fopen(tmp, "w")))
+        return JAM_FAIL(JAM_ERR_IO, "%s: cannot write the cone trace", o->cone_trace);
+    return JAM_OK;
+}
+
+/* The trace written whole when the run went well (st), else removed. */
+static jam_status close_cone_trace(const options *o, const char *tmp, jam_status st)
+{
+    int bad = fclose(o->run.cone_trace) != 0;
+    if (!st && bad)
+        st = JAM_FAIL(JAM_ERR_IO, "%s: writing the cone trace failed", o->cone_trace);
+    if (!st && rename(tmp, o->cone_trace) != 0)
+        st = JAM_FAIL(JAM_ERR_IO, "%s: cannot rename the cone trace into place", o->cone_trace);
+    if (st)
+        remove(tmp);
+    return st;
+}
+
+int main(int argc, char **argv)
+{
+    options o = {.run = {.tool = "jam_simulate", .report = stderr, .stop = &stop_requested}};
+    jam_sim_run_opts *run = &o.run;
+    const int done = parse_args(argc, argv, &o);
+    if (done >= 0)
+        return done;
     run->wall0 = jam_wall_seconds();
     run->cpu0 = jam_cpu_seconds();
     run->report_tty = isatty(2);
@@ -156,30 +200,11 @@ int main(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
 
     char trace_tmp[4096] = "";
-    if (o.cone_trace) {
-        run->cone_every = 100;
-        if (o.cone_every_text) {
-            char *end;
-            long k = strtol(o.cone_every_text, &end, 10);
-            if (*end || k <= 0 || 1000 % k != 0)
-                return fail(JAM_FAIL(JAM_ERR_INPUT, "--cone-every %s: not a divisor of 1000",
-                                     o.cone_every_text), &o);
-            run->cone_every = k;
-        }
-        snprintf(trace_tmp, sizeof trace_tmp, "%s.tmp.%ld", o.cone_trace, (long)getpid());
-        if (!(run->cone_trace = fopen(trace_tmp, "w")))
-            return fail(JAM_FAIL(JAM_ERR_IO, "%s: cannot write the cone trace", o.cone_trace), &o);
-    }
+    if (o.cone_trace && (st = open_cone_trace(&o, trace_tmp, sizeof trace_tmp)))
+        return fail(st, &o);
     jam_status outcome;
     st = jam_sim_run(run, &sc, &outcome);
-    if (run->cone_trace) {
-        int bad = fclose(run->cone_trace) != 0;
-        if (!st && bad)
-            st = JAM_FAIL(JAM_ERR_IO, "%s: writing the cone trace failed", o.cone_trace);
-        if (!st && rename(trace_tmp, o.cone_trace) != 0)
-            st = JAM_FAIL(JAM_ERR_IO, "%s: cannot rename the cone trace into place", o.cone_trace);
-        if (st)
-            remove(trace_tmp);
-    }
+    if (run->cone_trace)
+        st = close_cone_trace(&o, trace_tmp, st);
     return st ? fail(st, &o) : jam_exit_code(outcome);
 }
