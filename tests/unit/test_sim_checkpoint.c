@@ -19,11 +19,7 @@
  * with contacts and all three history doubles in use. */
 static jam_scene ck_scene(double mu_roll)
 {
-    jam_scene sc;
-    jam_scene_defaults(&sc);
-    sc.n = 48;
-    sc.mu = 0.5;
-    sc.p_target = 1e-3;
+    jam_scene sc = fx_small_protocol_scene(0.5, 1e-3);
     sc.mu_roll = mu_roll;
     return sc;
 }

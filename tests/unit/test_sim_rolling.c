@@ -141,15 +141,11 @@ static void test_history_survives_rebuild(void **state)
     jam_sim_free(&s);
 }
 
-/* A frictional, rolling packing made from a random start: n grains, a few
- * thousand steps. */
+/* A frictional, rolling packing made from a random start (a few thousand
+ * steps of it). */
 static jam_scene rolling_scene(void)
 {
-    jam_scene sc;
-    jam_scene_defaults(&sc);
-    sc.n = 48;
-    sc.mu = 0.5;
-    sc.p_target = 1e-3;
+    jam_scene sc = fx_small_protocol_scene(0.5, 1e-3);
     sc.mu_roll = 0.05;
     return sc;
 }

@@ -28,6 +28,138 @@
 #define JAM_PAIRS_BLOCK 64      /* pairs per block of the force loop */
 #endif
 
+/* What the first stage of a block leaves for the second: per pair, the
+ * in-contact mask, the normal, the elastic F_n, the stiffness k and the
+ * lever arms. */
+typedef struct {
+    long t[JAM_PAIRS_BLOCK];
+    double nx[JAM_PAIRS_BLOCK], ny[JAM_PAIRS_BLOCK], fn[JAM_PAIRS_BLOCK], k[JAM_PAIRS_BLOCK];
+    double ri[JAM_PAIRS_BLOCK], rj[JAM_PAIRS_BLOCK];
+} FN(pairs_block);
+
+/* The sums over contacts of one evaluation, in pair order. */
+typedef struct {
+    double virial, dvirial, fn_sum, delta_sum;
+    V kmax;
+    long changes;
+    int ncon;
+} FN(pairs_sums);
+
+/* The in-contact flags of W pairs as W bytes of 0/1 (padding: 0), counting
+ * the contacts and the changes. */
+INLINE void FN(pairs_flags)(unsigned char *touch, VM t, FN(pairs_sums) *acc)
+{
+    uint64_t was = 0, now = VFLAGS(t);
+    memcpy(&was, touch, W);
+    memcpy(touch, &now, W);
+    acc->changes += __builtin_popcountll(was ^ now);
+    acc->ncon += __builtin_popcountll(now);
+}
+
+/* The velocity-dependent stage of the block of nb pairs from p0 (friction,
+ * dashpots, rolling), from what the first stage left in blk: the pair's
+ * action on both grains into their force and torque slots. */
+INLINE void FN(pairs_dynamic)(jam_sim *s, const FN(pairs_block) *blk, int p0, int nb,
+                              const int HERTZ, const int FRIC, const int DASH, const int ROLL)
+{
+    jam_neighbor_list *nl = &s->nl;
+    const int jslot = nl->jslot;
+    const double rs = s->rs, dt = s->dt, inv_mscale = 1.0 / s->m_scale;
+    /* each piece's parameters, in the order its registration declares them */
+    const jam_sim_contact *cm = &s->contact;
+    const double *pt = cm->param[JAM_SLOT_TANGENTIAL], *pr = cm->param[JAM_SLOT_ROLLING];
+    const double kt_ratio = pt[JAM_MINDLIN_COULOMB_KT_RATIO], mu = pt[JAM_MINDLIN_COULOMB_MU];
+    const double mu_r = pr[JAM_ROLLING_ELASTIC_PLASTIC_MU];
+    const double kr_ratio = pr[JAM_ROLLING_ELASTIC_PLASTIC_KR_RATIO];
+    const double zeta2 = 2.0 * cm->param[JAM_SLOT_DAMPING][JAM_DAMPING_DASHPOT_ZETA];
+    /* the rescale follows a contact radius that changes: Hertz only */
+    const int rescale = HERTZ && FRIC && pt[JAM_MINDLIN_COULOMB_RESCALE] != 0;
+    /* each piece's history doubles, from the index the registry gave it */
+    const int ht = cm->history_at[JAM_SLOT_TANGENTIAL], hr = cm->history_at[JAM_SLOT_ROLLING];
+    double *restrict hist = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_FT] : NULL;
+    double *restrict aprev = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_APREV] : NULL;
+    double *restrict theta_r = ROLL ? nl->hist[hr] : NULL;
+    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
+    const double *restrict prs = s->pair_rstar0, *restrict pms = s->pair_mstar0;
+    const int *restrict pi = nl->pi, *restrict pj = nl->pj;
+    double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
+    double *restrict stq = nl->slot_tq;
+    const V zero = (V){0};
+    for (int b = 0; b < nb; b += W) {
+        const int p = p0 + b;
+        const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;   /* as in the first stage */
+        const VI o = VLOAD(VI, pi + p) - i0;
+        const V vxi = near ? VNEAR(vx + i0, o) : VGATHER(vx, pi + p);
+        const V vyi = near ? VNEAR(vy + i0, o) : VGATHER(vy, pi + p);
+        const V wi = !FRIC ? zero : near ? VNEAR(w + i0, o) : VGATHER(w, pi + p);
+        const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);
+        const VM t = VLOAD(VM, blk->t + b);
+        const V nx = VLOAD(V, blk->nx + b), ny = VLOAD(V, blk->ny + b);
+        const V fn = VLOAD(V, blk->fn + b), k = VLOAD(V, blk->k + b);
+        V fnt = fn, ftt = zero, eta = zero;
+        if (DASH) {
+            const V mstar = VLOAD(V, pms + p) * inv_mscale;
+            eta = FN(damping_dashpot_eta)(mstar, k, zeta2);
+            const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;
+            fnt = FN(damping_dashpot_normal)(fnt, eta, vn);
+        }
+        if (FRIC) {
+            const V ri = VLOAD(V, blk->ri + b), rj = VLOAD(V, blk->rj + b);
+            const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +
+                         wi * ri + VGATHER(w, pj + p) * rj;
+            const V cap = mu * fn;   /* the Coulomb cut uses the elastic F_n */
+            ftt = FN(tangential_mindlin_coulomb)(hist + p, aprev + p, t, k, vt, cap,
+                                                 kt_ratio, dt, rescale);
+            if (DASH)
+                ftt = FN(damping_dashpot_tangential)(ftt, eta, vt, cap);
+            if (ROLL) {   /* a couple: M on i, -M on j */
+                const V rstar = rs * VLOAD(V, prs + p);
+                const V kr = kr_ratio * k * rstar * rstar;
+                const V mr = FN(rolling_elastic_plastic)(theta_r + p, t, kr,
+                                                         wi - VGATHER(w, pj + p),
+                                                         mu_r * rstar * fn, dt);
+                VSTORE(stq + p, VSEL(t, ri * ftt + mr, zero));
+                VSTORE(stq + jslot + p, VSEL(t, rj * ftt - mr, zero));
+            } else {
+                VSTORE(stq + p, VSEL(t, ri * ftt, zero));
+                VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));
+            }
+        }
+        /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */
+        const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);
+        const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);
+        VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);
+        VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);
+    }
+}
+
+/* The evaluation's results from its sums: pressure (and its slope, with
+ * the controller), the stiffest spring, the contact and change counts. */
+INLINE void FN(pairs_results)(jam_sim *s, const FN(pairs_sums) *acc, const int HERTZ,
+                              const int sums)
+{
+    const double L = s->L, rs = s->rs;
+    const double kn_lin = s->contact.param[JAM_SLOT_NORMAL][JAM_NORMAL_LINEAR_KN];
+    double km = 0;
+    for (int l = 0; l < W; l++)
+        km = acc->kmax[l] > km ? acc->kmax[l] : km;
+    const double p_virial = acc->virial / (2.0 * L * L);
+    s->p_hat = HERTZ ? FN(normal_hertz_pressure)(p_virial, rs)
+                     : FN(normal_linear_pressure)(p_virial, kn_lin);
+    if (s->controller) {   /* rs d(p_hat)/d rs at fixed centres: the controller's stiffness */
+        const double dp = acc->dvirial / (2.0 * L * L);
+        s->p_slope = HERTZ ? FN(normal_hertz_pressure_slope)(dp, s->p_hat, rs)
+                           : FN(normal_linear_pressure_slope)(dp, kn_lin);
+    }
+    s->kmax = km;
+    s->ncontacts = acc->ncon;
+    if (sums) {
+        s->fn_sum = acc->fn_sum;
+        s->delta_sum = acc->delta_sum;
+    }
+    s->changes += acc->changes;
+}
+
 INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const int DAMPING,
                       const int ROLLING)
 {
@@ -39,46 +171,25 @@ INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const 
     jam_neighbor_list *nl = &s->nl;
     const int np = nl->npairs, jslot = nl->jslot;
     const double L = s->L, hL = 0.5 * L, rs = s->rs;
-    /* each piece's parameters, in the order its registration declares them */
     const jam_sim_contact *cm = &s->contact;
-    const double *pt = cm->param[JAM_SLOT_TANGENTIAL], *pr = cm->param[JAM_SLOT_ROLLING];
     const double kn_lin = cm->param[JAM_SLOT_NORMAL][JAM_NORMAL_LINEAR_KN];
-    const double kt_ratio = pt[JAM_MINDLIN_COULOMB_KT_RATIO], mu = pt[JAM_MINDLIN_COULOMB_MU];
-    const double mu_r = pr[JAM_ROLLING_ELASTIC_PLASTIC_MU];
-    const double kr_ratio = pr[JAM_ROLLING_ELASTIC_PLASTIC_KR_RATIO];
-    const double zeta2 = 2.0 * cm->param[JAM_SLOT_DAMPING][JAM_DAMPING_DASHPOT_ZETA];
-    const double dt = s->dt, inv_mscale = 1.0 / s->m_scale;
+    const double kt_ratio = cm->param[JAM_SLOT_TANGENTIAL][JAM_MINDLIN_COULOMB_KT_RATIO];
     const double *restrict x = s->x, *restrict y = s->y;
-    const double *restrict vx = s->vx, *restrict vy = s->vy, *restrict w = s->w;
     const double *restrict pr0i = s->pair_r0i, *restrict pr0j = s->pair_r0j;
-    const double *restrict prs = s->pair_rstar0, *restrict pms = s->pair_mstar0;
+    const double *restrict prs = s->pair_rstar0;
     const int *restrict pi = nl->pi, *restrict pj = nl->pj;
-    /* each piece's history doubles, from the index the registry gave it */
-    const int ht = cm->history_at[JAM_SLOT_TANGENTIAL], hr = cm->history_at[JAM_SLOT_ROLLING];
-    double *restrict hist = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_FT] : NULL;
-    double *restrict aprev = FRIC ? nl->hist[ht + JAM_MINDLIN_COULOMB_APREV] : NULL;
-    double *restrict theta_r = ROLL ? nl->hist[hr] : NULL;
-    unsigned char *restrict touch = nl->touch;
     double *restrict sfx = nl->slot_fx, *restrict sfy = nl->slot_fy;
-    double *restrict stq = nl->slot_tq;
-    /* the rescale follows a contact radius that changes: Hertz only */
-    const int rescale = HERTZ && FRIC && pt[JAM_MINDLIN_COULOMB_RESCALE] != 0;
-    const int sums = s->sums_due;
+    const int sums = s->sums_due, ctrl = s->controller;
     const V zero = (V){0};
     VM lane;
     for (int l = 0; l < W; l++)
         lane[l] = l;
-    const int ctrl = s->controller;
-    double virial = 0, dvirial = 0, fn_sum = 0, delta_sum = 0;
-    V kmax = zero;
-    long changes = 0;
-    int ncon = 0;
+    FN(pairs_sums) acc = {.kmax = zero};
     /* Two stages per block of BLK pairs: geometry and the normal law, then
      * (with friction or dashpots) the velocity-dependent part from a small
      * buffer; the frictionless kernels stop after the first.  (On Zen 4 the
      * split costs nothing measurable either way for the full kernel.) */
-    long tb[BLK];
-    double nxb[BLK], nyb[BLK], fnb[BLK], kb[BLK], rib[BLK], rjb[BLK];
+    FN(pairs_block) blk;
     for (int p0 = 0; p0 < np; p0 += BLK) {
         const int nb = np - p0 < BLK ? np - p0 : BLK;
         for (int b = 0; b < nb; b += W) {
@@ -96,13 +207,7 @@ INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const 
             const V sum = Ri + Rj;
             const V d2 = dx * dx + dy * dy;
             const VM t = ~(d2 >= sum * sum) & (lane < (long)(np - p));
-            {   /* flags as W bytes of 0/1 (padding: 0, 0) */
-                uint64_t was = 0, now = VFLAGS(t);
-                memcpy(&was, touch + p, W);
-                memcpy(touch + p, &now, W);
-                changes += __builtin_popcountll(was ^ now);
-                ncon += __builtin_popcountll(now);
-            }
+            FN(pairs_flags)(nl->touch + p, t, &acc);
             const V d = VSQRT(d2), delta = sum - d, invd = 1.0 / d;
             const V nx = dx * invd, ny = dy * invd;
             V fn, k;
@@ -111,28 +216,28 @@ INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const 
             else
                 FN(normal_linear)(delta, kn_lin, &fn, &k);
             const V kf = FRIC ? FN(tangential_mindlin_coulomb_stiffest)(k, kt_ratio) : k;
-            kmax = VMAX(VSEL(t, kf, zero), kmax);
+            acc.kmax = VMAX(VSEL(t, kf, zero), acc.kmax);
             const V vir = VSEL(t, d * fn, zero);
             for (int l = 0; l < W; l++)     /* in pair order */
-                virial += vir[l];
+                acc.virial += vir[l];
             if (ctrl) {                     /* d(virial)/d rs, times rs */
                 const V dvir = VSEL(t, d * k * sum, zero);
                 for (int l = 0; l < W; l++)
-                    dvirial += dvir[l];
+                    acc.dvirial += dvir[l];
             }
             if (sums) {                     /* for the stopping rule only */
                 const V fnm = VSEL(t, fn, zero), dlm = VSEL(t, delta, zero);
                 for (int l = 0; l < W; l++) {
-                    fn_sum += fnm[l];
-                    delta_sum += dlm[l];
+                    acc.fn_sum += fnm[l];
+                    acc.delta_sum += dlm[l];
                 }
             }
             if (FRIC || DASH) {
-                VSTORE(tb + b, t);
-                VSTORE(nxb + b, nx); VSTORE(nyb + b, ny);
-                VSTORE(fnb + b, fn); VSTORE(kb + b, k);
-                VSTORE(rib + b, Ri - 0.5 * delta);   /* lever arms */
-                VSTORE(rjb + b, Rj - 0.5 * delta);
+                VSTORE(blk.t + b, t);
+                VSTORE(blk.nx + b, nx); VSTORE(blk.ny + b, ny);
+                VSTORE(blk.fn + b, fn); VSTORE(blk.k + b, k);
+                VSTORE(blk.ri + b, Ri - 0.5 * delta);   /* lever arms */
+                VSTORE(blk.rj + b, Rj - 0.5 * delta);
             } else {
                 /* on i: -F_n n; on j the opposite */
                 const V gx = VSEL(t, -fn * nx, zero), gy = VSEL(t, -fn * ny, zero);
@@ -140,71 +245,10 @@ INLINE void FN(pairs)(jam_sim *s, const int NORMAL, const int TANGENTIAL, const 
                 VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);
             }
         }
-        for (int b = 0; (FRIC || DASH) && b < nb; b += W) {
-            const int p = p0 + b;
-            const int i0 = pi[p], near = pi[p + W - 1] - i0 < W;   /* as above */
-            const VI o = VLOAD(VI, pi + p) - i0;
-            const V vxi = near ? VNEAR(vx + i0, o) : VGATHER(vx, pi + p);
-            const V vyi = near ? VNEAR(vy + i0, o) : VGATHER(vy, pi + p);
-            const V wi = !FRIC ? zero : near ? VNEAR(w + i0, o) : VGATHER(w, pi + p);
-            const V vxj = VGATHER(vx, pj + p), vyj = VGATHER(vy, pj + p);
-            const VM t = VLOAD(VM, tb + b);
-            const V nx = VLOAD(V, nxb + b), ny = VLOAD(V, nyb + b);
-            const V fn = VLOAD(V, fnb + b), k = VLOAD(V, kb + b);
-            V fnt = fn, ftt = zero, eta = zero;
-            if (DASH) {
-                const V mstar = VLOAD(V, pms + p) * inv_mscale;
-                eta = FN(damping_dashpot_eta)(mstar, k, zeta2);
-                const V vn = (vxj - vxi) * nx + (vyj - vyi) * ny;
-                fnt = FN(damping_dashpot_normal)(fnt, eta, vn);
-            }
-            if (FRIC) {
-                const V ri = VLOAD(V, rib + b), rj = VLOAD(V, rjb + b);
-                const V vt = -(vxi - vxj) * ny + (vyi - vyj) * nx +
-                             wi * ri + VGATHER(w, pj + p) * rj;
-                const V cap = mu * fn;   /* the Coulomb cut uses the elastic F_n */
-                ftt = FN(tangential_mindlin_coulomb)(hist + p, aprev + p, t, k, vt, cap,
-                                                     kt_ratio, dt, rescale);
-                if (DASH)
-                    ftt = FN(damping_dashpot_tangential)(ftt, eta, vt, cap);
-                if (ROLL) {   /* a couple: M on i, -M on j */
-                    const V rstar = rs * VLOAD(V, prs + p);
-                    const V kr = kr_ratio * k * rstar * rstar;
-                    const V mr = FN(rolling_elastic_plastic)(theta_r + p, t, kr,
-                                                             wi - VGATHER(w, pj + p),
-                                                             mu_r * rstar * fn, dt);
-                    VSTORE(stq + p, VSEL(t, ri * ftt + mr, zero));
-                    VSTORE(stq + jslot + p, VSEL(t, rj * ftt - mr, zero));
-                } else {
-                    VSTORE(stq + p, VSEL(t, ri * ftt, zero));
-                    VSTORE(stq + jslot + p, VSEL(t, rj * ftt, zero));
-                }
-            }
-            /* on i: -F_n n + F_t t, t = (-n_y, n_x); on j the opposite */
-            const V gx = VSEL(t, -fnt * nx - ftt * ny, zero);
-            const V gy = VSEL(t, -fnt * ny + ftt * nx, zero);
-            VSTORE(sfx + p, gx); VSTORE(sfy + p, gy);
-            VSTORE(sfx + jslot + p, -gx); VSTORE(sfy + jslot + p, -gy);
-        }
+        if (FRIC || DASH)
+            FN(pairs_dynamic)(s, &blk, p0, nb, HERTZ, FRIC, DASH, ROLL);
     }
-    double km = 0;
-    for (int l = 0; l < W; l++)
-        km = kmax[l] > km ? kmax[l] : km;
-    const double p_virial = virial / (2.0 * L * L);
-    s->p_hat = HERTZ ? FN(normal_hertz_pressure)(p_virial, rs)
-                     : FN(normal_linear_pressure)(p_virial, kn_lin);
-    if (ctrl) {   /* rs d(p_hat)/d rs at fixed centres: the controller's stiffness */
-        const double dp = dvirial / (2.0 * L * L);
-        s->p_slope = HERTZ ? FN(normal_hertz_pressure_slope)(dp, s->p_hat, rs)
-                           : FN(normal_linear_pressure_slope)(dp, kn_lin);
-    }
-    s->kmax = km;
-    s->ncontacts = ncon;
-    if (sums) {
-        s->fn_sum = fn_sum;
-        s->delta_sum = delta_sum;
-    }
-    s->changes += changes;
+    FN(pairs_results)(s, &acc, HERTZ, sums);
 }
 
 /* Pass 2: each grain's force (and, with a tangential piece, torque) is the
