@@ -35,8 +35,11 @@ static void split_doc(const char *doc, char *unit, size_t nu, const char **meani
 void jam_aggregate_write_point(jam_tsv_writer *w, int n, char **in, const jam_point_stats *pt,
                                const jam_point_stats_params *par)
 {
-    char names[JAM_AGGREGATE_NPOINT][64], docs[JAM_AGGREGATE_NPOINT][256];
-    const char *np[JAM_AGGREGATE_NPOINT], *dp[JAM_AGGREGATE_NPOINT];
+    enum { MAXCOL = 4 + 4 * JAM_QUANTITY_MAX };
+    char names[MAXCOL][64], docs[MAXCOL][256];
+    const char *np[MAXCOL], *dp[MAXCOL];
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int nx = jam_quantities(JAM_QT_POINT, q), ncol = 4 + 4 * nx;
     provenance(w, n, in, pt);
     jam_tsv_comment(w, "bootstrap: %d replicates of the used realizations "
                     "(resampled with replacement, paired across columns), "
@@ -51,11 +54,11 @@ void jam_aggregate_write_point(jam_tsv_writer *w, int n, char **in, const jam_po
         snprintf(names[k], sizeof names[k], "%s", fixed[k][0]);
         snprintf(docs[k], sizeof docs[k], "%s", fixed[k][1]);
     }
-    for (int j = 0; j < JAM_PS_NX; j++) {
+    for (int j = 0; j < nx; j++) {
         char unit[32];
         const char *meaning;
-        split_doc(jam_point_stats_x_doc[j], unit, sizeof unit, &meaning);
-        const char *x = jam_point_stats_x_name[j];
+        split_doc(q[j]->point_doc, unit, sizeof unit, &meaning);
+        const char *x = q[j]->name;
         int b = 4 + 4 * j;
         snprintf(names[b], sizeof names[b], "%s", x);
         snprintf(docs[b], sizeof docs[b], "%s, mean over used realizations of: %s",
@@ -71,13 +74,13 @@ void jam_aggregate_write_point(jam_tsv_writer *w, int n, char **in, const jam_po
         snprintf(docs[b + 3], sizeof docs[b + 3],
                  "%s, bootstrap 97.5%% percentile of the mean of %s", unit, x);
     }
-    for (int k = 0; k < JAM_AGGREGATE_NPOINT; k++) {
+    for (int k = 0; k < ncol; k++) {
         np[k] = names[k];
         dp[k] = docs[k];
     }
-    jam_tsv_columns(w, JAM_AGGREGATE_NPOINT, np, dp);
-    double row[JAM_AGGREGATE_NPOINT] = {pt->mu, pt->p_target, pt->n_real, pt->n_dropped};
-    for (int j = 0; j < JAM_PS_NX; j++) {
+    jam_tsv_columns(w, ncol, np, dp);
+    double row[MAXCOL] = {pt->mu, pt->p_target, pt->n_real, pt->n_dropped};
+    for (int j = 0; j < nx; j++) {
         row[4 + 4 * j] = pt->x[j].mean;
         row[5 + 4 * j] = pt->x[j].se;
         row[6 + 4 * j] = pt->x[j].lo;

@@ -11,7 +11,8 @@
 #include "status.h"
 #include "tsv.h"
 
-/* mu p_target n_real n_dropped, then X X_se X_lo X_hi per quantity. */
+/* mu p_target n_real n_dropped, then X X_se X_lo X_hi per quantity (in the
+ * shipped table: JAM_AGGREGATE_NPOINT columns; a point's: 4 + 4 nx). */
 enum { JAM_AGGREGATE_NPOINT = 4 + 4 * JAM_PS_NX };
 
 /* Each table on an open writer: provenance (the N inputs IN, the dropped

@@ -12,6 +12,7 @@
 
 #include "h5util.h"
 #include "jump_fit.h"
+#include "quantities.h"
 #include "tsv.h"
 
 const double jam_contact_stats_eps[JAM_CS_NEPS] = {1e-8, 1e-6, 1e-4, 1e-2, 3e-2};
@@ -291,53 +292,44 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
 
 /* ---- table row -------------------------------------------------------- */
 
-const char *const jam_contact_stats_col_name[JAM_CS_NCOLS] = {
-    "mu", "p_target", "realization", "converged", "N", "N_i", "N_c",
-    "N_rattlers", "z", "n_m", "rattler_fraction", "phi_pR", "phi_mR",
-    "pressure", "mean_fn", "N_m_1e-8", "N_m_1e-6", "N_m_1e-4", "N_m_1e-2", "N_m_3e-2",
-    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump", "jump"};
-
-const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS] = {
-    "1, Coulomb friction coefficient",
-    "E<d>, target pressure p/(E<d>) of the packing",
-    "1, realization index (-1 if unknown)",
-    "1, 1 if the packing met its stopping rule, 0 if it ran to its cap",
-    "1, particles",
-    "1, interacting particles N_i (N minus rattlers)",
-    "1, network contacts N_c: unbroken contacts between non-rattlers",
-    "1, rattlers N - N_i (iterative removal, fewer than z_min contacts)",
-    "1, contact number z = 2 N_c / N_i",
-    "1, fully mobilised contacts per interacting particle N_m/N_i "
-        "(m >= 1 - nm_eps, nm_eps = 1e-6 unless the stats file says otherwise)",
-    "1, rattler fraction 1 - N_i/N",
-    "1, packing fraction with rattlers sum_all pi R^2 / L^2",
-    "1, packing fraction without rattlers sum_non-rattlers pi R^2 / L^2",
-    "E<d>, measured pressure sum |l| F_n / (2 L^2)",
-    "E<d>^2, mean normal force <F_n> over the N_c network contacts",
-    "1, network contacts with m = |F_t|/(mu F_n) >= 1 - 1e-8 (0 if mu = 0)",
-    "1, network contacts with m >= 1 - 1e-6 (0 if mu = 0)",
-    "1, network contacts with m >= 1 - 1e-4 (0 if mu = 0)",
-    "1, network contacts with m >= 1 - 1e-2 (0 if mu = 0)",
-    "1, network contacts with m >= 1 - 3e-2 (0 if mu = 0)",
-    "1, n_m by the rule m >= 1 - 1e-8: N_m_1e-8 / N_i",
-    "1, n_m by the rule m >= 1 - 1e-6: N_m_1e-6 / N_i (the counted rule at the default nm_eps)",
-    "1, n_m by the rule m >= 1 - 1e-4: N_m_1e-4 / N_i",
-    "1, n_m by the rule m >= 1 - 1e-2: N_m_1e-2 / N_i",
-    "1, n_m by the rule m >= 1 - 3e-2: N_m_3e-2 / N_i",
-    "1, n_m by the extrapolated jump: (z/2) jump (nan where jump is)",
-    "1, jump of C(m) at m = 1: 1 - C_fit(1-), C_fit the least-squares line through C on "
-        "the grid m = 0.2, 0.205, ..., 0.9 (nan at mu = 0 or with < 10 contacts there)"};
-
-void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS])
+/* The columns are the stats quantities of quantities.h, in its order. */
+static int stats_quantities(const jam_quantity **q)
 {
-    double v[JAM_CS_NCOLS] = {
-        st->mu, st->p_target, (double)st->realization, st->converged, st->n,
-        st->n_i, st->n_c, st->n_rattlers, st->z, st->n_m, st->rattler_fraction,
-        st->phi_pR, st->phi_mR, st->pressure, st->mean_fn,
-        st->n_m_count[0], st->n_m_count[1], st->n_m_count[2], st->n_m_count[3],
-        st->n_m_count[4], st->n_m_rule[0], st->n_m_rule[1], st->n_m_rule[2], st->n_m_rule[3],
-        st->n_m_rule[4], st->n_m_rule[5], st->jump};
-    memcpy(row, v, sizeof v);
+    return jam_quantities(JAM_QT_STATS, q);
+}
+
+int jam_contact_stats_ncols(void)
+{
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    return stats_quantities(q);
+}
+
+const char *jam_contact_stats_col_name(int k)
+{
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    return k >= 0 && k < stats_quantities(q) ? q[k]->name : NULL;
+}
+
+double jam_contact_stats_value(const jam_contact_stats *st, const jam_quantity *q)
+{
+    const char *at = (const char *)st + q->at;
+    switch (q->kind) {
+    case JAM_Q_REAL: return *(const double *)at;
+    case JAM_Q_COUNT:
+    case JAM_Q_FLAG: return *(const int *)at;
+    case JAM_Q_INDEX: return (double)*(const long *)at;
+    case JAM_Q_DISTANCE: break;
+    }
+    const jam_quantity *of = jam_quantity_find(q->of);
+    return of ? st->z - 3 - jam_contact_stats_value(st, of) : NAN;
+}
+
+void jam_contact_stats_row(const jam_contact_stats *st, double *row)
+{
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int n = stats_quantities(q);
+    for (int k = 0; k < n; k++)
+        row[k] = jam_contact_stats_value(st, q[k]);
 }
 
 const char *const jam_contact_stats_diag_name[JAM_CS_NDIAG] = {
@@ -425,10 +417,10 @@ static jam_status write_body(hid_t f, const jam_contact_stats *st, const char *i
     TRY(jam_h5_attr_int(f, "mobilisation_defined", st->mobilisation_defined));
 
     GROUP(sc, f, "scalars");
-    double row[JAM_CS_NCOLS];
+    double row[JAM_QUANTITY_MAX];
     jam_contact_stats_row(st, row);
-    for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(write_scalar(f, jam_contact_stats_col_name[k], row[k]));
+    for (int k = 0; k < jam_contact_stats_ncols(); k++)
+        TRY(write_scalar(f, jam_contact_stats_col_name(k), row[k]));
 
     GROUP(diag, f, "diagnostics");
     double dv[JAM_CS_NDIAG];
@@ -500,29 +492,21 @@ static jam_status as_count(double v, const char *what, int *out)
     return JAM_OK;
 }
 
-jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double row[JAM_CS_NCOLS])
+jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double *row)
 {
     jam_status s = JAM_OK;
-    st->mu = row[0];
-    st->p_target = row[1];
-    st->realization = (long)row[2];
-    st->converged = row[3] != 0;
-    TRY(as_count(row[4], "N", &st->n));
-    TRY(as_count(row[5], "N_i", &st->n_i));
-    TRY(as_count(row[6], "N_c", &st->n_c));
-    TRY(as_count(row[7], "N_rattlers", &st->n_rattlers));
-    st->z = row[8];
-    st->n_m = row[9];
-    st->rattler_fraction = row[10];
-    st->phi_pR = row[11];
-    st->phi_mR = row[12];
-    st->pressure = row[13];
-    st->mean_fn = row[14];
-    for (int e = 0; e < JAM_CS_NEPS; e++)
-        TRY(as_count(row[15 + e], jam_contact_stats_col_name[15 + e], &st->n_m_count[e]));
-    for (int k = 0; k < JAM_CS_NRULE; k++)
-        st->n_m_rule[k] = row[15 + JAM_CS_NEPS + k];
-    st->jump = row[15 + JAM_CS_NEPS + JAM_CS_NRULE];
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int n = stats_quantities(q);
+    for (int k = 0; k < n; k++) {
+        char *at = (char *)st + q[k]->at;
+        switch (q[k]->kind) {
+        case JAM_Q_REAL: *(double *)at = row[k]; break;
+        case JAM_Q_COUNT: TRY(as_count(row[k], q[k]->name, (int *)at)); break;
+        case JAM_Q_FLAG: *(int *)at = row[k] != 0; break;
+        case JAM_Q_INDEX: *(long *)at = (long)row[k]; break;
+        case JAM_Q_DISTANCE: break;   /* not a stats column */
+        }
+    }
     if (st->n_i > st->n || st->n_rattlers != st->n - st->n_i || st->n <= 0)
         s = JAM_FAIL(JAM_ERR_INPUT, "inconsistent counts N = %d, N_i = %d, N_rattlers = %d",
                      st->n, st->n_i, st->n_rattlers);
@@ -573,7 +557,7 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     jam_status s = JAM_OK;
     hid_t sc = -1, diag = -1;
     int *ratt = NULL;
-    double row[JAM_CS_NCOLS], dv[JAM_CS_NDIAG];
+    double row[JAM_QUANTITY_MAX], dv[JAM_CS_NDIAG];
     long v;
 
     TRY(jam_h5_check_format(f, path, JAM_STATS_FORMAT, JAM_STATS_VERSION));
@@ -590,8 +574,8 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
         s = JAM_FAIL(JAM_ERR_INPUT, "group /scalars missing");
         goto done;
     }
-    for (int k = 0; k < JAM_CS_NCOLS; k++)
-        TRY(read_scalar(f, jam_contact_stats_col_name[k], &row[k]));
+    for (int k = 0; k < jam_contact_stats_ncols(); k++)
+        TRY(read_scalar(f, jam_contact_stats_col_name(k), &row[k]));
     TRY(jam_contact_stats_set_row(st, row));
 
     diag = H5Gopen2(f, "diagnostics", H5P_DEFAULT);
@@ -742,8 +726,15 @@ jam_status jam_contact_stats_write_tsv(const char *path, const char *input,
                     "jump extrapolated from C on 0.2 <= m <= 0.9 (docs/MODEL.md, 'Definitions')");
     if (st->jump_why[0])
         jam_tsv_comment(&w, "jump: nan: %s", st->jump_why);
-    jam_tsv_columns(&w, JAM_CS_NCOLS, jam_contact_stats_col_name, jam_contact_stats_col_doc);
-    double row[JAM_CS_NCOLS];
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    const char *names[JAM_QUANTITY_MAX], *docs[JAM_QUANTITY_MAX];
+    int n = stats_quantities(q);
+    for (int k = 0; k < n; k++) {
+        names[k] = q[k]->name;
+        docs[k] = q[k]->doc;
+    }
+    jam_tsv_columns(&w, n, names, docs);
+    double row[JAM_QUANTITY_MAX];
     jam_contact_stats_row(st, row);
     jam_tsv_row(&w, row);
     return jam_tsv_commit(&w);

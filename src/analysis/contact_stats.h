@@ -31,6 +31,7 @@
 #include <gsl/gsl_histogram.h>
 
 #include "packing.h"
+#include "quantities.h"
 #include "status.h"
 
 #define JAM_STATS_FORMAT "jam-stats"
@@ -132,14 +133,20 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
                           jam_contact_stats *st);
 void jam_contact_stats_free(jam_contact_stats *st);
 
-/* The per-packing table row of FORMATS.md §2 (also the /scalars names). */
+/* The per-packing table row of FORMATS.md §2 (also the /scalars names):
+ * the stats quantities of quantities.h, in its order.  JAM_CS_NCOLS is their
+ * number in the shipped table (the ledger's records are laid out by it;
+ * test_quantities checks it); jam_contact_stats_ncols() is the table's, and
+ * a row has room for that many. */
 #define JAM_CS_NCOLS (20 + JAM_CS_NRULE + 1)
-extern const char *const jam_contact_stats_col_name[JAM_CS_NCOLS];
-extern const char *const jam_contact_stats_col_doc[JAM_CS_NCOLS];
-void jam_contact_stats_row(const jam_contact_stats *st, double row[JAM_CS_NCOLS]);
+int jam_contact_stats_ncols(void);
+const char *jam_contact_stats_col_name(int k);   /* NULL past the end */
+void jam_contact_stats_row(const jam_contact_stats *st, double *row);
 /* The inverse: the scalars of ST from a row (counts checked: JAM_ERR_INPUT
  * naming the column). */
-jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double row[JAM_CS_NCOLS]);
+jam_status jam_contact_stats_set_row(jam_contact_stats *st, const double *row);
+/* The value of quantity Q (quantities.h) of a packing. */
+double jam_contact_stats_value(const jam_contact_stats *st, const jam_quantity *q);
 
 /* The /diagnostics attributes, by name: integer ones first. */
 #define JAM_CS_NDIAG 10

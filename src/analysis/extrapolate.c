@@ -10,56 +10,37 @@
 
 #include "fits.h"
 #include "p0fit.h"
+#include "quantities.h"
 #include "student_t.h"
 #include "version.h"
 
-#define NMEAS JAM_EXTRAPOLATE_NMEAS
-#define NX JAM_EXTRAPOLATE_NX
-const char *const jam_extrapolate_x_name[NX] = {
-    "z", "n_m", "phi_pR", "phi_mR", "dml",
-    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump",
-    "dml_e1e-8", "dml_e1e-6", "dml_e1e-4", "dml_e1e-2", "dml_e3e-2", "dml_jump"};
-#define xname jam_extrapolate_x_name
-#define NRULE JAM_EXTRAPOLATE_NRULE
-static const char *const xmeaning[NX] = {
-    "contact number of the rattler-free network",
-    "fully mobilised contacts per non-rattler",
-    "packing fraction, rattlers included",
-    "packing fraction, rattlers excluded",
-    "distance to the marginal line z - 3 - n_m, per packing",
-    "n_m counting m >= 1 - 1e-8", "n_m counting m >= 1 - 1e-6", "n_m counting m >= 1 - 1e-4",
-    "n_m counting m >= 1 - 1e-2", "n_m counting m >= 1 - 3e-2",
-    "n_m by the extrapolated jump of C(m) at m = 1",
-    "z - 3 - n_m_e1e-8, per packing", "z - 3 - n_m_e1e-6, per packing",
-    "z - 3 - n_m_e1e-4, per packing", "z - 3 - n_m_e1e-2, per packing",
-    "z - 3 - n_m_e3e-2, per packing", "z - 3 - n_m_jump, per packing"};
-/* Exponents in p (paper Fig. 3d-f and text; docs/MODEL.md): every n_m and
- * every distance to the line goes as z does. */
-static const double beta_hertz[NX] = {1.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 1.0 / 3,
-                                      1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3,
-                                      1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 / 3};
-
-/* The measured columns: z n_m phi_pR phi_mR (NBASE, required and finite
- * in a converged realization), then the rules' n_m (optional, may be NaN). */
-#define NBASE JAM_EX_DML
-static const char *meas_name(int k)
+/* The quantities are the zero quantities of quantities.h, in its order;
+ * their number, nx, and the table's columns, 2 + nx NPERX, are the table's
+ * (the JAM_EXTRAPOLATE_N* constants: the shipped table's). */
+static int zero_quantities(const jam_quantity **q)
 {
-    return k < NBASE ? xname[k] : xname[JAM_EX_RULE_NM + k - NBASE];
+    return jam_quantities(JAM_QT_ZERO, q);
 }
 
-/* Quantity x of a packing: a measured column k (*nm = -1), or z - 3 -
- * measured column *nm (the distances to the line). */
-static int meas_of(int x, int *nm)
+const char *jam_extrapolate_x_name(int x)
 {
-    *nm = -1;
-    if (x < JAM_EX_DML) return x;
-    if (x == JAM_EX_DML) { *nm = JAM_EX_NM; return JAM_EX_Z; }
-    if (x < JAM_EX_RULE_DML) return NBASE + x - JAM_EX_RULE_NM;
-    *nm = NBASE + x - JAM_EX_RULE_DML;
-    return JAM_EX_Z;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    return x >= 0 && x < zero_quantities(q) ? q[x]->name : NULL;
 }
 
-static int is_rule(int x) { return x >= JAM_EX_RULE_NM; }
+/* A quantity measured by a column of its own that every realization table
+ * has and a converged realization holds finite (z n_m phi_pR phi_mR). */
+static int required(const jam_quantity *q)
+{
+    return !q->optional && q->kind != JAM_Q_DISTANCE;
+}
+
+/* The realization column a quantity reads: its own, or the n_m a distance
+ * is measured from. */
+static const char *meas_name(const jam_quantity *q)
+{
+    return q->kind == JAM_Q_DISTANCE ? q->of : q->name;
+}
 
 void jam_extrapolate_col_name(char *buf, size_t n, const char *x, const char *suffix)
 {
@@ -89,7 +70,8 @@ static const struct { const char *suffix, *doc; } perx[JAM_EX_NPERX] = {
     {"_beta_free_se", "1, error of %s_beta_free (as %s0_se_fit)"},
 };
 #define NPERX JAM_EX_NPERX
-#define NCOL JAM_EXTRAPOLATE_NCOL
+/* room for the columns of every quantity */
+#define MAXCOL (2 + JAM_QUANTITY_MAX * NPERX)
 
 jam_extrapolate_params jam_extrapolate_defaults(void)
 {
@@ -140,6 +122,8 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
                                        double mu, jam_extrapolate_group *g)
 {
     const jam_tsv_table *pt = &in->pt, *rt = &in->rt;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int nx = zero_quantities(q);
     memset(g, 0, sizeof *g);
     int n = 0;
     for (int r = 0; r < pt->nrows; r++)
@@ -198,12 +182,12 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
                 same_value(jam_tsv_table_get(rt, r, in->r_p), g->p[j]) &&
                 jam_tsv_table_get(rt, r, in->r_conv) != 0) {
                 /* the rules may be NaN (jam_extrapolate_mu says why) */
-                for (int x = 0; x < NBASE; x++)
-                    if (!isfinite(jam_tsv_table_get(rt, r, in->r_x[x])))
+                for (int x = 0; x < nx; x++)
+                    if (required(q[x]) && !isfinite(jam_tsv_table_get(rt, r, in->r_x[x])))
                         return JAM_FAIL(JAM_ERR_INPUT,
                                         "%s: data row %d (mu = %g, p_target = %g, "
                                         "converged): %s is %g",
-                                        in->reals_path, r + 1, mu, g->p[j], xname[x],
+                                        in->reals_path, r + 1, mu, g->p[j], q[x]->name,
                                         jam_tsv_table_get(rt, r, in->r_x[x]));
                 g->rrow[j][g->nr[j]++] = r;
             }
@@ -211,32 +195,30 @@ jam_status jam_extrapolate_group_build(const jam_extrapolate_input *in, double p
     return JAM_OK;
 }
 
-/* Value of X for one realization row. */
-static double real_value(const jam_extrapolate_input *in, int r, int x)
+/* Value of quantity Q (the table's X-th) for one realization row. */
+static double real_value(const jam_extrapolate_input *in, int r, int x, const jam_quantity *q)
 {
     const jam_tsv_table *rt = &in->rt;
-    int nm, k = meas_of(x, &nm);
-    double v = jam_tsv_table_get(rt, r, in->r_x[k]);
-    return nm < 0 ? v : v - 3.0 - jam_tsv_table_get(rt, r, in->r_x[nm]);
+    double v = jam_tsv_table_get(rt, r, in->r_x[x]);
+    return q->kind != JAM_Q_DISTANCE ? v : jam_tsv_table_get(rt, r, in->r_z) - 3.0 - v;
 }
 
-/* Why a counting rule cannot be extrapolated at this mu (NULL: it can):
- * its column is absent, or a converged realization has no value. */
+/* Why an optional quantity (a counting rule) cannot be extrapolated at
+ * this mu (NULL: it can): its column is absent, or a converged realization
+ * has no value. */
 static const char *rule_missing(const jam_extrapolate_input *in, const jam_extrapolate_group *g,
-                                int x, char *buf, size_t n)
+                                int x, const jam_quantity *q, char *buf, size_t n)
 {
-    int nm, k = meas_of(x, &nm);
-    int col = nm < 0 ? k : nm;
-    if (in->r_x[col] < 0) {
+    if (in->r_x[x] < 0) {
         snprintf(buf, n, "%s has no column %s (made before the counting rules)",
-                 in->reals_path, meas_name(col));
+                 in->reals_path, meas_name(q));
         return buf;
     }
     for (int j = 0; j < g->np; j++)
-        for (int q = 0; q < g->nr[j]; q++)
-            if (!isfinite(real_value(in, g->rrow[j][q], x))) {
+        for (int k = 0; k < g->nr[j]; k++)
+            if (!isfinite(real_value(in, g->rrow[j][k], x, q))) {
                 snprintf(buf, n, "%s is nan in a converged realization at p = %.10g "
-                         "(jam_extract says why)", meas_name(col), g->p[j]);
+                         "(jam_extract says why)", meas_name(q), g->p[j]);
                 return buf;
             }
     return NULL;
@@ -306,12 +288,11 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
     double *vals = NULL, **y = NULL;
     if (st) goto done;
     const int np = g.np;
-    double beta_linear[NX];
-    for (int x = 0; x < NX; x++) beta_linear[x] = 0.5;
-    const double *beta = o->linear ? beta_linear : beta_hertz;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    const int nx = zero_quantities(q);
     row[0] = mu;
     row[1] = np;
-    for (int k = 2; k < NCOL; k++) row[k] = NAN;
+    for (int k = 2; k < 2 + nx * NPERX; k++) row[k] = NAN;
     int ntot = 0;
     for (int j = 0; j < np; j++) ntot += g.nr[j];
     vals = malloc((size_t)(ntot ? ntot : 1) * sizeof *vals);
@@ -320,37 +301,40 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
-    for (int x = 0; x < NX; x++) {
+    for (int x = 0; x < nx; x++) {
         double *out = row + 2 + x * NPERX;
+        /* linear springs: every quantity goes as p^(1/2) */
+        const double beta = o->linear ? 0.5 : q[x]->beta_hertz;
+        const char *xname = q[x]->name;
         char why[400];
-        if (is_rule(x) && rule_missing(in, &g, x, why, sizeof why)) {
-            out[JAM_EX_S_BETA] = beta[x];
+        if (q[x]->optional && rule_missing(in, &g, x, q[x], why, sizeof why)) {
+            out[JAM_EX_S_BETA] = beta;
             out[JAM_EX_S_FIT] = JAM_P0_NO_DATA;
             out[JAM_EX_S_NP] = 0;
-            jam_tsv_comment(w, "%s_fit mu=%.10g: no data: %s", xname[x], mu, why);
+            jam_tsv_comment(w, "%s_fit mu=%.10g: no data: %s", xname, mu, why);
             continue;
         }
         double *v = vals;
         for (int j = 0; j < np; j++) {
             y[j] = v;
-            for (int k = 0; k < g.nr[j]; k++) *v++ = real_value(in, g.rrow[j][k], x);
+            for (int k = 0; k < g.nr[j]; k++) *v++ = real_value(in, g.rrow[j][k], x, q[x]);
         }
-        jam_p0fit_params par = jam_p0fit_defaults(beta[x]);
+        jam_p0fit_params par = jam_p0fit_defaults(beta);
         par.choose_range = !o->all_pressures;
         par.n_boot = o->boot;
         par.seed = jam_extrapolate_mu_seed(o->seed ^ (unsigned long)(x * 0x51ED27UL), mu);
         jam_p0fit f;
         if ((st = jam_p0fit_run(np, g.p, g.nr, (const double *const *)y, &par, &f))) {
-            st = JAM_FAIL(st, "mu = %g, %s: %s", mu, xname[x], jam_last_error());
+            st = JAM_FAIL(st, "mu = %g, %s: %s", mu, xname, jam_last_error());
             goto done;
         }
-        out[JAM_EX_S_BETA] = beta[x];
+        out[JAM_EX_S_BETA] = beta;
         out[JAM_EX_S_FIT] = f.status;
         out[JAM_EX_S_NP] = f.np;
         out[JAM_EX_S_PHI] = f.p_hi;
         out[JAM_EX_S_DOF] = f.dof;
         out[JAM_EX_S_LOF] = f.lof_p;
-        jam_tsv_comment(w, "%s_fit mu=%.10g: %s", xname[x], mu, f.why);
+        jam_tsv_comment(w, "%s_fit mu=%.10g: %s", xname, mu, f.why);
         if (f.status == JAM_P0_NO_DATA) continue;
         out[JAM_EX_S_X0] = f.x0;
         out[JAM_EX_S_SE] = f.x0_se;
@@ -361,7 +345,7 @@ jam_status jam_extrapolate_mu(const jam_extrapolate_input *in, const jam_extrapo
         if ((st = free_exponent(&f, &g, y, &out[JAM_EX_S_BFREE], &out[JAM_EX_S_BFREE_SE], why,
                                 sizeof why)))
             goto done;
-        if (why[0]) jam_tsv_comment(w, "%s_beta_free mu=%.10g: %s", xname[x], mu, why);
+        if (why[0]) jam_tsv_comment(w, "%s_beta_free mu=%.10g: %s", xname, mu, why);
     }
 done:
     free(vals);
@@ -387,18 +371,27 @@ jam_status jam_extrapolate_input_read(const char *points, const char *reals,
         (st = jam_tsv_table_require_col(rt, reals, "p_target", &in->r_p)) ||
         (st = jam_tsv_table_require_col(rt, reals, "converged", &in->r_conv)))
         goto done;
-    for (int x = 0; x < NBASE; x++) {
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int nx = zero_quantities(q);
+    for (int x = 0; x < nx; x++) {
+        if (!required(q[x]))
+            continue;
         /* X_se is not used, but a point table without it is not one */
         char se_name[64];
         int c_se;
-        snprintf(se_name, sizeof se_name, "%s_se", xname[x]);
-        if ((st = jam_tsv_table_require_col(pt, points, xname[x], &c_se)) ||
+        snprintf(se_name, sizeof se_name, "%s_se", q[x]->name);
+        if ((st = jam_tsv_table_require_col(pt, points, q[x]->name, &c_se)) ||
             (st = jam_tsv_table_require_col(pt, points, se_name, &c_se)) ||
-            (st = jam_tsv_table_require_col(rt, reals, xname[x], &in->r_x[x])))
+            (st = jam_tsv_table_require_col(rt, reals, q[x]->name, &in->r_x[x])))
             goto done;
     }
-    for (int k = NBASE; k < NMEAS; k++)
-        in->r_x[k] = jam_tsv_table_col(rt, meas_name(k));
+    /* the distances read z and their n_m; the optional columns may be
+     * absent (-1): their fits say so */
+    if ((st = jam_tsv_table_require_col(rt, reals, "z", &in->r_z)))
+        goto done;
+    for (int x = 0; x < nx; x++)
+        if (!required(q[x]))
+            in->r_x[x] = jam_tsv_table_col(rt, meas_name(q[x]));
     if (pt->nrows == 0) {
         st = JAM_FAIL(JAM_ERR_INPUT, "%s: no points", points);
         goto done;
@@ -472,7 +465,9 @@ jam_status jam_extrapolate_write(const char *points, const char *reals,
     jam_extrapolate_input in;
     jam_tsv_writer w = {0};
     double *mus = NULL, *rows = NULL;
-    char *names[NCOL] = {0}, *docs[NCOL] = {0};
+    char *names[MAXCOL] = {0}, *docs[MAXCOL] = {0};
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    const int nx = zero_quantities(q), ncol = 2 + nx * NPERX;
     int nmu = 0;
     jam_status st = jam_extrapolate_input_read(points, reals, &in);
     if (st) return st;
@@ -483,41 +478,42 @@ jam_status jam_extrapolate_write(const char *points, const char *reals,
     docs[0] = strdup("1, friction coefficient");
     names[1] = strdup("n_p");
     docs[1] = strdup("1, pressures available (p_target <= p_max)");
-    for (int x = 0; x < NX; x++)
+    for (int x = 0; x < nx; x++)
         for (int k = 0; k < NPERX; k++) {
             int c = jam_extrapolate_col(x, k);
+            const char *xname = q[x]->name;
             char cname[128];
-            jam_extrapolate_col_name(cname, sizeof cname, xname[x], perx[k].suffix);
+            jam_extrapolate_col_name(cname, sizeof cname, xname, perx[k].suffix);
             names[c] = strdup(cname);
             char fmt[400];
             snprintf(fmt, sizeof fmt, "%s", perx[k].doc);
             /* each doc names X once or twice; the meaning goes with X0 */
-            if (asprintf(&docs[c], fmt, xname[x], k == JAM_EX_S_X0 ? xmeaning[x] : xname[x]) < 0)
+            if (asprintf(&docs[c], fmt, xname, k == JAM_EX_S_X0 ? q[x]->zero_doc : xname) < 0)
                 docs[c] = NULL;
         }
-    for (int c = 0; c < NCOL; c++)
+    for (int c = 0; c < ncol; c++)
         if (!names[c] || !docs[c]) {
             st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
             goto done;
         }
 
     /* Fit first, write after: the reasons (comments) precede the header. */
-    rows = malloc((size_t)nmu * NCOL * sizeof *rows);
+    rows = malloc((size_t)nmu * (size_t)ncol * sizeof *rows);
     if (!rows) {
         st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
         goto done;
     }
     for (int m = 0; m < nmu && !st; m++)
-        st = jam_extrapolate_mu(&in, o, mus[m], &w, rows + (size_t)m * NCOL);
+        st = jam_extrapolate_mu(&in, o, mus[m], &w, rows + (size_t)m * ncol);
     if (!st) {
-        jam_tsv_columns(&w, NCOL, (const char *const *)names, (const char *const *)docs);
-        for (int m = 0; m < nmu; m++) jam_tsv_row(&w, rows + (size_t)m * NCOL);
+        jam_tsv_columns(&w, ncol, (const char *const *)names, (const char *const *)docs);
+        for (int m = 0; m < nmu; m++) jam_tsv_row(&w, rows + (size_t)m * ncol);
         st = jam_tsv_commit(&w);
     }
 
 done:
     if (st && w.tmp) jam_tsv_abort(&w);
-    for (int c = 0; c < NCOL; c++) {
+    for (int c = 0; c < ncol; c++) {
         free(names[c]);
         free(docs[c]);
     }

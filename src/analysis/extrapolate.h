@@ -20,24 +20,28 @@
 
 #include <stddef.h>
 
+#include "quantities.h"
 #include "status.h"
 #include "tsv.h"
 
-/* The extrapolated quantities: four measured per packing, then dml; then
- * n_m by every counting rule of contact_stats.h (n_m_e1e-8 ... n_m_jump)
- * and the distance to the marginal line by each (dml_e1e-8 ... dml_jump,
- * z - 3 - n_m_<rule> per packing), from JAM_EX_RULE_NM and JAM_EX_RULE_DML
- * on.  The rule columns are optional in the realization table (tables made
- * before the rules): without one, its fits are "no data", with the reason;
- * a rule value that is NaN in a converged realization (the jump at mu = 0 or
- * with too few contacts) makes that mu's fit "no data" likewise, where the
- * other quantities refuse a NaN. */
+/* The extrapolated quantities: the zero quantities of quantities.h, in its
+ * order: four measured per packing, then dml; then n_m by every counting
+ * rule of contact_stats.h (n_m_e1e-8 ... n_m_jump) and the distance to the
+ * marginal line by each (dml_e1e-8 ... dml_jump, z - 3 - n_m_<rule> per
+ * packing), from JAM_EX_RULE_NM and JAM_EX_RULE_DML on.  The rule columns
+ * (the optional quantities) are optional in the realization table (tables
+ * made before the rules): without one, its fits are "no data", with the
+ * reason; a rule value that is NaN in a converged realization (the jump at
+ * mu = 0 or with too few contacts) makes that mu's fit "no data" likewise,
+ * where the other quantities refuse a NaN.  The counts and positions here
+ * are those of the shipped table (test_quantities checks them); the table
+ * written has the table's. */
 #define JAM_EXTRAPOLATE_NRULE 6
-#define JAM_EXTRAPOLATE_NMEAS (4 + JAM_EXTRAPOLATE_NRULE)
 #define JAM_EXTRAPOLATE_NX (5 + 2 * JAM_EXTRAPOLATE_NRULE)
 enum { JAM_EX_Z, JAM_EX_NM, JAM_EX_PHIP, JAM_EX_PHIM, JAM_EX_DML, JAM_EX_RULE_NM,
        JAM_EX_RULE_DML = JAM_EX_RULE_NM + JAM_EXTRAPOLATE_NRULE };
-extern const char *const jam_extrapolate_x_name[JAM_EXTRAPOLATE_NX];
+/* The name of quantity X (NULL past the end). */
+const char *jam_extrapolate_x_name(int x);
 
 /* The column of quantity X with suffix SUFFIX ("0", "0_se", "_amp", ...):
  * X SUFFIX, with a '_' between where X ends in a digit and SUFFIX begins
@@ -66,8 +70,9 @@ typedef struct {
     const char *points_path, *reals_path;
     jam_tsv_table pt, rt;
     int p_mu, p_p, p_nreal;                       /* point table columns       */
-    int r_mu, r_p, r_conv, r_x[JAM_EXTRAPOLATE_NMEAS];   /* realization table
-                                                    (-1: a rule column absent) */
+    int r_mu, r_p, r_conv, r_z;                   /* realization table         */
+    int r_x[JAM_QUANTITY_MAX];   /* per quantity, its column (a distance: its
+                                    n_m's; -1: an optional column absent)    */
 } jam_extrapolate_input;
 
 /* Read both tables and find their columns (mu, p_target, n_real and X, X_se

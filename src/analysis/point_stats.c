@@ -12,27 +12,6 @@
 
 #include "contact_stats.h"
 
-const char *const jam_point_stats_x_name[JAM_PS_NX] = {
-    "z", "n_m", "phi_pR", "phi_mR", "rattler_fraction", "pressure",
-    "n_m_e1e-8", "n_m_e1e-6", "n_m_e1e-4", "n_m_e1e-2", "n_m_e3e-2", "n_m_jump"};
-/* the rule columns follow the rules of contact_stats.h one to one */
-_Static_assert(JAM_PS_NX - JAM_PS_X_RULE0 == JAM_CS_NRULE, "one column per counting rule");
-
-const char *const jam_point_stats_x_doc[JAM_PS_NX] = {
-    "1, contact number 2 N_c / N_i",
-    "1, fully mobilised contacts per interacting particle N_m/N_i",
-    "1, packing fraction with rattlers",
-    "1, packing fraction without rattlers",
-    "1, rattler fraction 1 - N_i/N",
-    "E<d>, measured pressure",
-    "1, n_m counting m >= 1 - 1e-8",
-    "1, n_m counting m >= 1 - 1e-6 (the counted rule at the default nm_eps)",
-    "1, n_m counting m >= 1 - 1e-4",
-    "1, n_m counting m >= 1 - 1e-2",
-    "1, n_m counting m >= 1 - 3e-2",
-    "1, n_m by the extrapolated jump of C(m) at m = 1, (z/2) jump (nan if any "
-        "realization's jump is)"};
-
 jam_point_stats_params jam_point_stats_defaults(void)
 {
     jam_point_stats_params p = {.n_boot = JAM_PS_DEFAULT_BOOT, .seed = JAM_PS_DEFAULT_SEED,
@@ -215,7 +194,9 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
     pt->n_inputs = n;
     pt->used = calloc((size_t)n, sizeof *pt->used);
     pt->dropped = calloc((size_t)n, sizeof *pt->dropped);
-    xbuf = malloc((size_t)n * JAM_PS_NX * sizeof *xbuf);
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    pt->nx = jam_quantities(JAM_QT_POINT, q);
+    xbuf = malloc((size_t)n * (size_t)pt->nx * sizeof *xbuf);
     if (!pt->used || !pt->dropped || !xbuf) {
         s = JAM_FAIL(JAM_ERR_NOMEM, "aggregate of %d inputs", n);
         goto done;
@@ -239,12 +220,8 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
             goto done;
         }
         pt->n_real++;
-        double v[JAM_PS_NX] = {st->z, st->n_m, st->phi_pR, st->phi_mR,
-                               st->rattler_fraction, st->pressure};
-        for (int k = 0; k < JAM_CS_NRULE; k++)
-            v[JAM_PS_X_RULE0 + k] = st->n_m_rule[k];
-        for (int j = 0; j < JAM_PS_NX; j++)
-            xbuf[(size_t)j * n + r] = v[j];
+        for (int j = 0; j < pt->nx; j++)
+            xbuf[(size_t)j * n + r] = jam_contact_stats_value(st, q[j]);
         if (pt->mobilisation_defined && (s = add_mobilisation(pt->mhist, st, it[i].path)))
             goto done;
         pt->n_pooled += st->n_c;
@@ -257,10 +234,10 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
         goto done;
     }
     gsl_rng_set(rng, par->seed);
-    const double *xs[JAM_PS_NX];
-    for (int j = 0; j < JAM_PS_NX; j++)
+    const double *xs[JAM_QUANTITY_MAX];
+    for (int j = 0; j < pt->nx; j++)
         xs[j] = xbuf + (size_t)j * n;
-    if ((s = jam_point_stats_summarise(pt->n_real, JAM_PS_NX, xs, par->n_boot, rng, pt->x)) != JAM_OK)
+    if ((s = jam_point_stats_summarise(pt->n_real, pt->nx, xs, par->n_boot, rng, pt->x)) != JAM_OK)
         goto done;
 
     /* Scatter: every network contact of every used packing, or, if capped,

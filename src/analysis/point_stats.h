@@ -12,6 +12,7 @@
 #include <gsl/gsl_histogram.h>
 #include <gsl/gsl_rng.h>
 
+#include "quantities.h"
 #include "status.h"
 
 #define JAM_PS_DEFAULT_BOOT 2000
@@ -27,14 +28,13 @@ typedef struct {
 
 jam_point_stats_params jam_point_stats_defaults(void);
 
-/* The aggregated scalars, in POINT.tsv order: z n_m phi_pR phi_mR
- * rattler_fraction pressure, then n_m by every counting rule of
- * contact_stats.h (n_m_e1e-8 ... n_m_e3e-2, n_m_jump) from index
- * JAM_PS_X_RULE0 on. */
+/* The aggregated scalars: the point quantities of quantities.h, in
+ * POINT.tsv order (z n_m phi_pR phi_mR rattler_fraction pressure, then n_m by
+ * every counting rule of contact_stats.h, n_m_e1e-8 ... n_m_e3e-2, n_m_jump,
+ * from index JAM_PS_X_RULE0 on).  JAM_PS_NX is their number in the shipped
+ * table (test_quantities checks it); a point holds nx of them. */
 #define JAM_PS_X_RULE0 6
 #define JAM_PS_NX (JAM_PS_X_RULE0 + 6)
-extern const char *const jam_point_stats_x_name[JAM_PS_NX];
-extern const char *const jam_point_stats_x_doc[JAM_PS_NX];   /* "unit, meaning" */
 
 typedef struct {
     double mean;   /* over the n values                                     */
@@ -59,7 +59,8 @@ typedef struct {
     char **dropped;           /* n_dropped paths of non-converged inputs    */
     char **used;              /* n_real paths, in the order used            */
     int mobilisation_defined; /* 0 if mu = 0                                */
-    jam_point_stats_summary x[JAM_PS_NX];
+    int nx;                   /* quantities (jam_quantities(JAM_QT_POINT)) */
+    jam_point_stats_summary x[JAM_QUANTITY_MAX];
 
     /* Pooled mobilisation of every network contact of every used packing,
      * on the grid of jam_contact_stats_mhist_alloc(nbins, nm_eps). */

@@ -43,7 +43,7 @@ static void col_name(int k, char *buf, size_t size)
     else if ((k -= N_FIXED) < N_PAR)
         snprintf(buf, size, "a:%s", par_name[k]);
     else if ((k -= N_PAR) < JAM_CS_NCOLS)
-        snprintf(buf, size, "s:%s", jam_contact_stats_col_name[k]);
+        snprintf(buf, size, "s:%s", jam_contact_stats_col_name(k));
     else if ((k -= JAM_CS_NCOLS) < JAM_CS_NDIAG)
         snprintf(buf, size, "d:%s", jam_contact_stats_diag_name[k]);
     else

@@ -36,6 +36,7 @@ static jam_point_stats point(void)
     static char *dropped[1] = {(char *)"/data/p/r01.stats.h5"};
     pt.dropped = dropped;
     pt.mobilisation_defined = 1;
+    pt.nx = JAM_PS_NX;
     for (int j = 0; j < JAM_PS_NX; j++) {
         pt.x[j].mean = 10 + j;
         pt.x[j].se = 0.1 * (j + 1);
@@ -82,9 +83,11 @@ static void test_point_row(void **state)
     assert_close(jam_tsv_table_get(&t, 0, 1), 2e-5, 0);
     assert_close(jam_tsv_table_get(&t, 0, 2), 1, 0);
     assert_close(jam_tsv_table_get(&t, 0, 3), 1, 0);
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    assert_int_equal(jam_quantities(JAM_QT_POINT, q), JAM_PS_NX);
     for (int j = 0; j < JAM_PS_NX; j++) {
         char name[64];
-        snprintf(name, sizeof name, "%s_hi", jam_point_stats_x_name[j]);
+        snprintf(name, sizeof name, "%s_hi", q[j]->name);
         int c = jam_tsv_table_col(&t, name);
         assert_int_equal(c, 7 + 4 * j);
         assert_close(jam_tsv_table_get(&t, 0, c - 3), 10 + j, 0);

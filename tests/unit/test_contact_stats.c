@@ -359,11 +359,11 @@ static void test_counting_rules(void **state)
         snprintf(name, sizeof name, "n_m_%s", jam_contact_stats_rule_name[k]);
         int c = -1;
         for (int j = 0; j < JAM_CS_NCOLS; j++)
-            if (!strcmp(jam_contact_stats_col_name[j], name)) c = j;
+            if (!strcmp(jam_contact_stats_col_name(j), name)) c = j;
         assert_true(c >= 0);
         assert_true(row[c] == st.n_m_rule[k]);
     }
-    assert_string_equal(jam_contact_stats_col_name[JAM_CS_NCOLS - 1], "jump");
+    assert_string_equal(jam_contact_stats_col_name(JAM_CS_NCOLS - 1), "jump");
     assert_true(row[JAM_CS_NCOLS - 1] == st.jump);
     jam_contact_stats_free(&st);
     /* too few contacts in 0.2 <= m <= 0.9 for the line: NaN, with the reason */
@@ -744,7 +744,7 @@ static void test_extract_cli(void **state)
     assert_int_equal(t.nrows, 1);
     assert_int_equal(t.ncols, JAM_CS_NCOLS);
     for (int c = 0; c < JAM_CS_NCOLS; c++)
-        assert_string_equal(t.name[c], jam_contact_stats_col_name[c]);
+        assert_string_equal(t.name[c], jam_contact_stats_col_name(c));
     assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "z")) == 4.0);
     assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "realization")) == 12);
     assert_true(jam_tsv_table_get(&t, 0, jam_tsv_table_col(&t, "mu")) == MU);

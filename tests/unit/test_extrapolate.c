@@ -282,8 +282,8 @@ static void test_counting_rules(void **state)
     assert_int_equal(jam_tsv_table_read(out, &t), JAM_OK);
     assert_int_equal(t.nrows, 2);   /* mu = 0.1, 1 */
     for (int k = 0; k < NRULE; k++) {
-        const char *x = jam_extrapolate_x_name[JAM_EX_RULE_NM + k];
-        const char *d = jam_extrapolate_x_name[JAM_EX_RULE_DML + k];
+        const char *x = jam_extrapolate_x_name(JAM_EX_RULE_NM + k);
+        const char *d = jam_extrapolate_x_name(JAM_EX_RULE_DML + k);
         char c0[64], cd[64], cf[64];
         jam_extrapolate_col_name(c0, sizeof c0, x, "0");
         jam_extrapolate_col_name(cd, sizeof cd, d, "0");
