@@ -110,8 +110,8 @@ static const jam_quantity TABLE[] = {
      .protocol = 10, .protocol_name = "d_jump",
      .protocol_doc = "1, z - 3 - n_m_jump, n_m by the extrapolated jump of C(m) (per packing)"},
 #ifdef JAM_QUANTITIES_TEST_ROWS
-    /* a test build's extra rows (tests/unit/test_quantities.c) */
-    JAM_QUANTITIES_TEST_ROWS
+    /* a test build's extra rows (tests/unit/test_quantity_added.c) */
+#include JAM_QUANTITIES_TEST_ROWS
 #endif
 };
 #define NROWS ((int)(sizeof TABLE / sizeof *TABLE))

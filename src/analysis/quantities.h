@@ -20,7 +20,7 @@
  *
  * A new quantity is one row of the table: its column, its aggregation, its
  * extrapolation and its protocol columns follow (tests/unit/
- * test_quantities.c builds the library's table with one row more and finds
+ * test_quantity_added.c builds the library's table with one row more and finds
  * it in every table).  Where the table is laid out at compile time
  * (JAM_CS_NCOLS and the like), the count there is the shipped table's, and
  * test_quantities checks that it is. */

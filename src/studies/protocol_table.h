@@ -29,11 +29,17 @@
 #include "status.h"
 #include "study.h"
 
-/* the quantities of a packing: d, z, n_m, phi_pR, then d by every
- * counting rule of n_m (contact_stats.h): d_e1e-8 d_e1e-6 d_e1e-4 d_e1e-2
- * d_e3e-2 d_jump = z - 3 - n_m_<rule> (NaN where the realization table has
- * no such column: made before the rules) */
+/* the quantities of a packing: the protocol quantities of
+ * src/analysis/quantities.h, in its order: d, z, n_m, phi_pR, then d by
+ * every counting rule of n_m (contact_stats.h): d_e1e-8 d_e1e-6 d_e1e-4
+ * d_e1e-2 d_e3e-2 d_jump = z - 3 - n_m_<rule> (NaN where the realization
+ * table has no such column: made before the rules).  JAM_PROTOCOL_TABLE_NQ
+ * and the column numbers below are the shipped table's (test_quantities
+ * checks them); jam_protocol_table_nq() is the table's, and its name for
+ * quantity q jam_protocol_table_qname(q). */
 #define JAM_PROTOCOL_TABLE_NQ 10
+int jam_protocol_table_nq(void);
+const char *jam_protocol_table_qname(int q);
 /* A main-table row: N, inv_N, omega0, damp_initial, damp_final, mu,
  * p_target, n_real, n_dropped (JAM_PROTOCOL_TABLE_NFIX columns); then per
  * quantity q its mean and standard error (NFIX + 2q, NFIX + 2q + 1);
@@ -58,8 +64,9 @@ typedef struct {
     double n, omega0, damp_initial, damp_final;   /* its protocol            */
 } jam_protocol_table_scene;
 
-/* The realization columns read (x->v): z n_m phi_pR n_m_e1e-8 n_m_e1e-6
- * n_m_e1e-4 n_m_e1e-2 n_m_e3e-2 n_m_jump. */
+/* The realization columns read (x->v), those the quantities need in their
+ * order (shipped table: z n_m phi_pR n_m_e1e-8 n_m_e1e-6 n_m_e1e-4 n_m_e1e-2
+ * n_m_e3e-2 n_m_jump). */
 #define JAM_PROTOCOL_TABLE_NV 9
 /* Quantity q of a realization read by jam_protocol_table_scene_read:
  * q = 0 d = z - 3 - n_m, 1 z, 2 n_m, 3 phi_pR, 4 ... 9 d_<rule>. */

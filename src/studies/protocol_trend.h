@@ -25,7 +25,10 @@
 
 #include "status.h"
 
-#define JAM_PROTOCOL_TREND_NQ 4   /* d z n_m phi_pR, the order of the table */
+/* The quantities: those of src/analysis/quantities.h marked .trend, by
+ * their protocol-table names (d z n_m phi_pR in the shipped table: the
+ * count here; test_quantities checks it). */
+#define JAM_PROTOCOL_TREND_NQ 4
 
 typedef struct {
     double slope, slope_se, chi2_dof;
