@@ -143,6 +143,129 @@ static jam_status remove_rattlers(const jam_packing *pk, const unsigned char *br
     return JAM_OK;
 }
 
+/* Step 2: the reference mean is over every contact, before any removal,
+ * so that the cut does not depend on which contacts it removes. */
+static void cut_weak(const jam_packing *pk, double weak_cut, unsigned char *broken,
+                     jam_contact_stats *st)
+{
+    int nc = pk->nc;
+    double sum = 0;
+    for (int c = 0; c < nc; c++)
+        sum += pk->fn[c];
+    st->mean_fn_all = nc > 0 ? sum / nc : NAN;
+    double cut = nc > 0 ? weak_cut * st->mean_fn_all : 0;
+    for (int c = 0; c < nc; c++)
+        if (!(pk->fn[c] > 0) || pk->fn[c] < cut) {
+            broken[c] = 1;
+            st->n_weak++;
+        }
+}
+
+/* Steps 4-5: the network of the unbroken contacts between non-rattlers, its
+ * z and packing fractions, and its contacts' arrays (allocated here). */
+static jam_status network(const jam_packing *pk, const unsigned char *broken,
+                          jam_contact_stats *st, const char *name)
+{
+    int n = pk->n, nc = pk->nc;
+    double area = pk->box * pk->box, phi_all = 0, phi_net = 0;
+    for (int i = 0; i < n; i++) {
+        double a = M_PI * pk->r[i] * pk->r[i];
+        phi_all += a;
+        if (!st->rattler[i]) {
+            phi_net += a;
+            st->n_i++;
+        }
+    }
+    st->phi_pR = phi_all / area;
+    st->phi_mR = phi_net / area;
+    st->n_rattlers = n - st->n_i;
+    st->rattler_fraction = 1.0 - (double)st->n_i / n;
+    for (int c = 0; c < nc; c++)
+        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]])
+            st->n_c++;
+    st->z = st->n_i > 0 ? 2.0 * st->n_c / st->n_i : NAN;
+
+    size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
+    st->net_index = malloc(m1 * sizeof *st->net_index);
+    st->m = malloc(m1 * sizeof *st->m);
+    st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
+    st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
+    if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm)
+        return JAM_FAIL(JAM_ERR_NOMEM, "%s: network arrays", nm(name));
+    int k = 0;
+    double sum_net = 0;
+    for (int c = 0; c < nc; c++)
+        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]]) {
+            st->net_index[k++] = c;
+            sum_net += pk->fn[c];
+        }
+    st->mean_fn = st->n_c > 0 ? sum_net / st->n_c : NAN;
+    return JAM_OK;
+}
+
+/* Step 6.  mu = 0: no tangential forces exist, so m is undefined (not 0):
+ * counting such contacts as "mobilised" or "free" would both be wrong. */
+static jam_status mobilisation(const jam_packing *pk, const jam_contact_stats_params *par,
+                               jam_contact_stats *st)
+{
+    st->mobilisation_defined = pk->mu > 0;
+    st->max_m = NAN;
+    for (int k = 0; k < st->n_c; k++) {
+        int c = st->net_index[k];
+        st->fn_norm[k] = pk->fn[c] / st->mean_fn;
+        if (!st->mobilisation_defined) {
+            st->m[k] = NAN;
+            st->ft_mu_norm[k] = NAN;
+            continue;
+        }
+        double m = fabs(pk->ft[c]) / (pk->mu * pk->fn[c]);
+        st->m[k] = m;
+        st->ft_mu_norm[k] = pk->ft[c] / (pk->mu * st->mean_fn);
+        if (k == 0 || m > st->max_m)
+            st->max_m = m;
+        for (int e = 0; e < JAM_CS_NEPS; e++)
+            if (m >= 1.0 - jam_contact_stats_eps[e])
+                st->n_m_count[e]++;
+        if (m >= 1.0 - par->nm_eps)
+            st->n_m_nm++;
+        if (m > 1.0 + OVER_CONE_TOL)
+            st->n_over_cone++;
+    }
+    st->n_m = st->n_i > 0 ? (double)st->n_m_nm / st->n_i : NAN;
+    for (int e = 0; e < JAM_CS_NEPS; e++)
+        st->n_m_rule[e] = st->n_i > 0 ? (double)st->n_m_count[e] / st->n_i : NAN;
+    jam_jump_fit jf;
+    jam_status s = jam_jump_fit_run(st->m, st->n_c, &jf);
+    if (s != JAM_OK)
+        return s;
+    st->jump = jf.jump;
+    snprintf(st->jump_why, sizeof st->jump_why, "%s", jf.why ? jf.why : "");
+    /* (z/2) jump = (N_c/N_i) jump: the jump as contacts per particle */
+    st->n_m_rule[JAM_CS_RULE_JUMP] = st->z / 2 * st->jump;
+    return JAM_OK;
+}
+
+/* Step 7. */
+static void isostaticity(double iso_tol, jam_contact_stats *st)
+{
+    if (st->n_i > 0) {
+        double slack;
+        if (st->mobilisation_defined) {
+            st->iso_bound = 3.0 + st->n_m;
+            slack = 2.0 / st->n_i;
+        } else {
+            st->iso_bound = 4.0;
+            slack = 4.0 / st->n_i;
+        }
+        st->iso_margin = st->z - st->iso_bound;
+        st->iso_ok = st->iso_margin >= -(slack + iso_tol);
+    } else {
+        st->iso_bound = NAN;
+        st->iso_margin = NAN;
+        st->iso_ok = 1;
+    }
+}
+
 jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_stats_params *par,
                           long realization, const char *name,
                           jam_contact_stats *st)
@@ -171,122 +294,19 @@ jam_status jam_contact_stats_analyse(const jam_packing *pk, const jam_contact_st
         jam_contact_stats_free(st);
         return JAM_FAIL(JAM_ERR_NOMEM, "%s: analysis buffers", nm(name));
     }
-
-    /* Step 2: the reference mean is over every contact, before any removal,
-     * so that the cut does not depend on which contacts it removes. */
-    double sum = 0;
-    for (int c = 0; c < nc; c++)
-        sum += pk->fn[c];
-    st->mean_fn_all = nc > 0 ? sum / nc : NAN;
-    double cut = nc > 0 ? par->weak_cut * st->mean_fn_all : 0;
-    for (int c = 0; c < nc; c++)
-        if (!(pk->fn[c] > 0) || pk->fn[c] < cut) {
-            broken[c] = 1;
-            st->n_weak++;
-        }
-
+    cut_weak(pk, par->weak_cut, broken, st);
     /* Step 3. */
     s = remove_rattlers(pk, broken, par->z_min, st->rattler, &st->rattler_rounds);
-    if (s) {
-        free(broken);
-        jam_contact_stats_free(st);
-        return s;
-    }
-
-    /* Steps 4-5. */
-    double area = pk->box * pk->box, phi_all = 0, phi_net = 0;
-    for (int i = 0; i < n; i++) {
-        double a = M_PI * pk->r[i] * pk->r[i];
-        phi_all += a;
-        if (!st->rattler[i]) {
-            phi_net += a;
-            st->n_i++;
-        }
-    }
-    st->phi_pR = phi_all / area;
-    st->phi_mR = phi_net / area;
-    st->n_rattlers = n - st->n_i;
-    st->rattler_fraction = 1.0 - (double)st->n_i / n;
-    for (int c = 0; c < nc; c++)
-        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]])
-            st->n_c++;
-    st->z = st->n_i > 0 ? 2.0 * st->n_c / st->n_i : NAN;
-
-    size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
-    st->net_index = malloc(m1 * sizeof *st->net_index);
-    st->m = malloc(m1 * sizeof *st->m);
-    st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
-    st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
-    if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm) {
-        free(broken);
-        jam_contact_stats_free(st);
-        return JAM_FAIL(JAM_ERR_NOMEM, "%s: network arrays", nm(name));
-    }
-    int k = 0;
-    double sum_net = 0;
-    for (int c = 0; c < nc; c++)
-        if (!broken[c] && !st->rattler[pk->ci[c]] && !st->rattler[pk->cj[c]]) {
-            st->net_index[k++] = c;
-            sum_net += pk->fn[c];
-        }
+    if (!s)
+        s = network(pk, broken, st, name);
     free(broken);
-    st->mean_fn = st->n_c > 0 ? sum_net / st->n_c : NAN;
-
-    /* Step 6.  mu = 0: no tangential forces exist, so m is undefined (not 0):
-     * counting such contacts as "mobilised" or "free" would both be wrong. */
-    st->mobilisation_defined = pk->mu > 0;
-    st->max_m = NAN;
-    for (k = 0; k < st->n_c; k++) {
-        int c = st->net_index[k];
-        st->fn_norm[k] = pk->fn[c] / st->mean_fn;
-        if (!st->mobilisation_defined) {
-            st->m[k] = NAN;
-            st->ft_mu_norm[k] = NAN;
-            continue;
-        }
-        double m = fabs(pk->ft[c]) / (pk->mu * pk->fn[c]);
-        st->m[k] = m;
-        st->ft_mu_norm[k] = pk->ft[c] / (pk->mu * st->mean_fn);
-        if (k == 0 || m > st->max_m)
-            st->max_m = m;
-        for (int e = 0; e < JAM_CS_NEPS; e++)
-            if (m >= 1.0 - jam_contact_stats_eps[e])
-                st->n_m_count[e]++;
-        if (m >= 1.0 - par->nm_eps)
-            st->n_m_nm++;
-        if (m > 1.0 + OVER_CONE_TOL)
-            st->n_over_cone++;
-    }
-    st->n_m = st->n_i > 0 ? (double)st->n_m_nm / st->n_i : NAN;
-    for (int e = 0; e < JAM_CS_NEPS; e++)
-        st->n_m_rule[e] = st->n_i > 0 ? (double)st->n_m_count[e] / st->n_i : NAN;
-    jam_jump_fit jf;
-    if ((s = jam_jump_fit_run(st->m, st->n_c, &jf)) != JAM_OK) {
+    if (!s)
+        s = mobilisation(pk, par, st);
+    if (s) {
         jam_contact_stats_free(st);
         return s;
     }
-    st->jump = jf.jump;
-    snprintf(st->jump_why, sizeof st->jump_why, "%s", jf.why ? jf.why : "");
-    /* (z/2) jump = (N_c/N_i) jump: the jump as contacts per particle */
-    st->n_m_rule[JAM_CS_RULE_JUMP] = st->z / 2 * st->jump;
-
-    /* Step 7. */
-    if (st->n_i > 0) {
-        double slack;
-        if (st->mobilisation_defined) {
-            st->iso_bound = 3.0 + st->n_m;
-            slack = 2.0 / st->n_i;
-        } else {
-            st->iso_bound = 4.0;
-            slack = 4.0 / st->n_i;
-        }
-        st->iso_margin = st->z - st->iso_bound;
-        st->iso_ok = st->iso_margin >= -(slack + par->iso_tol);
-    } else {
-        st->iso_bound = NAN;
-        st->iso_margin = NAN;
-        st->iso_ok = 1;
-    }
+    isostaticity(par->iso_tol, st);
     return JAM_OK;
 }
 
@@ -552,14 +572,11 @@ done:
     return s;
 }
 
-static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
+/* The root attributes: the format and the analysis parameters. */
+static jam_status read_params(hid_t f, const char *path, jam_contact_stats *st)
 {
     jam_status s = JAM_OK;
-    hid_t sc = -1, diag = -1;
-    int *ratt = NULL;
-    double row[JAM_QUANTITY_MAX], dv[JAM_CS_NDIAG];
     long v;
-
     TRY(jam_h5_check_format(f, path, JAM_STATS_FORMAT, JAM_STATS_VERSION));
     TRY(jam_h5_get_attr_dbl(f, "weak_cut", &st->par.weak_cut));
     TRY(jam_h5_get_attr_int(f, "z_min", &v));
@@ -568,21 +585,19 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     TRY(jam_h5_get_attr_dbl(f, "iso_tol", &st->par.iso_tol));
     TRY(jam_h5_get_attr_int(f, "mobilisation_defined", &v));
     st->mobilisation_defined = (int)v;
+done:
+    return s;
+}
 
-    sc = H5Gopen2(f, "scalars", H5P_DEFAULT);
-    if (sc < 0) {
-        s = JAM_FAIL(JAM_ERR_INPUT, "group /scalars missing");
-        goto done;
-    }
-    for (int k = 0; k < jam_contact_stats_ncols(); k++)
-        TRY(read_scalar(f, jam_contact_stats_col_name(k), &row[k]));
-    TRY(jam_contact_stats_set_row(st, row));
-
-    diag = H5Gopen2(f, "diagnostics", H5P_DEFAULT);
-    if (diag < 0) {
-        s = JAM_FAIL(JAM_ERR_INPUT, "group /diagnostics missing");
-        goto done;
-    }
+/* /diagnostics: its attributes, integer ones first, then the jump's reason. */
+static jam_status read_diagnostics(hid_t f, jam_contact_stats *st)
+{
+    jam_status s = JAM_OK;
+    double dv[JAM_CS_NDIAG];
+    long v;
+    hid_t diag = H5Gopen2(f, "diagnostics", H5P_DEFAULT);
+    if (diag < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "group /diagnostics missing");
     for (int k = 0; k < JAM_CS_NDIAG; k++) {
         if (k < JAM_CS_NDIAG_INT) {
             TRY(jam_h5_get_attr_int(diag, jam_contact_stats_diag_name[k], &v));
@@ -593,19 +608,22 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
     }
     jam_contact_stats_set_diag(st, dv);
     TRY(jam_h5_get_attr_str(diag, JAM_CS_DIAG_JUMP_REASON, st->jump_why, sizeof st->jump_why));
-    if (H5Lexists(f, "network", H5P_DEFAULT) > 0 &&
-        H5Lexists(f, "/network/m_count", H5P_DEFAULT) > 0) {
-        s = read_summary(f, st);
-        goto done;
-    }
+done:
+    H5Gclose(diag);
+    return s;
+}
 
+/* The full form's arrays: every network contact, every particle's flag. */
+static jam_status read_contacts(hid_t f, jam_contact_stats *st)
+{
+    jam_status s = JAM_OK;
     size_t m1 = (size_t)(st->n_c > 0 ? st->n_c : 1);
     st->net_index = malloc(m1 * sizeof *st->net_index);
     st->m = malloc(m1 * sizeof *st->m);
     st->fn_norm = malloc(m1 * sizeof *st->fn_norm);
     st->ft_mu_norm = malloc(m1 * sizeof *st->ft_mu_norm);
     st->rattler = malloc((size_t)st->n);
-    ratt = malloc((size_t)st->n * sizeof *ratt);
+    int *ratt = malloc((size_t)st->n * sizeof *ratt);
     if (!st->net_index || !st->m || !st->fn_norm || !st->ft_mu_norm || !st->rattler ||
         !ratt) {
         s = JAM_FAIL(JAM_ERR_NOMEM, "stats arrays");
@@ -623,17 +641,32 @@ static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
         st->rattler[i] = ratt[i] != 0;
         nr += st->rattler[i];
     }
-    if (nr != st->n_rattlers) {
+    if (nr != st->n_rattlers)
         s = JAM_FAIL(JAM_ERR_INPUT, "/particles/rattler flags %d rattlers, scalars say %d",
                      nr, st->n_rattlers);
-        goto done;
-    }
 done:
     free(ratt);
-    if (sc >= 0)
-        H5Gclose(sc);
-    if (diag >= 0)
-        H5Gclose(diag);
+    return s;
+}
+
+static jam_status read_body(hid_t f, const char *path, jam_contact_stats *st)
+{
+    jam_status s = JAM_OK;
+    double row[JAM_QUANTITY_MAX];
+    TRY(read_params(f, path, st));
+    hid_t sc = H5Gopen2(f, "scalars", H5P_DEFAULT);
+    if (sc < 0)
+        return JAM_FAIL(JAM_ERR_INPUT, "group /scalars missing");
+    H5Gclose(sc);
+    for (int k = 0; k < jam_contact_stats_ncols(); k++)
+        TRY(read_scalar(f, jam_contact_stats_col_name(k), &row[k]));
+    TRY(jam_contact_stats_set_row(st, row));
+    TRY(read_diagnostics(f, st));
+    if (H5Lexists(f, "network", H5P_DEFAULT) > 0 &&
+        H5Lexists(f, "/network/m_count", H5P_DEFAULT) > 0)
+        return read_summary(f, st);
+    return read_contacts(f, st);
+done:
     return s;
 }
 

@@ -150,6 +150,108 @@ static jam_status add_mobilisation(gsl_histogram *h, const jam_contact_stats *st
 
 static char *dup_or_null(const char *s) { return s ? strdup(s) : NULL; }
 
+/* Read the N inputs into IT (*NREAD of them read, to be freed), check that
+ * they agree, and sort them by (realization, path). */
+static jam_status read_inputs(int n, const char *const *paths, item *it, int *nread)
+{
+    jam_status s;
+    for (int i = 0; i < n; i++) {
+        it[i].path = paths[i];
+        if ((s = jam_contact_stats_read(paths[i], &it[i].st)) != JAM_OK)
+            return s;
+        (*nread)++;
+        if (i > 0 && (s = check_same(&it[0], &it[i])) != JAM_OK)
+            return s;
+    }
+    qsort(it, (size_t)n, sizeof *it, cmp_item);
+    /* The same realization twice means the same packing counted twice (a
+     * repeated argument, or two runs of one seed): refuse rather than bias. */
+    for (int i = 1; i < n; i++)
+        if (it[i].st.realization >= 0 && it[i].st.realization == it[i - 1].st.realization)
+            return JAM_FAIL(JAM_ERR_INPUT, "%s: realization %ld also in %s",
+                            it[i].path, it[i].st.realization, it[i - 1].path);
+    return JAM_OK;
+}
+
+/* The converged inputs' quantities Q into XBUF (quantity j of used
+ * realization r at j n + r) and their mobilisations into the pooled
+ * histogram; the others named as dropped. */
+static jam_status pool(const item *it, int n, const jam_quantity *const *q, double *xbuf,
+                       jam_point_stats *pt)
+{
+    jam_status s;
+    for (int i = 0; i < n; i++) {
+        const jam_contact_stats *st = &it[i].st;
+        if (!st->converged) {
+            if (!(pt->dropped[pt->n_dropped] = dup_or_null(it[i].path)))
+                return JAM_FAIL(JAM_ERR_NOMEM, "names");
+            pt->n_dropped++;
+            continue;
+        }
+        int r = pt->n_real;
+        if (!(pt->used[r] = dup_or_null(it[i].path)))
+            return JAM_FAIL(JAM_ERR_NOMEM, "names");
+        pt->n_real++;
+        for (int j = 0; j < pt->nx; j++)
+            xbuf[(size_t)j * n + r] = jam_contact_stats_value(st, q[j]);
+        if (pt->mobilisation_defined && (s = add_mobilisation(pt->mhist, st, it[i].path)))
+            return s;
+        pt->n_pooled += st->n_c;
+        pt->n_m_pooled += st->n_m_nm;
+    }
+    return JAM_OK;
+}
+
+/* The summaries of the pooled quantities (XBUF as pool() fills it). */
+static jam_status summarise_pooled(int n, const double *xbuf, const jam_point_stats_params *par,
+                                   jam_point_stats *pt)
+{
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!rng)
+        return JAM_FAIL(JAM_ERR_NOMEM, "random number generator");
+    gsl_rng_set(rng, par->seed);
+    const double *xs[JAM_QUANTITY_MAX];
+    for (int j = 0; j < pt->nx; j++)
+        xs[j] = xbuf + (size_t)j * n;
+    jam_status s = jam_point_stats_summarise(pt->n_real, pt->nx, xs, par->n_boot, rng, pt->x);
+    gsl_rng_free(rng);
+    return s;
+}
+
+/* Scatter: every network contact of every used packing, or, if capped,
+ * an evenly strided subset (deterministic, spread over all packings). */
+/* (a statistics file restored from a ledger carries no samples unless
+ * a figure uses its point: src/studies/ledger.h) */
+static jam_status sample_scatter(const item *it, int n, long scatter_max, jam_point_stats *pt)
+{
+    pt->scatter_total = 0;
+    for (int i = 0; i < n; i++)
+        if (it[i].st.converged && it[i].st.fn_norm)
+            pt->scatter_total += it[i].st.n_c;
+    pt->n_scatter = pt->scatter_total;
+    if (scatter_max > 0 && pt->n_scatter > scatter_max)
+        pt->n_scatter = scatter_max;
+    size_t m1 = (size_t)(pt->n_scatter > 0 ? pt->n_scatter : 1);
+    pt->sc_fn = malloc(m1 * sizeof *pt->sc_fn);
+    pt->sc_ft = malloc(m1 * sizeof *pt->sc_ft);
+    if (!pt->sc_fn || !pt->sc_ft)
+        return JAM_FAIL(JAM_ERR_NOMEM, "%ld scatter samples", pt->n_scatter);
+    long g = 0, next = 0, k = 0;   /* g: pooled index, k: samples taken */
+    for (int i = 0; i < n && k < pt->n_scatter; i++) {
+        const jam_contact_stats *st = &it[i].st;
+        if (!st->converged || !st->fn_norm)
+            continue;
+        for (int c = 0; c < st->n_c && k < pt->n_scatter; c++, g++)
+            if (g == next) {
+                pt->sc_fn[k] = st->fn_norm[c];
+                pt->sc_ft[k] = st->ft_mu_norm[c];
+                k++;
+                next = (long)((long long)k * pt->scatter_total / pt->n_scatter);
+            }
+    }
+    return JAM_OK;
+}
+
 jam_status jam_point_stats_aggregate(int n, const char *const *paths,
                             const jam_point_stats_params *par, jam_point_stats *pt)
 {
@@ -159,31 +261,14 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
     if (par->n_boot < 1 || par->scatter_max < 0)
         return JAM_FAIL(JAM_ERR_USAGE, "bootstrap replicates %d (need >= 1), "
                         "scatter cap %ld (need >= 0)", par->n_boot, par->scatter_max);
-    jam_status s = JAM_OK;
     item *it = calloc((size_t)n, sizeof *it);
     double *xbuf = NULL;
-    gsl_rng *rng = NULL;
     int nread = 0;
     if (!it)
         return JAM_FAIL(JAM_ERR_NOMEM, "aggregate of %d inputs", n);
-
-    for (int i = 0; i < n; i++) {
-        it[i].path = paths[i];
-        if ((s = jam_contact_stats_read(paths[i], &it[i].st)) != JAM_OK)
-            goto done;
-        nread++;
-        if (i > 0 && (s = check_same(&it[0], &it[i])) != JAM_OK)
-            goto done;
-    }
-    qsort(it, (size_t)n, sizeof *it, cmp_item);
-    /* The same realization twice means the same packing counted twice (a
-     * repeated argument, or two runs of one seed): refuse rather than bias. */
-    for (int i = 1; i < n; i++)
-        if (it[i].st.realization >= 0 && it[i].st.realization == it[i - 1].st.realization) {
-            s = JAM_FAIL(JAM_ERR_INPUT, "%s: realization %ld also in %s",
-                         it[i].path, it[i].st.realization, it[i - 1].path);
-            goto done;
-        }
+    jam_status s = read_inputs(n, paths, it, &nread);
+    if (s)
+        goto done;
 
     pt->mu = it[0].st.mu;
     pt->p_target = it[0].st.p_target;
@@ -201,79 +286,11 @@ jam_status jam_point_stats_aggregate(int n, const char *const *paths,
         s = JAM_FAIL(JAM_ERR_NOMEM, "aggregate of %d inputs", n);
         goto done;
     }
-    if ((s = jam_contact_stats_mhist_alloc(par->nbins, pt->nm_eps, &pt->mhist)) != JAM_OK)
+    if ((s = jam_contact_stats_mhist_alloc(par->nbins, pt->nm_eps, &pt->mhist)) ||
+        (s = pool(it, n, q, xbuf, pt)) || (s = summarise_pooled(n, xbuf, par, pt)))
         goto done;
-
-    for (int i = 0; i < n; i++) {
-        const jam_contact_stats *st = &it[i].st;
-        if (!st->converged) {
-            if (!(pt->dropped[pt->n_dropped] = dup_or_null(it[i].path))) {
-                s = JAM_FAIL(JAM_ERR_NOMEM, "names");
-                goto done;
-            }
-            pt->n_dropped++;
-            continue;
-        }
-        int r = pt->n_real;
-        if (!(pt->used[r] = dup_or_null(it[i].path))) {
-            s = JAM_FAIL(JAM_ERR_NOMEM, "names");
-            goto done;
-        }
-        pt->n_real++;
-        for (int j = 0; j < pt->nx; j++)
-            xbuf[(size_t)j * n + r] = jam_contact_stats_value(st, q[j]);
-        if (pt->mobilisation_defined && (s = add_mobilisation(pt->mhist, st, it[i].path)))
-            goto done;
-        pt->n_pooled += st->n_c;
-        pt->n_m_pooled += st->n_m_nm;
-    }
-
-    rng = gsl_rng_alloc(gsl_rng_mt19937);
-    if (!rng) {
-        s = JAM_FAIL(JAM_ERR_NOMEM, "random number generator");
-        goto done;
-    }
-    gsl_rng_set(rng, par->seed);
-    const double *xs[JAM_QUANTITY_MAX];
-    for (int j = 0; j < pt->nx; j++)
-        xs[j] = xbuf + (size_t)j * n;
-    if ((s = jam_point_stats_summarise(pt->n_real, pt->nx, xs, par->n_boot, rng, pt->x)) != JAM_OK)
-        goto done;
-
-    /* Scatter: every network contact of every used packing, or, if capped,
-     * an evenly strided subset (deterministic, spread over all packings). */
-    /* (a statistics file restored from a ledger carries no samples unless
-     * a figure uses its point: src/studies/ledger.h) */
-    pt->scatter_total = 0;
-    for (int i = 0; i < n; i++)
-        if (it[i].st.converged && it[i].st.fn_norm)
-            pt->scatter_total += it[i].st.n_c;
-    pt->n_scatter = pt->scatter_total;
-    if (par->scatter_max > 0 && pt->n_scatter > par->scatter_max)
-        pt->n_scatter = par->scatter_max;
-    size_t m1 = (size_t)(pt->n_scatter > 0 ? pt->n_scatter : 1);
-    pt->sc_fn = malloc(m1 * sizeof *pt->sc_fn);
-    pt->sc_ft = malloc(m1 * sizeof *pt->sc_ft);
-    if (!pt->sc_fn || !pt->sc_ft) {
-        s = JAM_FAIL(JAM_ERR_NOMEM, "%ld scatter samples", pt->n_scatter);
-        goto done;
-    }
-    long g = 0, next = 0, k = 0;   /* g: pooled index, k: samples taken */
-    for (int i = 0; i < n && k < pt->n_scatter; i++) {
-        const jam_contact_stats *st = &it[i].st;
-        if (!st->converged || !st->fn_norm)
-            continue;
-        for (int c = 0; c < st->n_c && k < pt->n_scatter; c++, g++)
-            if (g == next) {
-                pt->sc_fn[k] = st->fn_norm[c];
-                pt->sc_ft[k] = st->ft_mu_norm[c];
-                k++;
-                next = (long)((long long)k * pt->scatter_total / pt->n_scatter);
-            }
-    }
+    s = sample_scatter(it, n, par->scatter_max, pt);
 done:
-    if (rng)
-        gsl_rng_free(rng);
     free(xbuf);
     for (int i = 0; i < nread; i++)
         jam_contact_stats_free(&it[i].st);
