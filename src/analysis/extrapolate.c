@@ -73,6 +73,11 @@ static const struct { const char *suffix, *doc; } perx[JAM_EX_NPERX] = {
 /* room for the columns of every quantity */
 #define MAXCOL (2 + JAM_QUANTITY_MAX * NPERX)
 
+const char *jam_extrapolate_suffix(int s)
+{
+    return s >= 0 && s < NPERX ? perx[s].suffix : NULL;
+}
+
 jam_extrapolate_params jam_extrapolate_defaults(void)
 {
     jam_extrapolate_params p = {0, 0, JAM_P0_DEFAULT_BOOT, JAM_EXTRAPOLATE_DEFAULT_SEED, INFINITY};

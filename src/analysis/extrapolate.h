@@ -112,6 +112,9 @@ enum { JAM_EX_S_X0, JAM_EX_S_SE, JAM_EX_S_SE_FIT, JAM_EX_S_SE_BOOT, JAM_EX_S_AMP
        JAM_EX_S_AMP_SE, JAM_EX_S_BETA, JAM_EX_S_NP, JAM_EX_S_PHI, JAM_EX_S_DOF, JAM_EX_S_LOF,
        JAM_EX_S_FIT, JAM_EX_S_BFREE, JAM_EX_S_BFREE_SE, JAM_EX_NPERX };
 #define JAM_EXTRAPOLATE_NCOL (2 + JAM_EXTRAPOLATE_NX * JAM_EX_NPERX)
+/* The column suffix of S ("0", "0_se", ..., "_beta_free_se"; NULL past the
+ * end): quantity X's column is jam_extrapolate_col_name(X, suffix). */
+const char *jam_extrapolate_suffix(int s);
 /* Column of quantity x, suffix s, in a row. */
 static inline int jam_extrapolate_col(int x, int s) { return 2 + x * JAM_EX_NPERX + s; }
 

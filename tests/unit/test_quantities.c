@@ -4,14 +4,18 @@
  * 1, 2, ... without a gap or a repeat, a doc wherever a quantity appears,
  * each distance measured from an n_m the realization table has, and the
  * counts and positions of contact_stats.h, point_stats.h, extrapolate.h,
- * protocol_table.h and protocol_trend.h those of the table.  (That a row
- * added to the table reaches every table: test_quantity_added.c.) */
+ * protocol_table.h and protocol_trend.h those of the table; the columns
+ * the figures ask of points.tsv and zero.tsv, and the cost table's, are the
+ * table's.  (That a row added to the table reaches every table:
+ * test_quantity_added.c.) */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <dirent.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "contact_stats.h"
@@ -20,6 +24,7 @@
 #include "protocol_table.h"
 #include "protocol_trend.h"
 #include "quantities.h"
+#include "study_table.h"
 
 static void test_names_once(void **state)
 {
@@ -129,6 +134,102 @@ static void test_layouts(void **state)
         assert_string_equal(jam_quantity_protocol_name(q[k]), trend[k]);
 }
 
+/* NAME is a column of points.tsv: mu p_target n_real n_dropped, then
+ * X X_se X_lo X_hi of each point quantity. */
+static int is_point_column(const char *name)
+{
+    static const char *const fixed[] = {"mu", "p_target", "n_real", "n_dropped"};
+    static const char *const suffix[] = {"", "_se", "_lo", "_hi"};
+    for (size_t k = 0; k < sizeof fixed / sizeof *fixed; k++)
+        if (!strcmp(name, fixed[k])) return 1;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int n = jam_quantities(JAM_QT_POINT, q);
+    for (int k = 0; k < n; k++)
+        for (size_t m = 0; m < sizeof suffix / sizeof *suffix; m++) {
+            char col[96];
+            snprintf(col, sizeof col, "%s%s", q[k]->name, suffix[m]);
+            if (!strcmp(name, col)) return 1;
+        }
+    return 0;
+}
+
+/* NAME is a column of zero.tsv: mu n_p, then each zero quantity's fit. */
+static int is_zero_column(const char *name)
+{
+    if (!strcmp(name, "mu") || !strcmp(name, "n_p")) return 1;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int n = jam_quantities(JAM_QT_ZERO, q);
+    for (int k = 0; k < n; k++)
+        for (int s = 0; s < JAM_EX_NPERX; s++) {
+            char col[128];
+            jam_extrapolate_col_name(col, sizeof col, q[k]->name, jam_extrapolate_suffix(s));
+            if (!strcmp(name, col)) return 1;
+        }
+    return 0;
+}
+
+/* The figures read the scene tables by header name (figures/header.gp
+ * stops a figure naming a missing column): every column a figure requires
+ * of points.tsv (POINTS) or zero.tsv (ZERO) is one the quantity table
+ * gives them.  Run from the repository root, as the tests are. */
+static void test_figure_columns(void **state)
+{
+    (void)state;
+    DIR *d = opendir("figures");
+    if (!d) skip();
+    struct dirent *e;
+    int checked = 0;
+    while ((e = readdir(d))) {
+        size_t len = strlen(e->d_name);
+        if (len < 4 || strcmp(e->d_name + len - 3, ".gp")) continue;
+        char path[512], line[2048];
+        snprintf(path, sizeof path, "figures/%s", e->d_name);
+        FILE *f = fopen(path, "r");
+        assert_non_null(f);
+        while (fgets(line, sizeof line, f)) {
+            const char *call = strstr(line, "\"header.gp\" ");
+            if (!call) continue;
+            call += strlen("\"header.gp\" ");
+            int points = !strncmp(call, "POINTS \"", 8), zero = !strncmp(call, "ZERO \"", 6);
+            if (!points && !zero) continue;   /* another table (fig4's MUSCALE) */
+            char *list = strchr(call, '"') + 1, *end = strchr(list, '"');
+            assert_non_null(end);
+            *end = '\0';
+            for (char *w = strtok(list, " "); w; w = strtok(NULL, " ")) {
+                if (points ? !is_point_column(w) : !is_zero_column(w))
+                    fail_msg("%s asks %s for column %s, which the quantity table does not give",
+                             path, points ? "points.tsv" : "zero.tsv", w);
+                checked++;
+            }
+        }
+        fclose(f);
+    }
+    closedir(d);
+    assert_true(checked >= 20);   /* fig1, fig3, fig4 ask for that many */
+}
+
+/* The cost table (study_table.h) spells its quantities in its header: they
+ * are the protocol tables' quantities with a required column of their own
+ * (z n_m phi_pR), each as X X_se and dX dX_se. */
+static void test_cost_table_columns(void **state)
+{
+    (void)state;
+    const jam_quantity *q[JAM_QUANTITY_MAX];
+    int n = jam_quantities(JAM_QT_PROTOCOL, q), found = 0;
+    for (int k = 0; k < n; k++) {
+        if (q[k]->optional || q[k]->kind == JAM_Q_DISTANCE) continue;
+        char want[2][80];
+        snprintf(want[0], sizeof want[0], "\t%s\t%s_se\t", q[k]->name, q[k]->name);
+        snprintf(want[1], sizeof want[1], "\td%s\td%s_se", q[k]->name, q[k]->name);
+        for (int m = 0; m < 2; m++)
+            if (!strstr(jam_study_table_cost_header, want[m]))
+                fail_msg("the cost header has no '%s'", want[m]);
+        assert_string_equal(jam_study_table_cols[found], q[k]->name);
+        found++;
+    }
+    assert_int_equal(found, 3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -137,6 +238,8 @@ int main(void)
         cmocka_unit_test(test_docs),
         cmocka_unit_test(test_distances),
         cmocka_unit_test(test_layouts),
+        cmocka_unit_test(test_figure_columns),
+        cmocka_unit_test(test_cost_table_columns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
