@@ -21,9 +21,14 @@
      .point = 7 + (k), .point_doc = "1, n_m counting m >= 1 - " eps extra,            \
      .zero = 6 + (k), .beta_hertz = THIRD, .zero_doc = "n_m counting m >= 1 - " eps}
 #define COUNTED " (the counted rule at the default nm_eps)"
+/* The count N_m of network contacts with m >= 1 - EPS (contact_stats.h's
+ * tolerance POS). */
 #define COUNT(eps, pos)                                                            \
     {.name = "N_m_" eps, .kind = JAM_Q_COUNT, .at = AT(n_m_count[pos]),             \
      .doc = "1, network contacts with m >= 1 - " eps " (0 if mu = 0)"}
+/* The distance to the marginal line by counting rule RULE (index POS):
+ * z - 3 - n_m_RULE per packing, "d_RULE" in the protocol tables; PDOC ends
+ * its doc there. */
 #define DISTANCE(rule, pos, pdoc)                                                  \
     {.name = "dml_" rule, .kind = JAM_Q_DISTANCE, .of = "n_m_" rule, .optional = 1,  \
      .zero = 12 + (pos), .beta_hertz = THIRD, .zero_doc = "z - 3 - n_m_" rule ", per packing", \
