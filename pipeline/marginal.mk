@@ -10,9 +10,13 @@
 #   confirm  N = 1000, the paper's six pressures, mu = 0.1: the default
 #            and the literal protocol (MARGINAL_CONFIRM), each with its own
 #            p -> 0 limit (zero.tsv), paired with marginal_n1000_default
-#   size     (MARGINAL_SIZE=1) N = 2000 and 4000, mu = 0.1, p = 2e-5, 16
-#            realizations, default and literal, paired by N with
-#            marginal_n<N>_default
+#   size     (MARGINAL_SIZE=1, or the goal marginal-size) N = 2000 and
+#            4000, mu = 0.1, p = 2e-5, 16 realizations, default and literal,
+#            paired by N with marginal_n<N>_default; `make marginal-size`
+#            makes only these: marginal_size.tsv (their pair rows),
+#            marginal_size_realizations.tsv (n_m per packing,
+#            pipeline/marginal_size.sh) and the histograms of n_m per
+#            realization (figures/marginal_size.gp)
 # -> $(DATA)/marginal/<scene>.tsv: jam_protocol_table of the scene against its
 #    reference (the reference's rows first, then the scene's, with the paired
 #    differences), <scene>_zero.tsv for the confirm scenes;
@@ -27,6 +31,9 @@ MARGINAL_SCREEN    := marginal_rescale0 marginal_dash marginal_accel marginal_da
                       marginal_literal marginal_literal_z0p5
 MARGINAL_CONFIRM_REF := marginal_n1000_default
 MARGINAL_CONFIRM   := marginal_n1000_literal
+ifneq ($(filter marginal-size publish-marginal-size,$(MAKECMDGOALS)),)
+  MARGINAL_SIZE := 1
+endif
 MARGINAL_SIZE_N    := $(if $(filter 1,$(MARGINAL_SIZE)),2000 4000)
 # every scene once, each reference before its variants, in the order the
 # sub-makes run in: what the decision needs first (the default and the
@@ -105,6 +112,27 @@ $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.con
 	pipeline/cone_summary.sh $@ $(filter %.cone.tsv,$^)
 .PHONY: marginal-cone
 marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
+
+# make marginal-size: the size series alone (its four scenes, not the screen)
+MARGINAL_SIZE_SCENES := $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_default marginal_n$(n)_literal)
+MARGINAL_SIZE_PAIRS  := $(foreach n,$(MARGINAL_SIZE_N),$(MARGINAL_DIR)/marginal_n$(n)_literal.tsv)
+MARGINAL_SIZE_BIN    ?= 0.01
+$(MARGINAL_DIR)/marginal_size.tsv: $(MARGINAL_SIZE_PAIRS) pipeline/marginal_table.sh
+	pipeline/marginal_table.sh $@ $(MARGINAL_SIZE_PAIRS)
+$(MARGINAL_DIR)/marginal_size_realizations.tsv: $(call pzero,$(MARGINAL_SIZE_SCENES)) pipeline/marginal_size.sh | $(MARGINAL_DIR)
+	pipeline/marginal_size.sh $@ $(call pdirs,$(MARGINAL_SIZE_SCENES))
+$(MARGINAL_DIR)/marginal_size.pdf $(MARGINAL_DIR)/marginal_size.png &: figures/marginal_size.gp figures/common.gp \
+    $(MARGINAL_DIR)/marginal_size_realizations.tsv
+	pipeline/run_step.sh $(MARGINAL_DIR)/events.jsonl gnuplot $(MARGINAL_DIR)/marginal_size.pdf -- \
+	  gnuplot -c $< $(MARGINAL_DIR)/marginal_size $(MARGINAL_DIR)/marginal_size_realizations.tsv \
+	  "$(MARGINAL_SIZE_SCENES)" $(MARGINAL_SIZE_BIN)
+MARGINAL_SIZE_OUTPUTS := $(addprefix $(MARGINAL_DIR)/,marginal_size.tsv marginal_size_realizations.tsv \
+                           marginal_size.pdf marginal_size.png)
+.PHONY: marginal-size publish-marginal-size
+marginal-size: $(MARGINAL_SIZE_OUTPUTS)
+publish-marginal-size: $(MARGINAL_SIZE_OUTPUTS)
+	pipeline/publish_study.sh results/marginal_size $(MARGINAL_SIZE_OUTPUTS) -- \
+	  make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal-size
 
 .PHONY: publish-marginal
 # (the pair tables are in marginal.tsv, row for row: not published twice)

@@ -14,10 +14,13 @@
 #           stage, the contacts on the cone at its start and end, those
 #           within 1% at its end, the largest loss in one trace interval, the
 #           share of the 5 largest losses
+#   spread  marginal_size_realizations.tsv (pipeline/marginal_size.sh): per
+#           scene the converged packings and the range (least – most) of
+#           n_m per packing under the counted rule and by the jump
 # Exit: 0 ok, 2 usage, 3 a column missing.
 set -euo pipefail
-case "${1:-}" in screen|rules|zero|cone) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
-    || { echo "usage: marginal_docs.sh screen|rules|zero|cone TABLE.tsv" >&2; exit 2; }
+case "${1:-}" in screen|rules|zero|cone|spread) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
+    || { echo "usage: marginal_docs.sh screen|rules|zero|cone|spread TABLE.tsv" >&2; exit 2; }
 awk -F'\t' -v kind="$1" -v file="$2" -v tool=marginal_docs.sh \
     -f pipeline/docs_fmt.awk -f /dev/fd/3 "$2" 3<<'AWK'
 function name(s) { sub(/^marginal_/, "", s); return s }
@@ -33,6 +36,10 @@ function both(x, se, dx, dse) { return pm(x, se, "%.3f") " (" dpm(dx, dse, "%.3f
         need("scene mu p_target d_e1e-6 d_e1e-6_se dd_e1e-6 dd_e1e-6_se d_e1e-4 d_e1e-4_se dd_e1e-4 dd_e1e-4_se d_e1e-2 d_e1e-2_se dd_e1e-2 dd_e1e-2_se d_jump d_jump_se dd_jump dd_jump_se")
         print "| scene | μ | p | d, ε = 10⁻⁶ (counted) | d, ε = 10⁻⁴ | d, ε = 10⁻² | d, jump of C(m) |"
         print "|---|---|---|---|---|---|---|"
+    } else if (kind == "spread") {
+        need("scene N converged n_m_e1e-6 n_m_jump")
+        print "| scene | N | packings | n_m per packing, ε = 10⁻⁶ (counted): least – most | by the jump of C(m): least – most |"
+        print "|---|---|---|---|---|"
     } else if (kind == "cone") {
         need("trace stage steps on_start on_end near_end max_loss top5_share")
         print "| run | stage | steps | on the cone at its start | at its end | within 1% at its end | largest loss | share of the 5 largest |"
@@ -56,6 +63,22 @@ kind == "rules" {
         both(v("d_e1e-4"), v("d_e1e-4_se"), v("dd_e1e-4"), v("dd_e1e-4_se")),
         both(v("d_e1e-2"), v("d_e1e-2_se"), v("dd_e1e-2"), v("dd_e1e-2_se")),
         both(v("d_jump"), v("d_jump_se"), v("dd_jump"), v("dd_jump_se"))
+}
+function range(s, lo, hi) { return (s in lo) ? sprintf("%.3f – %.3f", lo[s], hi[s]) : "—" }
+function widen(s, x, lo, hi) {   # the range lo[s]..hi[s] widened to hold x ("nan": left as it is)
+    if (x == "nan") return
+    if (!(s in lo) || x + 0 < lo[s]) lo[s] = x + 0
+    if (!(s in hi) || x + 0 > hi[s]) hi[s] = x + 0
+}
+kind == "spread" && v("converged") == 1 {
+    s = v("scene")
+    if (!(s in np)) { order[++ns] = s; nof[s] = v("N") }
+    np[s]++
+    widen(s, v("n_m_e1e-6"), lo, hi); widen(s, v("n_m_jump"), jlo, jhi)
+}
+END {
+    if (kind == "spread" && !bad) for (k = 1; k <= ns; k++) { s = order[k]
+        printf "| %s | %d | %d | %s | %s |\n", name(s), nof[s], np[s], range(s, lo, hi), range(s, jlo, jhi) }
 }
 kind == "cone" {
     st = v("stage") == 3 ? "3 (no drag)" : v("stage") == 1 ? "1 (quench)" : v("stage")

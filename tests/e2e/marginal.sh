@@ -8,7 +8,9 @@
 # reference's own rows once, with a difference of 0).  Then a
 # second run does nothing, and marginal_table.sh refuses a table whose
 # columns differ (exit 3, nothing written); make marginal-cone traces the
-# contacts on the cone of both protocols.  KEEP=DIR keeps the data.
+# contacts on the cone of both protocols; make marginal-size makes the size
+# series alone: its pair rows, n_m per packing as realizations.tsv has it,
+# the histograms and their docs table.  KEEP=DIR keeps the data.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -70,6 +72,29 @@ case "$got" in "n48_default:1 n48_literal:1 n48_literal:3 ") ok "cone.tsv: defau
     *) bad "cone.tsv stages: $got" ;; esac
 last=$(grep -v '^#' "$W/marginal/cone/n48_literal.cone.tsv" | tail -1 | cut -f3)
 [ "$last" = 3 ] && ok "the literal run ends in stage 3" || bad "the literal run ends in stage $last"
+
+# make marginal-size: the size scenes alone (here N = 48 copies), one row per
+# packing with its n_m under both counts as realizations.tsv has them
+if mk -j2 marginal-size > "$tmp/size.log" 2>&1; then ok "make marginal-size"; else bad "make marginal-size"; tail "$tmp/size.log"; fi
+R=$W/marginal/marginal_size_realizations.tsv
+size_scenes="marginal_n2000_default marginal_n2000_literal marginal_n4000_default marginal_n4000_literal"
+want=$(for s in $size_scenes; do grep -v '^#' "$W/$s/realizations.tsv" | awk -F'\t' -v s=$s 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { print s, $c["p_target"] + 0, $c["realization"] + 0, $c["n_m_e1e-6"], $c["n_m_jump"], $c["z"] - 3 - $c["n_m_e1e-6"] }'; done)
+got=$(grep -v '^#' "$R" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { print $c["scene"], $c["p_target"] + 0, $c["realization"] + 0, $c["n_m_e1e-6"], $c["n_m_jump"], $c["d_e1e-6"] + 0 }')
+want=$(awk '{ printf "%s %s %s %s %s %.9g\n", $1, $2, $3, $4, $5, $6 }' <<< "$want")
+got=$(awk '{ printf "%s %s %s %s %s %.9g\n", $1, $2, $3, $4, $5, $6 }' <<< "$got")
+[ "$(wc -l <<< "$got")" -eq 24 ] && [ "$want" = "$got" ] && ok "marginal_size_realizations.tsv: the 24 packings' n_m and d as realizations.tsv has them" \
+    || { bad "marginal_size_realizations.tsv differs from realizations.tsv"; diff <(echo "$want") <(echo "$got") | head -5; }
+rows=$(grep -v '^#' "$W/marginal/marginal_size.tsv" | tail -n +2 | cut -f1 | sort | uniq -c | awk '{ printf "%s:%s ", $2, $1 }')
+[ "$rows" = "$(for s in $size_scenes; do printf '%s:3 ' $s; done)" ] && ok "marginal_size.tsv: the 2 literal scenes and their references x 3 points" \
+    || bad "marginal_size.tsv rows: $rows"
+for f in marginal_size.pdf marginal_size.png; do [ -s "$W/marginal/$f" ] && ok "figure $f" || bad "no figure $f"; done
+spread=$("$root/pipeline/marginal_docs.sh" spread "$R" | tail -n +3)
+[ "$(wc -l <<< "$spread")" -eq 4 ] && grep -q '^| n2000_default | 48 | 6 | ' <<< "$spread" \
+    && ok "marginal_docs.sh spread: a row per size scene" || { bad "marginal_docs.sh spread"; echo "$spread"; }
+out=$(mk -j2 marginal-size 2>&1)
+[ -z "$out" ] && ok "marginal-size: a second run prints nothing" || { bad "marginal-size: second run did something"; echo "$out" | head; }
 
 # a table with other columns is refused, nothing written
 grep -v '^#' "$W/marginal/marginal_dash.tsv" | cut -f1-5 > "$tmp/cut.tsv"
