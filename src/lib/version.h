@@ -1,5 +1,0 @@
-#ifndef JAM_VERSION_H
-#define JAM_VERSION_H
-/* Hash of the C sources this binary was built from ("src-<12 hex>"). */
-const char *jam_code_version(void);
-#endif
