@@ -39,6 +39,7 @@ do for [_t = 1:2] {
         set xlabel "n_m per packing"
         set ylabel (_r == 1 ? "packings" : "")
         set xrange [*:*]
+        set xtics 0.1   # (the jump's narrow range crowds gnuplot's own choice)
         set yrange [0:*]
         set offsets 0, 0, 1, 0   # a count above the tallest bin
         set key top left font ",7" noenhanced
