@@ -22,6 +22,7 @@ endif
 LEDGER_APPEND = pipeline/ledger_append.sh $(BIN) $(LEDGER_DIR) $(SCENE) $(SIM_SHORT) $(OUT) $(EVENTS)
 LOCAL_STATS := $(foreach d,$(POINT_DIRS),$(patsubst %.h5,%.stats.h5,$(wildcard $(SCENE_REALIZATIONS:%=$(d)/r%.h5))))
 ledger: $(LOCAL_STATS) $(BIN)/jam_ledger $(BIN)/jam_packing_content
+	mkdir -p $(LEDGER_DIR)   # (a new scene's results/<scene>/ does not exist yet)
 	[ -f $(LEDGER_DIR)/LEDGER ] || $(BIN)/jam_ledger admit $(LEDGER_DIR) --scene $(SCENE) \
 	  --simulator $(SIM_SHORT) --why "make ledger: the ledger begun"
 	$(file >$(OUT)/ledger.todo,$(LOCAL_STATS:$(OUT)/%.stats.h5=%.h5))
