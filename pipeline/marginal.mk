@@ -35,13 +35,16 @@ ifneq ($(filter marginal-size publish-marginal-size,$(MAKECMDGOALS)),)
   MARGINAL_SIZE := 1
 endif
 MARGINAL_SIZE_N    := $(if $(filter 1,$(MARGINAL_SIZE)),2000 4000)
+# the size series: each N's default (the reference) and literal scene
+MARGINAL_SIZE_VARIANTS := $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_literal)
+MARGINAL_SIZE_SCENES   := $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_default marginal_n$(n)_literal)
 # every scene once, each reference before its variants, in the order the
 # sub-makes run in: what the decision needs first (the default and the
 # literal protocol, screened, then confirmed at N = 1000), then each change
 # alone
 MARGINAL_SCENES    := $(MARGINAL_REF) marginal_literal $(MARGINAL_CONFIRM_REF) $(MARGINAL_CONFIRM) \
                       $(filter-out marginal_literal,$(MARGINAL_SCREEN)) \
-                      $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_default marginal_n$(n)_literal)
+                      $(MARGINAL_SIZE_SCENES)
 MARGINAL_DIR       := $(DATA)/marginal
 
 .PHONY: marginal marginal-plan marginal-always
@@ -72,7 +75,7 @@ $(foreach s,$(MARGINAL_CONFIRM),$(eval $(MARGINAL_DIR)/$(s)_zero.tsv: | $(MARGIN
 
 $(foreach n,$(MARGINAL_SIZE_N),$(eval $(call marginal_pair,marginal_n$(n)_literal,marginal_n$(n)_default,)))
 
-MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM) $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_literal),\
+MARGINAL_PAIRS := $(foreach s,$(MARGINAL_SCREEN) $(MARGINAL_CONFIRM) $(MARGINAL_SIZE_VARIANTS),\
                     $(MARGINAL_DIR)/$(s).tsv)
 $(MARGINAL_DIR)/marginal.tsv: $(MARGINAL_PAIRS) pipeline/marginal_table.sh
 	pipeline/marginal_table.sh $@ $(MARGINAL_PAIRS)
@@ -114,8 +117,7 @@ $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.con
 marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
 
 # make marginal-size: the size series alone (its four scenes, not the screen)
-MARGINAL_SIZE_SCENES := $(foreach n,$(MARGINAL_SIZE_N),marginal_n$(n)_default marginal_n$(n)_literal)
-MARGINAL_SIZE_PAIRS  := $(foreach n,$(MARGINAL_SIZE_N),$(MARGINAL_DIR)/marginal_n$(n)_literal.tsv)
+MARGINAL_SIZE_PAIRS  := $(MARGINAL_SIZE_VARIANTS:%=$(MARGINAL_DIR)/%.tsv)
 MARGINAL_SIZE_BIN    ?= 0.01
 $(MARGINAL_DIR)/marginal_size.tsv: $(MARGINAL_SIZE_PAIRS) pipeline/marginal_table.sh
 	pipeline/marginal_table.sh $@ $(MARGINAL_SIZE_PAIRS)

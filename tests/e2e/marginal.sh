@@ -30,7 +30,7 @@ for f in "$root"/pipeline/scenes/marginal_*.scene; do
         -e 's/^p_list = .*/p_list = 1e-3 3e-4 1e-4/' -e 's/^mu_list = .*/mu_list = 0.1/' "$f" > "$S/$(basename "$f")"
     echo "hold_steps = 500" >> "$S/$(basename "$f")"
 done
-mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory -C "$root" BUILD="$BUILD" DATA="$W" MARGINAL_SCENE_DIR="$S" \
+mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory -C "$root" BUILD="$BUILD" DATA="$W" MARGINAL_SCENE_DIR="$S" LEDGER_DIR= \
              MARGINAL_FIG_MUS=0.1 MARGINAL_FIG_PS="1e-3 1e-4" "$@"; }
 if mk -j2 marginal > "$tmp/run.log" 2>&1; then ok "make marginal"; else bad "make marginal"; tail -20 "$tmp/run.log"; exit 1; fi
 M=$W/marginal/marginal.tsv
