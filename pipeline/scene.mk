@@ -81,7 +81,7 @@ SIM_STAMP    := $(BUILD)/stamps/simulator.sha
 SIM_HASH     := $(shell cat $(SIM_SRC) pipeline/build.mk | sha256sum)
 $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simulate
 	mkdir -p $(@D)
-	echo '$(SIM_HASH)' > $@.tmp && mv $@.tmp $@
+	echo '$(SIM_HASH)' > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@   # (a pid-named temporary: two makes of one build tree may run at once)
 
 # The results ledger (pipeline/ledger.mk, FORMATS.md 10): where
 # $(LEDGER_DIR)/LEDGER exists, $(OUT)/ledger.mk (made by `jam_ledger list`,
@@ -89,8 +89,11 @@ $(SIM_STAMP): $(call stamp_is_stale,$(SIM_STAMP),$(SIM_HASH)) | $(BIN)/jam_simul
 # names the recorded packings of each point, LEDGER_<point folder> :=
 # realizations; a packing recorded there and not in the data folder has
 # its statistics restored from its record (nothing simulated), and every
-# packing extracted here is appended to it.  LEDGER_DIR= turns it off.
-LEDGER_DIR ?= results/$(SCENE)/ledger
+# packing extracted here is appended to it.  LEDGER_DIR= turns it off; a
+# substitute SCENE_FILE (not pipeline/scenes/$(SCENE).scene) has it off
+# unless LEDGER_DIR is given, since the committed ledger's records were made
+# from the committed scene file.
+LEDGER_DIR ?= $(if $(filter $(abspath pipeline/scenes/$(SCENE).scene),$(abspath $(SCENE_FILE))),results/$(SCENE)/ledger)
 LEDGER_ON  := $(if $(LEDGER_DIR),$(wildcard $(LEDGER_DIR)/LEDGER))
 SIM_SHORT  := $(shell printf %.16s '$(SIM_HASH)')
 ifneq ($(LEDGER_ON),)

@@ -17,7 +17,8 @@
 #    that differs from its re-simulation is named and refused;
 #  - make publish from the ledger simulates nothing and keeps the ledger;
 #  - a damaged record (checksum), a duplicated one and a malformed block are
-#    errors that name the record; nothing is restored then.
+#    errors that name the record; nothing is restored then;
+#  - the committed ledger is read with the committed scene file only.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/lib/check.sh"
@@ -169,6 +170,15 @@ check "...and the statistics files restored: jam_extract's scalars and diagnosti
        diff <(h5body "$f") <(h5body "${f/\/one\//\/c\/}") > /dev/null || exit 1; done ) &&
    h5body "$root/c/tiny/points/mu_1000/p_1e-3/r00.stats.h5" | grep -q "jump_reason"'
 rm -f "$O"/*
+# The committed ledger goes with the committed scene file only: the paper
+# scene's records count as done with pipeline/scenes/paper.scene, and not
+# with a copy of it kept elsewhere (a substitute scene: the ledger is off).
+mkdir -p "$root/sub" && cp "$here/../../pipeline/scenes/paper.scene" "$root/sub/"
+mk SCENE=paper DATA="$root/sp1" status > "$root/sp1.log" 2>&1
+mk SCENE=paper SCENE_FILE="$root/sub/paper.scene" DATA="$root/sp2" status > "$root/sp2.log" 2>&1
+check "the scene's own file reads its committed ledger; a substitute scene file does not" \
+  'grep -Eq "packings done \([1-9][0-9]* from the ledger\)" "$root/sp1.log" &&
+   grep -q " 0 of [0-9]* packings done" "$root/sp2.log" && ! grep -q "from the ledger" "$root/sp2.log"'
 "$J" sample "$L" --count x 2> "$root/err"
 check "sample --count x: exit 3, the option named" '[ $? -eq 3 ] && grep -q -- "--count .x." "$root/err"'
 "$J" restore "$L" --path r00.h5 --stamp 1 -o "$O/s.h5" --tsv "$O/s.tsv" 2> "$root/err"
