@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "error_text.h"
 #include "fits.h"
 #include "p0fit.h"
 #include "quantities.h"
@@ -273,11 +274,8 @@ static jam_status free_exponent(const jam_p0fit *f, const jam_extrapolate_group 
     free(mean);
     if (st == JAM_ERR_NOMEM) return st;
     if (st) {
-        /* the fit's message without its " [file:line]": a table's bytes must
-         * not move when the code does */
-        const char *msg = jam_last_error(), *at = strrchr(msg, '[');
-        int len = at && at > msg ? (int)(at - msg - 1) : (int)strlen(msg);
-        snprintf(why, n, "lowest %d pressures: %.*s", k, len, msg);
+        /* (the message without its locations: it lands in a table) */
+        snprintf(why, n, "lowest %d pressures: %s", k, jam_last_error_text());
         return JAM_OK;
     }
     *out_beta = ff.par[JAM_POW_BETA];

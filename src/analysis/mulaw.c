@@ -1,6 +1,8 @@
 /* mulaw.c — friction scaling laws with outcomes (see mulaw.h). */
 #include "mulaw.h"
 
+#include "error_text.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -51,7 +53,7 @@ static jam_status classify(jam_status st, jam_mulaw *out, jam_mulaw_status as,
                            const char *what)
 {
     if (st == JAM_ERR_NOMEM) return st;
-    outcome(out, as, "%s: %s", what, jam_last_error());
+    outcome(out, as, "%s: %s", what, jam_last_error_text());
     return JAM_OK;
 }
 

@@ -179,6 +179,10 @@ static void test_small_mu_outcomes(void **state)
     assert_int_equal(jam_mulaw_small_mu(M, MU, y, sy, "phi0", &law), JAM_OK);
     assert_int_equal(law.status, JAM_LAW_REFUSED);
     assert_non_null(strstr(law.why, "phi0 vs mu"));
+    /* the fit's message, which the outcome quotes, without its source
+     * location: the reason lands in muscale.tsv */
+    assert_non_null(strstr(jam_last_error(), ".c:"));
+    assert_null(strstr(law.why, ".c:"));
     /* increasing with mu: not the law's form */
     for (int i = 0; i < M; i++) y[i] = 0.8 + 0.3 * pow(MU[i], 0.6);
     assert_int_equal(jam_mulaw_small_mu(M, MU, y, sy, "phi0", &law), JAM_OK);
