@@ -37,6 +37,9 @@ ACTUAL_EVENTS := $(OUT)/ledger_events.jsonl
 COST_INPUTS   := $(ACTUAL_EVENTS)
 $(ACTUAL_EVENTS): $(OUT)/ledger.mk $(BIN)/jam_ledger
 	$(BIN)/jam_ledger events $(LEDGER_DIR) > $@.tmp && mv $@.tmp $@
+# the protocol studies read each scene's cost from it (src/studies/study.h):
+# a packing restored from the ledger has no event of this folder
+$(ANA)/zero.tsv: | $(ACTUAL_EVENTS)
 endif
 
 # The verdict table as files (the `verify` goal prints it and may fail).

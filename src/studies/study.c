@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 #include "jsonl.h"
@@ -257,6 +258,10 @@ jam_status jam_study_scene_read(const char *dir, const char *name, int ncols,
     if (!(s->name = strdup(name))) return nomem(name);
     snprintf(path, sizeof path, "%s/realizations.tsv", sdir);
     jam_status st = read_realizations(path, ncols, cols, s);
+    /* the ledger's records first (packings restored from it ran elsewhere),
+     * then this folder's runs, whose later lines win */
+    snprintf(path, sizeof path, "%s/ledger_events.jsonl", sdir);
+    if (!st && access(path, F_OK) == 0) st = read_events(path, s);
     if (!st) {
         snprintf(path, sizeof path, "%s/events.jsonl", sdir);
         st = read_events(path, s);

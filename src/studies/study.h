@@ -1,15 +1,19 @@
 /* study.h — one scene of a protocol study (make cost, make damping;
  * pipeline/cost.mk) as its tables need it: for each (mu, p) point, each
- * realization's outcome, its cost and the point's physics, from three inputs
+ * realization's outcome, its cost and the point's physics, from the inputs
  * of the scene's folder DIR/NAME:
  *   realizations.tsv          one row per packing (FORMATS.md section 4)
  *   events.jsonl              the last jam_simulate "finish" event of each
  *                             packing: steps, cpu_s, wall_s (a rerun's event
  *                             replaces an earlier one; run_step.sh's own
  *                             finish line has no steps and is skipped)
+ *   ledger_events.jsonl       (where the scene has a results ledger) the
+ *                             same events of its records (jam_ledger
+ *                             events), read first: a packing restored from
+ *                             the ledger has its cost from there
  *   points/mu_<mu>/p_<p>/stamp.txt the point's physics, "key = value" lines
  *                             (jam_scene stamp), in sorted path order
- * The three are matched on the key "%.6g|%.6g" of (mu, p), so that the
+ * They are matched on the key "%.6g|%.6g" of (mu, p), so that the
  * JSON's 0.10000000000000001 and the table's 0.1 are one point. */
 #ifndef JAM_STUDY_H
 #define JAM_STUDY_H

@@ -4,7 +4,8 @@
  * jam_simulate finish event of each packing (an earlier run and
  * run_step.sh's own line ignored, JSON written 0.10000000000000001 matched
  * with the table's 0.1), a packing without an event, stamp values (a word
- * as NaN), the versions line; and the errors: a missing column, a missing
+ * as NaN), the versions line; a ledger's events read before the folder's;
+ * and the errors: a missing column, a missing
  * event log, a realization listed twice, no stamps. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -147,6 +148,41 @@ static void test_read(void **state)
     jam_study_scene_free(&s);
 }
 
+/* A scene with a results ledger: a packing restored from it has its cost
+ * from ledger_events.jsonl; one run here too has this folder's (read last,
+ * it wins). */
+static void test_ledger_events(void **state)
+{
+    (void)state;
+    put("l/realizations.tsv", table);
+    put("l/points/mu_0.1/p_2e-5/stamp.txt", "mu = 0.1\np_target = 2e-05\n");
+    put("l/events.jsonl",
+        "{\"event\":\"finish\",\"tool\":\"jam_simulate\",\"mu\":0.1,\"p\":2e-05,"
+        "\"realization\":2,\"steps\":300,\"cpu_s\":30}\n");
+    put("l/ledger_events.jsonl",
+        "{\"time\":\"ledger\",\"event\":\"finish\",\"tool\":\"jam_simulate\",\"mu\":0.10000000000000001,"
+        "\"p\":2.0000000000000002e-05,\"realization\":0,\"steps\":100,\"cpu_s\":10}\n"
+        "{\"time\":\"ledger\",\"event\":\"finish\",\"tool\":\"jam_simulate\",\"mu\":0.1,"
+        "\"p\":2e-05,\"realization\":2,\"steps\":200,\"cpu_s\":20}\n");
+    jam_study_scene s;
+    assert_int_equal(jam_study_scene_read(root, "l", 2, cols, &s), JAM_OK);
+    const jam_study_point *pt = jam_study_point_find(&s, "0.1|2e-05");
+    const jam_study_realization *r0 = jam_study_realization_find(pt, 0);
+    const jam_study_realization *r1 = jam_study_realization_find(pt, 1);
+    const jam_study_realization *r2 = jam_study_realization_find(pt, 2);
+    assert_true(r0->has_cost && r0->cpu_s == 10 && r0->steps == 100);   /* the ledger's */
+    assert_false(r1->has_cost);                                         /* in neither */
+    assert_true(r2->has_cost && r2->cpu_s == 30 && r2->steps == 300);   /* this folder's wins */
+    jam_study_scene_free(&s);
+    /* without a ledger file the folder's events alone, as before */
+    put("l2/realizations.tsv", table);
+    put("l2/points/mu_0.1/p_2e-5/stamp.txt", "mu = 0.1\np_target = 2e-05\n");
+    put("l2/events.jsonl", "");
+    assert_int_equal(jam_study_scene_read(root, "l2", 2, cols, &s), JAM_OK);
+    assert_false(jam_study_realization_find(jam_study_point_find(&s, "0.1|2e-05"), 0)->has_cost);
+    jam_study_scene_free(&s);
+}
+
 /* "?NAME": an optional column, NaN where the table has none; one it has is
  * read as a required one. */
 static void test_optional_column(void **state)
@@ -188,6 +224,7 @@ int main(void)
         cmocka_unit_test(test_mean_se),
         cmocka_unit_test(test_key_order),
         cmocka_unit_test(test_read),
+        cmocka_unit_test(test_ledger_events),
         cmocka_unit_test(test_optional_column),
         cmocka_unit_test(test_errors),
     };
