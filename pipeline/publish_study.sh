@@ -4,7 +4,8 @@
 # — a study's tables (make cost, make damping, make protocol; with `--`
 # several files, figures too) into results/<study>/ of the repository, the
 # input of `make docs` (pipeline/docs.mk): DEST/FILE... and DEST/PROVENANCE
-# with the command that made them, the commit, whether the work tree had
+# with the command that made them (an absolute DATA=/... or BUILD=/...
+# written <data>, <build>: no path of this machine), the commit, whether the work tree had
 # uncommitted changes (refused unless ALLOW_DIRTY=1), the compiler, library
 # versions and CPU (pipeline/environment.sh --publish), the code versions
 # the tables name, and the CPU
@@ -41,9 +42,18 @@ cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1
       if (("cpu_s" in c) && ("n_real" in c) && $c["cpu_s"] != "nan" && !(k in seen)) {
           seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
     END { printf "%.0f", s }' "${tables[@]}")
+# The command without this machine's paths: an absolute DATA=, BUILD=, ...
+# reads <data>, <build>, ... (and so wherever that path recurs).
+command="$*"
+for arg in "$@"; do
+  case $arg in
+    [A-Z]*=/*) key=${arg%%=*} dir=${arg#*=}
+               command=${command//"$dir"/<$(echo "$key" | tr '[:upper:]' '[:lower:]')>} ;;
+  esac
+done
 {
   echo "files: $(for f in "${files[@]}"; do basename "$f"; done | tr '\n' ' ' | sed 's/ $//')"
-  echo "command: $*"
+  echo "command: $command"
   echo "$head"
   echo "code versions: $(cat "${tables[@]}" | grep '^# scene ' | sed 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/' | tr '\n' ';' | sed 's/;$//')"
   echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"

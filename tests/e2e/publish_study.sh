@@ -2,7 +2,7 @@
 # publish_study.sh — pipeline/publish_study.sh, the step that puts a study's
 # tables into results/<study>/ for `make docs`: the one-table form and the
 # several-files form (tables and a figure, `--` before the command), the
-# PROVENANCE it writes (files, command, commit, CPU), the CPU summed over
+# PROVENANCE it writes (files, command without this machine's paths, commit, CPU), the CPU summed over
 # the tables' distinct rows (a scene in two tables once), a republish
 # replacing the folder whole, a missing file (exit 3, nothing written) and
 # a bad call (exit 2); the environment in PROVENANCE (compiler, HDF5, GSL,
@@ -51,6 +51,9 @@ git checkout -q pipeline/publish_study.sh
 $P "$D" "$root/drag.tsv" make again > /dev/null 2>&1
 check "one-table form; a republish replaces the folder whole" \
     "[ -s $D/drag.tsv ] && [ ! -e $D/rate.tsv ] && grep -qx 'command: make again' $D/PROVENANCE"
+$P "$D" "$root/drag.tsv" -- make -j2 BUILD=build DATA=/var/tmp/run1 /var/tmp/run1/marginal/m.tsv > /dev/null 2>&1
+check "no path of this machine in the command: an absolute DATA= reads <data>, wherever it recurs" \
+    "grep -qx 'command: make -j2 BUILD=build DATA=<data> <data>/marginal/m.tsv' $D/PROVENANCE"
 $P "$root/results/x" "$root/none.tsv" -- make x > /dev/null 2> "$root/err"; rc=$?
 check "a missing file: exit 3, named, nothing written" \
     "[ $rc = 3 ] && grep -q none.tsv $root/err && [ ! -e $root/results/x ]"
