@@ -17,18 +17,31 @@
 #   spread  marginal_size_realizations.tsv (pipeline/marginal_size.sh): per
 #           scene the converged packings and the range (least – most) of
 #           n_m per packing under the counted rule and by the jump
+#   size    marginal.tsv marginal_size.tsv ... (several tables): the rows
+#           of marginal_n<N>_<protocol> at mu = 0.1, p = 2e-5, by protocol
+#           and N: packings, z, n_m, d counted and by the jump, and each d's
+#           change from the protocol's next smaller N (independent packings:
+#           the s.e. of the two in quadrature)
 # Exit: 0 ok, 2 usage, 3 a column missing.
 set -euo pipefail
-case "${1:-}" in screen|rules|zero|cone|spread) [ $# -eq 2 ] ;; *) false ;; esac && [ -r "$2" ] \
-    || { echo "usage: marginal_docs.sh screen|rules|zero|cone|spread TABLE.tsv" >&2; exit 2; }
+readable() { local t; for t; do [ -r "$t" ] || return 1; done; }
+case "${1:-}" in screen|rules|zero|cone|spread) [ $# -eq 2 ] ;; size) [ $# -ge 2 ] ;; *) false ;; esac &&
+    readable "${@:2}" || { echo "usage: marginal_docs.sh screen|rules|zero|cone|spread TABLE.tsv | size TABLE.tsv..." >&2; exit 2; }
 awk -F'\t' -v kind="$1" -v file="$2" -v tool=marginal_docs.sh \
-    -f pipeline/docs_fmt.awk -f /dev/fd/3 "$2" 3<<'AWK'
+    -f pipeline/docs_fmt.awk -f /dev/fd/3 "${@:2}" 3<<'AWK'
 function name(s) { sub(/^marginal_/, "", s); return s }
 function both(x, se, dx, dse) { return pm(x, se, "%.3f") " (" dpm(dx, dse, "%.3f") ")" }
+FNR == 1 { h = 0; file = FILENAME }
 /^#/ { next }
 !h {
+    split("", c)
     for (i = 1; i <= NF; i++) c[$i] = i; h = 1
-    if (kind == "screen") {
+    if (printed++) { if (kind == "size") need("scene N mu p_target n_real z z_se n_m n_m_se d d_se d_jump d_jump_se"); next }
+    if (kind == "size") {
+        need("scene N mu p_target n_real z z_se n_m n_m_se d d_se d_jump d_jump_se")
+        print "| protocol | N | packings | z | n_m (counted) | d, counted | change from the N before | d, jump of C(m) | change from the N before |"
+        print "|---|---|---|---|---|---|---|---|---|"
+    } else if (kind == "screen") {
         need("scene mu p_target n_real n_dropped d d_se dd dd_se dz dz_se dn_m dn_m_se cpu_s cpu_ratio")
         print "| scene | μ | p | n | d | Δd | Δz | Δn_m | CPU s | CPU ÷ ref |"
         print "|---|---|---|---|---|---|---|---|---|---|"
@@ -79,6 +92,34 @@ kind == "spread" && v("converged") == 1 {
 END {
     if (kind == "spread" && !bad) for (k = 1; k <= ns; k++) { s = order[k]
         printf "| %s | %d | %d | %s | %s |\n", name(s), nof[s], np[s], range(s, lo, hi), range(s, jlo, jhi) }
+}
+kind == "size" && v("scene") ~ /^marginal_n[0-9]+_(default|literal)$/ && v("mu") == 0.1 && v("p_target") == 2e-5 {
+    pr = v("scene"); sub(/^marginal_n[0-9]+_/, "", pr)
+    if (v("scene") in seen) next             # a scene in two tables once
+    seen[v("scene")] = 1
+    k = ++ns_of[pr]
+    row[pr, k] = sprintf("%d\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s", v("n_real"), v("z"), v("z_se"), v("n_m"),
+                         v("n_m_se"), v("d"), v("d_se"), v("d_jump"), v("d_jump_se"), v("N"))
+    size[pr, k] = v("N") + 0
+}
+function diff(a, sa, b, sb) { return (a == "" ? "—" : dpm(b - a, sqrt(sa * sa + sb * sb), "%.3f")) }
+END {
+    if (kind == "size" && !bad) {
+        split("default literal", prs, " ")
+        for (q = 1; q <= 2; q++) { pr = prs[q]; n = ns_of[pr]
+            for (i = 1; i <= n; i++) at[i] = i
+            for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++)   # by N, ascending
+                if (size[pr, at[j]] < size[pr, at[i]]) { t = at[i]; at[i] = at[j]; at[j] = t }
+            pd = pds = pj = pjs = ""
+            for (i = 1; i <= n; i++) {
+                split(row[pr, at[i]], r, "\t")
+                printf "| %s | %d | %d | %s | %s | %s | %s | %s | %s |\n", pr, r[10], r[1], pm(r[2], r[3], "%.3f"),
+                    pm(r[4], r[5], "%.3f"), pm(r[6], r[7], "%.3f"), diff(pd, pds, r[6], r[7]),
+                    pm(r[8], r[9], "%.3f"), diff(pj, pjs, r[8], r[9])
+                pd = r[6]; pds = r[7]; pj = r[8]; pjs = r[9]
+            }
+        }
+    }
 }
 kind == "cone" {
     st = v("stage") == 3 ? "3 (no drag)" : v("stage") == 1 ? "1 (quench)" : v("stage")

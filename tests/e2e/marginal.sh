@@ -93,6 +93,16 @@ for f in marginal_size.pdf marginal_size.png; do [ -s "$W/marginal/$f" ] && ok "
 spread=$("$root/pipeline/marginal_docs.sh" spread "$R" | tail -n +3)
 [ "$(wc -l <<< "$spread")" -eq 4 ] && grep -q '^| n2000_default | 48 | 6 | ' <<< "$spread" \
     && ok "marginal_docs.sh spread: a row per size scene" || { bad "marginal_docs.sh spread"; echo "$spread"; }
+# marginal_docs.sh size over two tables: the size rows by protocol and N,
+# a scene in both tables once, each d's change from the N before
+h='scene\tN\tmu\tp_target\tn_real\tz\tz_se\tn_m\tn_m_se\td\td_se\td_jump\td_jump_se'
+printf "# t\n$h\n"'marginal_n1000_default\t1000\t0.1\t2e-05\t8\t3.8\t0.01\t0.5\t0.02\t0.30\t0.03\t0.25\t0.01\n''marginal_n1000_default\t1000\t0.1\t5e-06\t8\t3.9\t0.01\t0.5\t0.02\t0.9\t0.03\t0.9\t0.01\n''marginal_default\t500\t0.1\t2e-05\t8\t3.9\t0.01\t0.5\t0.02\t0.9\t0.03\t0.9\t0.01\n' > "$tmp/s1.tsv"
+printf "$h\n"'marginal_n2000_default\t2000\t0.1\t2e-05\t16\t3.8\t0.01\t0.45\t0.02\t0.34\t0.04\t0.26\t0.01\n''marginal_n1000_default\t1000\t0.1\t2e-05\t8\t3.8\t0.01\t0.5\t0.02\t0.30\t0.03\t0.25\t0.01\n''marginal_n2000_literal\t2000\t0.1\t2e-05\t16\t3.8\t0.01\t0\t0\t0.8\t0.01\t0.27\t0.01\n' > "$tmp/s2.tsv"
+size=$("$root/pipeline/marginal_docs.sh" size "$tmp/s1.tsv" "$tmp/s2.tsv" | tail -n +3)
+[ "$size" = "| default | 1000 | 8 | 3.800 ± 0.010 | 0.500 ± 0.020 | 0.300 ± 0.030 | — | 0.250 ± 0.010 | — |
+| default | 2000 | 16 | 3.800 ± 0.010 | 0.450 ± 0.020 | 0.340 ± 0.040 | +0.040 ± 0.050 | 0.260 ± 0.010 | +0.010 ± 0.014 |
+| literal | 2000 | 16 | 3.800 ± 0.010 | 0 | 0.800 ± 0.010 | — | 0.270 ± 0.010 | — |" ] \
+    && ok "marginal_docs.sh size: by protocol and N, a scene once, changes in quadrature" || { bad "marginal_docs.sh size"; echo "$size"; }
 out=$(mk -j2 marginal-size 2>&1)
 [ -z "$out" ] && ok "marginal-size: a second run prints nothing" || { bad "marginal-size: second run did something"; echo "$out" | head; }
 
