@@ -40,6 +40,7 @@ $(ACTUAL_EVENTS): $(OUT)/ledger.mk $(BIN)/jam_ledger
 # the protocol studies read each scene's cost from it (src/studies/study.h):
 # a packing restored from the ledger has no event of this folder
 $(ANA)/zero.tsv: | $(ACTUAL_EVENTS)
+plan: $(ACTUAL_EVENTS)
 endif
 
 # The verdict table as files (the `verify` goal prints it and may fail).

@@ -315,11 +315,16 @@ status: $(BIN)/jam_log
 	@$(if $(filter 1,$(SLURM)),pipeline/slurm-status.sh $(BIN)/jam_log $(EVENTS) $(N_PACKINGS) $(N_FROM_LEDGER),\
 	  $(BIN)/jam_log status --events $(EVENTS) --expect $(N_PACKINGS) --ledger $(N_FROM_LEDGER))
 # make plan: the scene's CPU and wall time predicted from every event log
-# under DATA (all scenes run so far), most expensive points first.
+# under DATA (all scenes run so far), most expensive points first; where the
+# scene has a results ledger, its records' events (results.mk) stand for the
+# scene's own log, since they hold every packing finished here too (a fresh
+# clone plans from them; the two together would count a packing twice).
 PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+PLAN_LOGS  = $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)) \
+             $(if $(LEDGER_ON),$(OUT)/ledger_events.jsonl,$(EVENTS))
 plan: $(BIN)/jam_plan
 	@mkdir -p $(OUT)
-	@$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(or $(wildcard $(DATA)/*/events.jsonl),$(EVENTS))) \
+	@$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
 	  -j $(PLAN_JOBS) --tsv $(OUT)/plan.tsv
 log: $(BIN)/jam_log
 	@$(BIN)/jam_log summary --events $(EVENTS)

@@ -8,7 +8,8 @@
 #    C(m) tables of every point and the Fig. 2a samples too; the restored
 #    statistics tables are jam_extract's byte for byte (the counting-rule
 #    columns, the '# jump: nan:' lines), the restored files hold the same
-#    scalars and diagnostics; `make status` counts the records as done;
+#    scalars and diagnostics; `make status` counts the records as done and
+#    `make plan` plans from them (each packing once);
 #  - with part of the data local, only what neither has is simulated, and
 #    the tables are again the same;
 #  - the gate: code the head does not admit may not add a record (exit 1,
@@ -62,6 +63,12 @@ mk DATA="$root/c" LEDGER_DIR="$L" figures tables > "$root/c2.log" 2>&1
 check "...a rerun with nothing to do prints nothing" '[ ! -s "$root/c2.log" ]'
 mk DATA="$root/c" LEDGER_DIR="$L" status > "$root/status.log" 2>&1
 check "make status counts the records as done" 'grep -q "^packings: 24 done of 24 (24 from the ledger)" "$root/status.log"'
+mk DATA="$root/plan" LEDGER_DIR="$L" plan > "$root/plan.log" 2>&1
+check "make plan in a folder with nothing local plans from the records, each once" \
+  'grep -q "^model: 24 finished packings in the logs" "$root/plan.log"'
+mk DATA="$root/a" LEDGER_DIR="$L" plan > "$root/plan2.log" 2>&1
+check "...and where r00 is local too (its own log holds 12), still each once" \
+  'grep -q "^model: 24 finished packings in the logs" "$root/plan2.log"'
 
 # make publish from the ledger (in the results folder, as results/<scene>/ledger).
 mkdir -p "$root/res" && cp -r "$L" "$root/res/ledger"
