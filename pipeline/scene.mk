@@ -320,8 +320,7 @@ status: $(BIN)/jam_log
 # scene's own log, since they hold every packing finished here too (a fresh
 # clone plans from them; the two together would count a packing twice).
 PLAN_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
-PLAN_LOGS  = $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)) \
-             $(if $(LEDGER_ON),$(OUT)/ledger_events.jsonl,$(EVENTS))
+PLAN_LOGS  = $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)) $(ACTUAL_EVENTS)
 plan: $(BIN)/jam_plan
 	@mkdir -p $(OUT)
 	@$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
