@@ -14,6 +14,7 @@ die() { echo "cone_summary.sh: $*" >&2; rm -f "$out.tmp"; exit 3; }
 {
     echo "# tool: cone_summary.sh"
     for t in "$@"; do echo "# inputs: $(basename "$t")"; done
+    { grep -h '^# code_version: ' "$@" 2>/dev/null || true; } | sort -u   # the inputs' code versions (a missing input: below)
     echo "# col trace: -, the trace (its file name without .cone.tsv)"
     echo "# col stage: 1, damping stage (0 forming, 1 quench, 2 settle, 3 no drag)"
     echo "# col steps: steps, trace lines of the stage times the trace interval"

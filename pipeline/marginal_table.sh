@@ -19,6 +19,7 @@ header= refs=
 {
     echo "# tool: marginal_table.sh"
     for t in "$@"; do echo "# inputs: $(basename "$t")"; done
+    { grep -h '^# code_version: ' "$@" 2>/dev/null || true; } | sort -u   # the inputs' code versions (a missing input: below)
     echo "# col scene: -, the variant's study scene (its reference: the first dir of its table)"
     grep '^# col ' "$1"
     echo "# col ref_cpu_s: s, the reference's mean CPU per packing at the same (mu, p)"

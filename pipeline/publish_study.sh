@@ -8,7 +8,7 @@
 # written <data>, <build>: no path of this machine), the commit, whether the work tree had
 # uncommitted changes (refused unless ALLOW_DIRTY=1), the compiler, library
 # versions and CPU (pipeline/environment.sh --publish), the code versions
-# the tables name, and the CPU
+# the tables name (a scene's, else the table's), and the CPU
 # their packings took (sum of cpu_s x packings over the tables' distinct
 # rows: a row is its scene, else its level, else its N, omega0 and drags, with mu and p; a
 # scene in two tables counts once).  DEST is built beside itself and swapped
@@ -42,6 +42,17 @@ cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1
       if (("cpu_s" in c) && ("n_real" in c) && $c["cpu_s"] != "nan" && !(k in seen)) {
           seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
     END { printf "%.0f", s }' "${tables[@]}")
+# The code versions the tables name: each scene's ("# scene X: ...
+# code_version: V"), else the table's own ("# code_version: V", named by
+# the table: a summary of other tables carries theirs).
+code_versions() {
+  local t s
+  for t in "${tables[@]}"; do
+    s=$(sed -n 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/p' "$t")
+    [ -n "$s" ] || s=$(sed -n "s/^# code_version: \([^ ]*\).*/$(basename "$t") \1/p" "$t" | sort -u)
+    [ -z "$s" ] || echo "$s"
+  done
+}
 # The command without this machine's paths: an absolute DATA=, BUILD=, ...
 # reads <data>, <build>, ... (and so wherever that path recurs).
 command="$*"
@@ -55,7 +66,7 @@ done
   echo "files: $(for f in "${files[@]}"; do basename "$f"; done | tr '\n' ' ' | sed 's/ $//')"
   echo "command: $command"
   echo "$head"
-  echo "code versions: $(cat "${tables[@]}" | grep '^# scene ' | sed 's/^# scene \([^:]*\):.* code_version: \([^ ]*\).*/\1 \2/' | tr '\n' ';' | sed 's/;$//')"
+  echo "code versions: $(code_versions | tr '\n' ';' | sed 's/;$//')"
   echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"
 } > "$new/PROVENANCE"
 if [ -e "$dest" ]; then mv "$dest" "$old"; fi

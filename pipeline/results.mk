@@ -28,10 +28,16 @@ $(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
 ACTUAL_EVENTS := $(EVENTS)
 COST_INPUTS   := $(PACKINGS)
 else
+# With REALIZATIONS=k the list is that of the k realizations the tables
+# hold, not of every record.
+SUMS_OF_TABLES := awk -F'\t' -v keep='$(SCENE_REALIZATIONS)' \
+  'BEGIN { n = split(keep, r, " "); for (i = 1; i <= n; i++) w["r" r[i] ".h5"] = 1 } \
+   { m = split($$4, q, "/"); if (q[m] in w) print }'
 $(SUMS): $(OUT)/ledger.mk $(BIN)/jam_ledger
 	mkdir -p $(@D)
-	{ echo "# packings of $(SCENE), from the ledger $(LEDGER_DIR): content sha256 (jam_packing_content), file sha256 (-: not kept there), code version, path"; \
-	  printf '# content_sha256\tfile_sha256\tcode_version\tpath\n'; $(BIN)/jam_ledger sums $(LEDGER_DIR); } > $@.tmp
+	{ echo "# packings of $(SCENE)$(if $(REALIZATIONS), (realizations $(R_RANGE))), from the ledger $(LEDGER_DIR): content sha256 (jam_packing_content), file sha256 (-: not kept there), code version, path"; \
+	  printf '# content_sha256\tfile_sha256\tcode_version\tpath\n'; \
+	  $(BIN)/jam_ledger sums $(LEDGER_DIR) | $(SUMS_OF_TABLES); } > $@.tmp
 	mv $@.tmp $@
 ACTUAL_EVENTS := $(OUT)/ledger_events.jsonl
 COST_INPUTS   := $(ACTUAL_EVENTS)

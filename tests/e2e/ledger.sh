@@ -17,6 +17,7 @@
 #    costliest packing, finds them the same and admits the code; a record
 #    that differs from its re-simulation is named and refused;
 #  - make publish from the ledger simulates nothing and keeps the ledger;
+#    with REALIZATIONS=k its checksum list is that of the k realizations;
 #  - a damaged record (checksum), a duplicated one and a malformed block are
 #    errors that name the record; nothing is restored then;
 #  - the committed ledger is read with the committed scene file only.
@@ -80,6 +81,11 @@ check "...its checksum list is the records' (24, content checksums)" \
   '[ "$(grep -vc "^#" "$root/res/packings.sha256")" -eq 24 ] &&
    [ "$(grep -v "^#" "$root/res/packings.sha256" | cut -f1 | sort)" = "$(grep -v "^#" "$L"/r0?.tsv | grep -v "^[^:]*:path" | cut -f2 | sort)" ]'
 check "...and its cost the records' (24 packings)" 'grep -q "^actual: 24 of 24 packings finished" "$root/res/cost.txt"'
+ALLOW_DIRTY=1 mk -j2 DATA="$root/p" LEDGER_DIR="$root/res/ledger" REALIZATIONS=1 RESULTS_DIR="$root/res1" publish > "$root/publish1.log" 2>&1
+check "REALIZATIONS=1: the checksum list is that of r00 only, the tables' 12 packings" \
+  '[ $? -eq 0 ] && [ "$(grep -vc "^#" "$root/res1/packings.sha256")" -eq 12 ] &&
+   [ "$(grep -v "^#" "$root/res1/packings.sha256" | cut -f4 | grep -vc "/r00.h5$")" -eq 0 ] &&
+   grep -q "^packings: 12," "$root/res1/PROVENANCE" || { tail -3 "$root/publish1.log"; false; }'
 
 # Part local: the ledger holds r00 only, the data folder one r01 packing.
 L2=$root/ledger2

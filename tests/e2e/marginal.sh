@@ -40,6 +40,9 @@ for f in marginal.pdf marginal.png; do
 done
 rows=$(grep -v '^#' "$M" | tail -n +2 | wc -l)
 [ "$rows" -eq 30 ] && ok "marginal.tsv: 8 variants and 2 references x 3 points" || bad "marginal.tsv has $rows rows, not 30"
+want=$(grep -h '^# code_version: ' "$W"/marginal/marginal_*.tsv | sort -u)
+got=$(grep '^# code_version: ' "$M")
+[ -n "$got" ] && [ "$got" = "$want" ] && ok "marginal.tsv carries its inputs' code versions ($got)" || bad "marginal.tsv code versions '$got', its inputs' '$want'"
 
 # per_real SCENE: "mu p realization d" from its realizations.tsv
 per_real() {

@@ -2,7 +2,7 @@
 # publish_study.sh — pipeline/publish_study.sh, the step that puts a study's
 # tables into results/<study>/ for `make docs`: the one-table form and the
 # several-files form (tables and a figure, `--` before the command), the
-# PROVENANCE it writes (files, command without this machine's paths, commit, CPU), the CPU summed over
+# PROVENANCE it writes (files, command without this machine's paths, commit, code versions, CPU), the CPU summed over
 # the tables' distinct rows (a scene in two tables once), a republish
 # replacing the folder whole, a missing file (exit 3, nothing written) and
 # a bad call (exit 2); the environment in PROVENANCE (compiler, HDF5, GSL,
@@ -23,8 +23,8 @@ unset ALLOW_DIRTY
 P=pipeline/publish_study.sh
 # two protocol-like tables sharing the reference scene's row (N 500, omega0 0.06)
 hdr='N\tomega0\tdamp_initial\tdamp_final\tmu\tp_target\tn_real\tn_dropped\tcpu_s\n'
-printf "# tool: t\n$hdr"'500\t0.06\t0.1\t0.1\t0.1\t5e-06\t8\t0\t10\n500\t0.6\t0.1\t0.1\t0.1\t5e-06\t7\t1\t20\n' > "$root/rate.tsv"
-printf "# tool: t\n$hdr"'500\t0.06\t0.1\t0.1\t0.1\t5e-06\t8\t0\t10\n500\t0.06\t0.1\t0.3\t0.1\t5e-06\t8\t0\t5\n' > "$root/drag.tsv"
+printf "# tool: t\n# code_version: src-aaaaaaaaaaaa\n$hdr"'500\t0.06\t0.1\t0.1\t0.1\t5e-06\t8\t0\t10\n500\t0.6\t0.1\t0.1\t0.1\t5e-06\t7\t1\t20\n' > "$root/rate.tsv"
+printf "# tool: t\n# code_version: src-cccccccccccc\n# scene drag_ref: code_version: src-bbbbbbbbbbbb input_code_version: src-bbbbbbbbbbbb\n$hdr"'500\t0.06\t0.1\t0.1\t0.1\t5e-06\t8\t0\t10\n500\t0.06\t0.1\t0.3\t0.1\t5e-06\t8\t0\t5\n' > "$root/drag.tsv"
 echo png > "$root/fig.png"
 D=$root/results/protocol
 $P "$D" "$root/rate.tsv" "$root/drag.tsv" "$root/fig.png" -- make protocol > /dev/null 2>&1
@@ -33,6 +33,8 @@ check "PROVENANCE names the files and the command" \
     "grep -qx 'files: rate.tsv drag.tsv fig.png' $D/PROVENANCE && grep -qx 'command: make protocol' $D/PROVENANCE"
 # 8 x 10 + 8 x 20 + 8 x 5 = 280: the reference's row, in both tables, once
 check "CPU over the distinct rows (a scene in two tables once): 280 s" "grep -q '^cpu: 280 CPU s' $D/PROVENANCE"
+check "code versions: each scene's, else the table's own" \
+    "grep -qx 'code versions: rate.tsv src-aaaaaaaaaaaa;drag_ref src-bbbbbbbbbbbb' $D/PROVENANCE"
 check "the commit is named" "grep -q '^commit: [0-9a-f]\\{40\\}' $D/PROVENANCE"
 check "the work tree: clean" "grep -qx 'work tree: clean' $D/PROVENANCE"
 check "the environment: compiler, HDF5, GSL, gnuplot, glibc, CPU" \
