@@ -6,8 +6,9 @@
 # unchanged page is not rewritten, and a bad page is refused (exit 3, named:
 # an unclosed block, a nested one, a command that is not a pipeline/*.sh
 # renderer, a renderer that fails).  The first run's cost renderer on
-# synthetic tables, and the README's example progress line against the steps
-# a default `make figures` plans.  Then the real check: `make docs-check`'s
+# synthetic tables, a published points table's rows (points_docs.sh), and
+# the README's example progress line against the steps a default
+# `make figures` plans.  Then the real check: `make docs-check`'s
 # command on README.md and docs/*.md passes, so no docs table differs from
 # results/<study>/.
 set -u
@@ -87,6 +88,23 @@ cut -f 1-9 "$Q" > "$tmp/short.tsv"
 pipeline/protocol_docs.sh rate "$tmp/short.tsv" > /dev/null 2> "$tmp/err"; rc=$?
 [ $rc = 3 ] && grep -q "protocol_docs.sh: $tmp/short.tsv: no column d" "$tmp/err" \
     && ok "protocol_docs.sh: a missing column -> exit 3, named" || bad "protocol_docs.sh missing column: exit $rc $(cat "$tmp/err")"
+
+# ---- a published points table's rows (pipeline/points_docs.sh) ----------------
+mkdir -p "$tmp/repo/results/s"
+{ echo "# tool: jam_aggregate"; printf 'mu\tp_target\tz\tz_se\tn_m_jump\tn_m_jump_se\tf\n'
+  printf '0.001\t5e-06\t4.0819\t0.0039\t-0.5\t0.14\t7\n0.001\t2e-05\t4.1491\t0.0029\tnan\tnan\t8\n1\t5e-06\t3.5\t0.01\t0.2\t0.1\t9\n'
+} > "$tmp/repo/results/s/points.tsv"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" s mu=1e-3 p_target z n_m_jump f 2>&1)
+[ "$out" = "$(printf '| p_target | z | n_m_jump | f |\n|---|---|---|---|\n| 5e-06 | 4.082 ± 0.0039 | -0.5 ± 0.14 | 7 |\n| 2e-05 | 4.149 ± 0.0029 | nan | 8 |')" ] \
+    && ok "points_docs.sh: the rows of mu = 1e-3 (as numbers), x ± se where a _se column is, nan kept" || bad "points_docs.sh: $out"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" s mu=0.002 z 2>&1); rc=$?
+[ $rc = 3 ] && [ "$out" = "points_docs.sh: results/s/points.tsv: no row with mu=0.002" ] \
+    && ok "points_docs.sh: no matching row -> exit 3, named, no table" || bad "points_docs.sh no row: exit $rc: $out"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" s mu=1 zz 2>&1); rc=$?
+[ $rc = 3 ] && [ "$out" = "points_docs.sh: results/s/points.tsv: no column zz" ] \
+    && ok "points_docs.sh: a missing column -> exit 3, named" || bad "points_docs.sh no column: exit $rc: $out"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" none z 2>&1); rc=$?
+[ $rc = 2 ] && ok "points_docs.sh: no such scene -> exit 2" || bad "points_docs.sh no scene: exit $rc: $out"
 
 # ---- the real docs -------------------------------------------------------------
 # ---- the first run's cost (pipeline/first_hour_docs.sh) -------------------
