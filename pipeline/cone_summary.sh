@@ -5,7 +5,9 @@
 # contacts on the cone (m >= 1 - 1e-6) when the stage starts and when it
 # ends, the largest loss between two lines of the trace (one trace interval)
 # and the share of the stage's loss that the 5 largest such losses make: a
-# loss made of a few global events has a share near 1, a steady one near 0.
+# loss made of a few global events has a share near 1, a steady one near 0;
+# the most contacts on the cone at one line (a rise above the start: many
+# contacts sliding at once) and the contacts at the stage's start and end.
 # Exit: 0 ok, 2 usage, 3 bad input (names the trace); nothing written on error.
 set -eu -o pipefail
 [ $# -ge 2 ] || { echo "usage: $0 OUT TRACE.tsv..." >&2; exit 2; }
@@ -22,7 +24,9 @@ die() { echo "cone_summary.sh: $*" >&2; rm -f "$out.tmp"; exit 3; }
     echo "# col near_end: 1, contacts with m >= 0.99 at the stage's last line"
     echo "# col max_loss: 1, the largest drop of on_cone between consecutive lines"
     echo "# col top5_share: 1, the 5 largest drops over the sum of all drops (nan: none)"
-    printf 'trace\tstage\tsteps\ton_start\ton_end\tnear_end\tmax_loss\ttop5_share\n'
+    echo "# col on_max: 1, the most contacts on the cone at one line of the stage (a rise: contacts sliding)"
+    echo "# col contacts_start, contacts_end: 1, contacts at the stage's first and last line (a change: rearrangement)"
+    printf 'trace\tstage\tsteps\ton_start\ton_end\tnear_end\tmax_loss\ttop5_share\ton_max\tcontacts_start\tcontacts_end\n'
 } > "$out.tmp"
 for t in "$@"; do
     [ -r "$t" ] || die "$t: cannot read"
@@ -32,16 +36,18 @@ for t in "$@"; do
             if (!started) return
             n = nd; for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (dr[j] > dr[i]) { tmp = dr[i]; dr[i] = dr[j]; dr[j] = tmp }
             top = 0; for (i = 1; i <= 5 && i <= n; i++) top += dr[i]
-            printf "%s\t%d\t%d\t%d\t%d\t%d\t%d\t%s\n", name, stage, last_step - first_step, on0, on_prev, near_prev,
-                   (n ? dr[1] : 0), (sum > 0 ? sprintf("%.4f", top / sum) : "nan")
+            printf "%s\t%d\t%d\t%d\t%d\t%d\t%d\t%s\t%d\t%d\t%d\n", name, stage, last_step - first_step, on0, on_prev, near_prev,
+                   (n ? dr[1] : 0), (sum > 0 ? sprintf("%.4f", top / sum) : "nan"), on_max, contacts0, contacts_prev
             delete dr; nd = 0; sum = 0 }
         NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
-                  if (!("step" in c) || !("stage" in c) || !("on_cone" in c) || !("near_cone" in c)) { bad = 1; exit }
+                  if (!("step" in c) || !("stage" in c) || !("on_cone" in c) || !("near_cone" in c) || !("contacts" in c)) { bad = 1; exit }
                   next }
-        { if (!started || $c["stage"] != stage) { flush(); started = 1; stage = $c["stage"]; on0 = $c["on_cone"]; first_step = $c["step"] }
+        { if (!started || $c["stage"] != stage) { flush(); started = 1; stage = $c["stage"]; on0 = $c["on_cone"]; first_step = $c["step"]
+                                                  on_max = $c["on_cone"]; contacts0 = $c["contacts"] }
           else if ($c["on_cone"] < on_prev) { dr[++nd] = on_prev - $c["on_cone"]; sum += dr[nd] }
-          on_prev = $c["on_cone"]; near_prev = $c["near_cone"]; last_step = $c["step"] }
+          if ($c["on_cone"] > on_max) on_max = $c["on_cone"]
+          on_prev = $c["on_cone"]; near_prev = $c["near_cone"]; contacts_prev = $c["contacts"]; last_step = $c["step"] }
         END { if (bad) exit 3; if (!started) exit 4; flush() }' >> "$out.tmp" \
-        || die "$t: not a cone trace (no step, stage, on_cone, near_cone columns, or no lines)"
+        || die "$t: not a cone trace (no step, stage, contacts, on_cone, near_cone columns, or no lines)"
 done
 mv "$out.tmp" "$out"

@@ -116,6 +116,33 @@ $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.con
 .PHONY: marginal-cone
 marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
 
+# make marginal-cone-small-mu: the same trace on the paper scene itself at
+# mu = 1e-3, where the grid's n_m by the jump falls from about 1 at
+# p = 5e-4 to near 0 at 5e-6 (RESULTS.md, "The paper's grid"): realization
+# 00 at those two pressures, the grid's own packings (a trace changes no
+# packing: tests/e2e/marginal.sh), traced; make
+# publish-marginal-cone-small-mu puts cone.tsv into
+# results/marginal_cone_small_mu/.
+CONE_SMALL_MU_SCENE ?= pipeline/scenes/paper.scene
+CONE_SMALL_MU_PS    ?= 5e-6 5e-4
+CONE_SMALL_MU_DIR   := $(MARGINAL_DIR)/cone_small_mu
+CONE_SMALL_MU_RUNS  := $(CONE_SMALL_MU_PS:%=mu0.001_p%)
+$(CONE_SMALL_MU_DIR):
+	mkdir -p $@
+$(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv): $(CONE_SMALL_MU_DIR)/mu0.001_p%.cone.tsv: \
+    $(CONE_SMALL_MU_SCENE) | $(CONE_SMALL_MU_DIR) $(BIN)/jam_simulate
+	pipeline/run_step.sh $(CONE_SMALL_MU_DIR)/events.jsonl jam_simulate $(CONE_SMALL_MU_DIR)/mu0.001_p$*.h5 -- \
+	  $(BIN)/jam_simulate --scene $(CONE_SMALL_MU_SCENE) --mu 0.001 --p $* --realization 0 \
+	  -o $(CONE_SMALL_MU_DIR)/mu0.001_p$*.h5 --quiet --cone-trace $@ --cone-every 100 \
+	  --event-log $(CONE_SMALL_MU_DIR)/events.jsonl
+$(CONE_SMALL_MU_DIR)/cone.tsv: $(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv) pipeline/cone_summary.sh
+	pipeline/cone_summary.sh $@ $(filter %.cone.tsv,$^)
+.PHONY: marginal-cone-small-mu publish-marginal-cone-small-mu
+marginal-cone-small-mu: $(CONE_SMALL_MU_DIR)/cone.tsv
+publish-marginal-cone-small-mu: $(CONE_SMALL_MU_DIR)/cone.tsv
+	pipeline/publish_study.sh results/marginal_cone_small_mu $< -- \
+	  make -j2 BUILD=$(BUILD) DATA=$(DATA) marginal-cone-small-mu
+
 # make marginal-size: the size series alone (its four scenes, not the screen)
 MARGINAL_SIZE_PAIRS  := $(MARGINAL_SIZE_VARIANTS:%=$(MARGINAL_DIR)/%.tsv)
 MARGINAL_SIZE_BIN    ?= 0.01

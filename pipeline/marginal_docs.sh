@@ -13,7 +13,9 @@
 #   cone    cone.tsv (pipeline/cone_summary.sh): per traced run and damping
 #           stage, the contacts on the cone at its start and end, those
 #           within 1% at its end, the largest loss in one trace interval, the
-#           share of the 5 largest losses
+#           share of the 5 largest losses (and, where the table has them,
+#           the most on the cone at one line and the contacts at the
+#           stage's start and end)
 #   spread  marginal_size_realizations.tsv (pipeline/marginal_size.sh): per
 #           scene the converged packings and the range (least – most) of
 #           n_m per packing under the counted rule and by the jump
@@ -55,8 +57,11 @@ FNR == 1 { h = 0; file = FILENAME }
         print "|---|---|---|---|---|"
     } else if (kind == "cone") {
         need("trace stage steps on_start on_end near_end max_loss top5_share")
-        print "| run | stage | steps | on the cone at its start | at its end | within 1% at its end | largest loss | share of the 5 largest |"
-        print "|---|---|---|---|---|---|---|---|"
+        rise = ("on_max" in c)   # (a table of before the columns on_max, contacts_*: without them)
+        if (rise) need("on_max contacts_start contacts_end")
+        print "| run | stage | steps | on the cone at its start | at its end | within 1% at its end | largest loss | share of the 5 largest |" \
+              (rise ? " most on the cone at once | contacts, start → end |" : "")
+        print "|---|---|---|---|---|---|---|---|" (rise ? "---|---|" : "")
     } else {
         need("N mu z0 z0_se dd0 dz0 d_e1e-6_0 d_e1e-6_0_se d_e1e-2_0 d_e1e-2_0_se d_jump0 d_jump0_se")
         print "| protocol | N | μ | z₀ | d₀, ε = 10⁻⁶ (counted) | d₀, ε = 10⁻² | d₀, jump of C(m) |"
@@ -123,8 +128,9 @@ END {
 }
 kind == "cone" {
     st = v("stage") == 3 ? "3 (no drag)" : v("stage") == 1 ? "1 (quench)" : v("stage")
-    printf "| %s | %s | %d | %d | %d | %d | %d | %s |\n", v("trace"), st, v("steps"), v("on_start"), v("on_end"),
-        v("near_end"), v("max_loss"), v("top5_share") == "nan" ? "—" : sprintf("%.2f", v("top5_share"))
+    printf "| %s | %s | %d | %d | %d | %d | %d | %s |%s\n", v("trace"), st, v("steps"), v("on_start"), v("on_end"),
+        v("near_end"), v("max_loss"), v("top5_share") == "nan" ? "—" : sprintf("%.2f", v("top5_share")),
+        rise ? sprintf(" %d | %d → %d |", v("on_max"), v("contacts_start"), v("contacts_end")) : ""
 }
 kind == "zero" {
     ref = v("dd0") == 0 && v("dz0") == 0

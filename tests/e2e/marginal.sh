@@ -8,7 +8,9 @@
 # reference's own rows once, with a difference of 0).  Then a
 # second run does nothing, and marginal_table.sh refuses a table whose
 # columns differ (exit 3, nothing written); make marginal-cone traces the
-# contacts on the cone of both protocols; make marginal-size makes the size
+# contacts on the cone of both protocols, and make marginal-cone-small-mu
+# those of the paper scene at mu = 1e-3 (a trace changes no packing); make
+# marginal-size makes the size
 # series alone: its pair rows, n_m per packing as realizations.tsv has it,
 # the histograms and their docs table.  KEEP=DIR keeps the data.
 set -u
@@ -75,6 +77,28 @@ case "$got" in "n48_default:1 n48_literal:1 n48_literal:3 ") ok "cone.tsv: defau
     *) bad "cone.tsv stages: $got" ;; esac
 last=$(grep -v '^#' "$W/marginal/cone/n48_literal.cone.tsv" | tail -1 | cut -f3)
 [ "$last" = 3 ] && ok "the literal run ends in stage 3" || bad "the literal run ends in stage $last"
+# its columns: on_max (never below the stage's start or end), contacts at
+# the stage's start and end (the trace's own first and last lines)
+got=$(grep -v '^#' "$C" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    !(c["on_max"] && c["contacts_start"] && c["contacts_end"]) || $c["on_max"] < $c["on_start"] || $c["on_max"] < $c["on_end"] { print "bad: " $0 }')
+want_end=$(grep -v '^#' "$W/marginal/cone/n48_literal.cone.tsv" | tail -1 | cut -f5)
+got_end=$(grep -v '^#' "$C" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $1 == "n48_literal" && $2 == 3 { print $c["contacts_end"] }')
+[ -z "$got" ] && [ -n "$want_end" ] && [ "$got_end" = "$want_end" ] && ok "cone.tsv: on_max at least the start and end, the contacts at the end the trace's last line ($got_end)" \
+    || bad "cone.tsv on_max/contacts: $got; contacts_end $got_end, the trace's $want_end"
+
+# make marginal-cone-small-mu: the paper scene (here with n = 48) at mu = 1e-3,
+# traced; the traced packing is the untraced one, content for content
+sed -e 's/^n = .*/n = 48/' "$root/pipeline/scenes/paper.scene" > "$S/paper48.scene"
+echo "hold_steps = 500" >> "$S/paper48.scene"
+if mk marginal-cone-small-mu CONE_SMALL_MU_SCENE="$S/paper48.scene" CONE_SMALL_MU_PS=1e-3 > "$tmp/cone_small.log" 2>&1
+then ok "make marginal-cone-small-mu"; else bad "make marginal-cone-small-mu"; tail "$tmp/cone_small.log"; fi
+got=$(grep -v '^#' "$W/marginal/cone_small_mu/cone.tsv" | awk -F'\t' 'NR > 1 { printf "%s:%s ", $1, $2 }')
+case "$got" in "mu0.001_p1e-3:1 mu0.001_p1e-3:3 ") ok "cone_small_mu/cone.tsv: stages 1 and 3 of the literal protocol" ;;
+    *) bad "cone_small_mu/cone.tsv stages: $got" ;; esac
+"$BUILD/bin/jam_simulate" --scene "$S/paper48.scene" --mu 0.001 --p 1e-3 --realization 0 -o "$tmp/untraced.h5" --quiet > /dev/null 2>&1
+a=$("$BUILD/bin/jam_packing_content" "$tmp/untraced.h5" | sha256sum)
+b=$("$BUILD/bin/jam_packing_content" "$W/marginal/cone_small_mu/mu0.001_p1e-3.h5" | sha256sum)
+[ -n "$a" ] && [ "$a" = "$b" ] && ok "a trace changes no packing (the same content traced and untraced)" || bad "traced packing differs: $a / $b"
 
 # make marginal-size: the size scenes alone (here N = 48 copies), one row per
 # packing with its n_m under both counts as realizations.tsv has them
