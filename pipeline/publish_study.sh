@@ -41,7 +41,7 @@ cpu=$(awk -F'\t' 'FNR == 1 { h = 0 } /^#/ { next } !h { split("", c); for (i = 1
       k = id "|" $c["mu"] "|" $c["p_target"]   # a scene of two series or tables once
       if (("cpu_s" in c) && ("n_real" in c) && $c["cpu_s"] != "nan" && !(k in seen)) {
           seen[k] = 1; s += $c["cpu_s"] * ($c["n_real"] + $c["n_dropped"]) } }
-    END { printf "%.0f", s }' "${tables[@]}")
+    END { if (length(seen)) printf "%.0f", s }' "${tables[@]}")
 # The code versions the tables name: each scene's ("# scene X: ...
 # code_version: V"), else the table's own ("# code_version: V", named by
 # the table: a summary of other tables carries theirs).
@@ -67,7 +67,8 @@ done
   echo "command: $command"
   echo "$head"
   echo "code versions: $(code_versions | tr '\n' ';' | sed 's/;$//')"
-  echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"
+  if [ -n "$cpu" ]; then echo "cpu: $cpu CPU s in the packings (sum of cpu_s x packings over the tables' distinct rows)"
+  else echo "cpu: not in the tables (no row with cpu_s and n_real)"; fi
 } > "$new/PROVENANCE"
 if [ -e "$dest" ]; then mv "$dest" "$old"; fi
 mv "$new" "$dest"

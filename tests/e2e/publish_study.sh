@@ -51,6 +51,10 @@ check "ALLOW_DIRTY=1: published, PROVENANCE says so" \
     "[ $rc = 0 ] && grep -q '^work tree: uncommitted changes.*published with ALLOW_DIRTY=1' $root/results/d/PROVENANCE"
 git checkout -q pipeline/publish_study.sh
 $P "$D" "$root/drag.tsv" make again > /dev/null 2>&1
+printf '# tool: t\ntrace\tsteps\nx\t5\n' > "$root/cone.tsv"
+$P "$root/results/c" "$root/cone.tsv" make c > /dev/null 2>&1
+check "a table without cpu_s: the CPU is said to be not in the tables, not 0" \
+    "grep -qx 'cpu: not in the tables (no row with cpu_s and n_real)' $root/results/c/PROVENANCE"
 check "one-table form; a republish replaces the folder whole" \
     "[ -s $D/drag.tsv ] && [ ! -e $D/rate.tsv ] && grep -qx 'command: make again' $D/PROVENANCE"
 $P "$D" "$root/drag.tsv" -- make -j2 BUILD=build DATA=/var/tmp/run1 /var/tmp/run1/marginal/m.tsv > /dev/null 2>&1
