@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cone_summary.sh OUT TRACE.tsv... — how the contacts on the Coulomb cone are
+# cone_summary.sh OUT [--events LOG] TRACE.tsv... — how the contacts on the Coulomb cone are
 # lost during a run (jam_simulate --cone-trace; pipeline/marginal.mk,
 # `make marginal-cone`): per trace, for each damping stage of the run, the
 # contacts on the cone (m >= 1 - 1e-6) when the stage starts and when it
@@ -8,15 +8,27 @@
 # loss made of a few global events has a share near 1, a steady one near 0;
 # the most contacts on the cone at one line (a rise above the start: many
 # contacts sliding at once) and the contacts at the stage's start and end.
+# With --events, the event log of the traced runs (pipeline/run_step.sh):
+# the code version of each trace's run (its packing, the trace's name with
+# .h5) as a "# code_version:" line (a trace carries none itself).
 # Exit: 0 ok, 2 usage, 3 bad input (names the trace); nothing written on error.
 set -eu -o pipefail
-[ $# -ge 2 ] || { echo "usage: $0 OUT TRACE.tsv..." >&2; exit 2; }
+usage() { echo "usage: $0 OUT [--events LOG] TRACE.tsv..." >&2; exit 2; }
+[ $# -ge 2 ] || usage
 out=$1; shift
+events=
+if [ "$1" = --events ]; then [ $# -ge 3 ] || usage; events=$2; shift 2; fi
 die() { echo "cone_summary.sh: $*" >&2; rm -f "$out.tmp"; exit 3; }
+[ -z "$events" ] || [ -r "$events" ] || die "$events: cannot read"
 {
     echo "# tool: cone_summary.sh"
     for t in "$@"; do echo "# inputs: $(basename "$t")"; done
     { grep -h '^# code_version: ' "$@" 2>/dev/null || true; } | sort -u   # the inputs' code versions (a missing input: below)
+    if [ -n "$events" ]; then   # each run's, from its simulator's start event
+        for t in "$@"; do
+            grep -F "\"target\":\"${t%.cone.tsv}.h5\"" "$events" | sed -n 's/.*"code_version":"\([^"]*\)".*/# code_version: \1/p' || true
+        done | sort -u
+    fi
     echo "# col trace: -, the trace (its file name without .cone.tsv)"
     echo "# col stage: 1, damping stage (0 forming, 1 quench, 2 settle, 3 no drag)"
     echo "# col steps: steps, trace lines of the stage times the trace interval"

@@ -112,7 +112,7 @@ $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv): $(MARGINAL_CONE_DIR)/%.
 	  $(BIN)/jam_simulate --scene $(MARGINAL_CONE_DIR)/$*.scene --mu 0.1 --p 2e-5 --realization 0 \
 	  -o $(MARGINAL_CONE_DIR)/$*.h5 --quiet --cone-trace $@ --cone-every 100 --event-log $(MARGINAL_CONE_DIR)/events.jsonl
 $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv) pipeline/cone_summary.sh
-	pipeline/cone_summary.sh $@ $(filter %.cone.tsv,$^)
+	pipeline/cone_summary.sh $@ --events $(MARGINAL_CONE_DIR)/events.jsonl $(filter %.cone.tsv,$^)
 .PHONY: marginal-cone
 marginal-cone: $(MARGINAL_CONE_DIR)/cone.tsv
 
@@ -136,7 +136,7 @@ $(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv): $(CONE_SMALL_MU_DIR)/mu
 	  -o $(CONE_SMALL_MU_DIR)/mu0.001_p$*.h5 --quiet --cone-trace $@ --cone-every 100 \
 	  --event-log $(CONE_SMALL_MU_DIR)/events.jsonl
 $(CONE_SMALL_MU_DIR)/cone.tsv: $(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv) pipeline/cone_summary.sh
-	pipeline/cone_summary.sh $@ $(filter %.cone.tsv,$^)
+	pipeline/cone_summary.sh $@ --events $(CONE_SMALL_MU_DIR)/events.jsonl $(filter %.cone.tsv,$^)
 .PHONY: marginal-cone-small-mu publish-marginal-cone-small-mu
 marginal-cone-small-mu: $(CONE_SMALL_MU_DIR)/cone.tsv
 publish-marginal-cone-small-mu: $(CONE_SMALL_MU_DIR)/cone.tsv

@@ -95,6 +95,9 @@ then ok "make marginal-cone-small-mu"; else bad "make marginal-cone-small-mu"; t
 got=$(grep -v '^#' "$W/marginal/cone_small_mu/cone.tsv" | awk -F'\t' 'NR > 1 { printf "%s:%s ", $1, $2 }')
 case "$got" in "mu0.001_p1e-3:1 mu0.001_p1e-3:3 ") ok "cone_small_mu/cone.tsv: stages 1 and 3 of the literal protocol" ;;
     *) bad "cone_small_mu/cone.tsv stages: $got" ;; esac
+want=$(grep -h '"code_version"' "$W/marginal/cone_small_mu/events.jsonl" | sed 's/.*"code_version":"\([^"]*\)".*/\1/' | sort -u)
+got=$(sed -n 's/^# code_version: //p' "$W/marginal/cone_small_mu/cone.tsv")
+[ -n "$got" ] && [ "$got" = "$want" ] && ok "cone_small_mu/cone.tsv names the traced run's code version ($got)" || bad "cone code version '$got', the run's '$want'"
 "$BUILD/bin/jam_simulate" --scene "$S/paper48.scene" --mu 0.001 --p 1e-3 --realization 0 -o "$tmp/untraced.h5" --quiet > /dev/null 2>&1
 a=$("$BUILD/bin/jam_packing_content" "$tmp/untraced.h5" | sha256sum)
 b=$("$BUILD/bin/jam_packing_content" "$W/marginal/cone_small_mu/mu0.001_p1e-3.h5" | sha256sum)
