@@ -99,6 +99,12 @@ marginal: $(MARGINAL_OUTPUTS)
 # default and the literal protocol: jam_simulate --cone-trace (every 100
 # steps) on a copy of each scene with only n, mu_list, p_list and
 # realizations replaced, then pipeline/cone_summary.sh -> cone.tsv.
+# cone_trace SCENE,MU,P: realization 0 of SCENE at (MU, P) simulated with a
+# cone trace every 100 steps into the target ($@, NAME.cone.tsv), its
+# packing NAME.h5 and its events in the folder's events.jsonl.
+cone_trace = pipeline/run_step.sh $(@D)/events.jsonl jam_simulate $(@:.cone.tsv=.h5) -- \
+  $(BIN)/jam_simulate --scene $(1) --mu $(2) --p $(3) --realization 0 -o $(@:.cone.tsv=.h5) --quiet \
+  --cone-trace $@ --cone-every 100 --event-log $(@D)/events.jsonl
 MARGINAL_CONE_N   ?= 250 2000
 MARGINAL_CONE_DIR := $(MARGINAL_DIR)/cone
 MARGINAL_CONE_RUNS := $(foreach n,$(MARGINAL_CONE_N),$(foreach v,default literal,n$(n)_$(v)))
@@ -108,9 +114,7 @@ $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv): $(MARGINAL_CONE_DIR)/%.
 	n=$$(echo $* | sed 's/^n\([0-9]*\)_.*/\1/'); v=$$(echo $* | sed 's/^n[0-9]*_//'); \
 	sed -e "s/^n = .*/n = $$n/" -e 's/^mu_list = .*/mu_list = 0.1/' -e 's/^p_list = .*/p_list = 2e-5/' \
 	    -e 's/^realizations = .*/realizations = 1/' $(MARGINAL_SCENE_DIR)/marginal_$$v.scene > $(MARGINAL_CONE_DIR)/$*.scene
-	pipeline/run_step.sh $(MARGINAL_CONE_DIR)/events.jsonl jam_simulate $(MARGINAL_CONE_DIR)/$*.h5 -- \
-	  $(BIN)/jam_simulate --scene $(MARGINAL_CONE_DIR)/$*.scene --mu 0.1 --p 2e-5 --realization 0 \
-	  -o $(MARGINAL_CONE_DIR)/$*.h5 --quiet --cone-trace $@ --cone-every 100 --event-log $(MARGINAL_CONE_DIR)/events.jsonl
+	$(call cone_trace,$(MARGINAL_CONE_DIR)/$*.scene,0.1,2e-5)
 $(MARGINAL_CONE_DIR)/cone.tsv: $(MARGINAL_CONE_RUNS:%=$(MARGINAL_CONE_DIR)/%.cone.tsv) pipeline/cone_summary.sh
 	pipeline/cone_summary.sh $@ --events $(MARGINAL_CONE_DIR)/events.jsonl $(filter %.cone.tsv,$^)
 .PHONY: marginal-cone
@@ -131,10 +135,7 @@ $(CONE_SMALL_MU_DIR):
 	mkdir -p $@
 $(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv): $(CONE_SMALL_MU_DIR)/mu0.001_p%.cone.tsv: \
     $(CONE_SMALL_MU_SCENE) | $(CONE_SMALL_MU_DIR) $(BIN)/jam_simulate
-	pipeline/run_step.sh $(CONE_SMALL_MU_DIR)/events.jsonl jam_simulate $(CONE_SMALL_MU_DIR)/mu0.001_p$*.h5 -- \
-	  $(BIN)/jam_simulate --scene $(CONE_SMALL_MU_SCENE) --mu 0.001 --p $* --realization 0 \
-	  -o $(CONE_SMALL_MU_DIR)/mu0.001_p$*.h5 --quiet --cone-trace $@ --cone-every 100 \
-	  --event-log $(CONE_SMALL_MU_DIR)/events.jsonl
+	$(call cone_trace,$(CONE_SMALL_MU_SCENE),0.001,$*)
 $(CONE_SMALL_MU_DIR)/cone.tsv: $(CONE_SMALL_MU_RUNS:%=$(CONE_SMALL_MU_DIR)/%.cone.tsv) pipeline/cone_summary.sh
 	pipeline/cone_summary.sh $@ --events $(CONE_SMALL_MU_DIR)/events.jsonl $(filter %.cone.tsv,$^)
 .PHONY: marginal-cone-small-mu publish-marginal-cone-small-mu
