@@ -1,6 +1,7 @@
 # docs_fmt.awk — the number formats of the docs' tables, shared by the
-# renderers of `make docs` (pipeline/study_docs.sh, pipeline/protocol_docs.sh):
-# mean ± s.e., signed differences, powers of ten as 10⁻³.  The caller's
+# renderers of `make docs` (pipeline/study_docs.sh, pipeline/protocol_docs.sh,
+# pipeline/verify_table.sh, verify_compare.sh, points_docs.sh): mean ± s.e., signed
+# differences, powers of ten as 10⁻³.  The caller's
 # program sets c[name] = column index from the header row, `file` and `tool`
 # (the renderer's name, for messages).
 function need(names,    n, k, i) {
@@ -25,6 +26,9 @@ function pm(x, se, f) {   # mean ± s.e. with format f; the mean alone without a
     if (x + 0 == 0 && se + 0 == 0) return "0"
     return minus(sprintf(f " ± " f, x, se))
 }
+# a measured value ± its error as the verdict and points tables show it:
+# 4 and 2 significant digits, an ASCII '-' (as verify.txt prints it)
+function g4pm(x, e) { return sprintf("%.4g ± %.2g", x, e) }
 function minus(s) { gsub(/-/, "−", s); return s }
 function dpm(x, se, f,    m) {   # a signed difference ± s.e.; no sign where it rounds to zero
     if (x == "nan") return "—"

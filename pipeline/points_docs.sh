@@ -4,7 +4,7 @@
 # Markdown table, a renderer of `make docs` (pipeline/docs.mk): the rows
 # whose every COL=VALUE holds (compared as numbers), in the table's order,
 # with the named columns; a column with a COL_se column beside it is shown
-# as "x ± se" (4 and 2 significant digits, as verify_compare.sh does).
+# as "x ± se" (g4pm of pipeline/docs_fmt.awk, as in verify_compare.sh).
 # Run from the repository root.
 # Exit: 0 ok, 2 usage (or no such table), 3 a column missing or no row
 # matching (named); nothing is printed then.
@@ -22,11 +22,12 @@ for a in "$@"; do
     esac
 done
 [ -n "$cols" ] || usage
-awk -F'\t' -v filters="$filters" -v cols="$cols" -v table="$table" '
+awk -F'\t' -v filters="$filters" -v cols="$cols" -v table="$table" \
+    -f "$(dirname "$0")/docs_fmt.awk" -f /dev/fd/3 "$table" 3<<'AWK'
 function fail(msg) { print "points_docs.sh: " table ": " msg > "/dev/stderr"; bad = 1; exit 3 }
 function cell(name, x) {
     x = $c[name]
-    if ((name "_se") in c && x != "nan" && $c[name "_se"] != "nan") return sprintf("%.4g ± %.2g", x, $c[name "_se"])
+    if ((name "_se") in c && x != "nan" && $c[name "_se"] != "nan") return g4pm(x, $c[name "_se"])
     return x == "nan" ? "nan" : sprintf("%.4g", x)
 }
 /^#/ { next }
@@ -45,4 +46,5 @@ function cell(name, x) {
   out = out "\n" }
 END { if (bad) exit 3
       if (!rows) fail("no row with" filters)
-      printf "%s", out }' "$table"
+      printf "%s", out }
+AWK

@@ -19,7 +19,7 @@ for a in "$@"; do
     [ -r "results/$a/verify.tsv" ] || { echo "verify_compare.sh: results/$a/verify.tsv: cannot read" >&2; exit 2; }
     args+=("$a=results/$a/verify.tsv")
 done
-awk -F'\t' -v counted_only=$counted_only '
+awk -F'\t' -v counted_only=$counted_only -f "$(dirname "$0")/docs_fmt.awk" -f /dev/fd/3 "${args[@]}" 3<<'AWK'
 BEGIN { for (i = 1; i < ARGC; i++) { n = index(ARGV[i], "="); name[i] = substr(ARGV[i], 1, n - 1); ARGV[i] = substr(ARGV[i], n + 1) } }
 FNR == 1 { f++; h = 0 }
 /^#/ { next }
@@ -30,7 +30,7 @@ FNR == 1 { f++; h = 0 }
 { t = $c["name"]
   shown = ("counted" in c) && $c["counted"] == "no"
   if (f == 1 && !(shown && counted_only)) { order[++nt] = t; paper[t] = $c["value"] " ± " $c["tol"] }
-  cell[f, t] = ($c["x"] == "nan" ? $c["verdict"] : sprintf("%.4g ± %.2g %s", $c["x"], $c["e"], $c["verdict"])) \
+  cell[f, t] = ($c["x"] == "nan" ? $c["verdict"] : g4pm($c["x"], $c["e"]) " " $c["verdict"]) \
                (shown ? " (shown)" : "")
   if (!shown) count[f, $c["verdict"]]++ }
 END {
@@ -47,4 +47,5 @@ END {
     for (j = 1; j <= f; j++)
         printf "%s: `verify: %d passed, %d failed, %d unresolved, %d not checked`%s\n", name[j],
             count[j, "PASS"], count[j, "FAIL"], count[j, "UNRESOLVED"], count[j, "NOT CHECKED"], j < f ? ";" : ""
-}' "${args[@]}"
+}
+AWK

@@ -9,8 +9,8 @@ set -eu
 short=0
 [ "${1:-}" = "--short" ] && { short=1; shift; }
 [ $# -eq 1 ] && [ -r "$1" ] || { echo "usage: verify_table.sh [--short] VERIFY.tsv" >&2; exit 2; }
-awk -F'\t' -v short="$short" '
-function num(x, e) { return x == "nan" ? "—" : sprintf("%.4g ± %.2g", x, e) }
+awk -F'\t' -v short="$short" -f "$(dirname "$0")/docs_fmt.awk" -f /dev/fd/3 "$1" 3<<'AWK'
+function xe(x, e) { return x == "nan" ? "—" : g4pm(x, e) }
 /^#/ { next }
 !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
      nalt = 0
@@ -23,11 +23,12 @@ function num(x, e) { return x == "nan" ? "—" : sprintf("%.4g ± %.2g", x, e) }
 { dz = $c["delta_over_sigma"] == "nan" ? "—" : sprintf("%.2f", $c["delta_over_sigma"])
   shown = ("counted" in c) && $c["counted"] == "no"
   printf "| %s | %s ± %s (%s) | %s | %s | %s%s |", $c["name"], $c["value"], $c["tol"], $c["tol_by"],
-         num($c["x"], $c["e"]), dz, $c["verdict"], shown ? " (shown, not counted)" : ""
+         xe($c["x"], $c["e"]), dz, $c["verdict"], shown ? " (shown, not counted)" : ""
   for (k = 1; k <= nalt; k++) {
-      v = $c[alt[k] "_verdict"]
-      printf " %s |", v == "-" ? "" : num($c[alt[k] "_x"], $c[alt[k] "_e"]) " " v }
+      vd = $c[alt[k] "_verdict"]
+      printf " %s |", vd == "-" ? "" : xe($c[alt[k] "_x"], $c[alt[k] "_e"]) " " vd }
   printf "\n"
   if (!shown) n[$c["verdict"]]++ }
 END { printf "\nverify: %d passed, %d failed, %d unresolved, %d not checked\n",
-      n["PASS"], n["FAIL"], n["UNRESOLVED"], n["NOT CHECKED"] }' "$1"
+      n["PASS"], n["FAIL"], n["UNRESOLVED"], n["NOT CHECKED"] }
+AWK
