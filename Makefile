@@ -26,6 +26,7 @@ include pipeline/tests.mk
 -include pipeline/docs.mk
 -include pipeline/protocol.mk
 -include pipeline/marginal.mk
+-include pipeline/branches.mk
 -include pipeline/budget.mk
 -include pipeline/hardening.mk
 -include pipeline/bench.mk

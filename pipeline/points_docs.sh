@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# points_docs.sh SCENE [COL=VALUE...] COL... — rows of a published scene's
-# points table (results/SCENE/points.tsv, docs/FORMATS.md section 4) as a
-# Markdown table, a renderer of `make docs` (pipeline/docs.mk): the rows
-# whose every COL=VALUE holds (compared as numbers), in the table's order,
-# with the named columns; a column with a COL_se column beside it is shown
+# points_docs.sh SCENE|TABLE.tsv [COL=VALUE...] COL... — rows of a published
+# scene's points table (results/SCENE/points.tsv, docs/FORMATS.md section 4),
+# or of another published table named by its path (a first argument ending
+# in .tsv, e.g. results/branches_paper/branches.tsv), as a Markdown table,
+# a renderer of `make docs` (pipeline/docs.mk): the rows whose every
+# COL=VALUE holds (compared as numbers), in the table's order, with the
+# named columns; a column with a COL_se column beside it is shown
 # as "x ± se" (g4pm of pipeline/docs_fmt.awk, as in verify_compare.sh).
 # Run from the repository root.
 # Exit: 0 ok, 2 usage (or no such table), 3 a column missing or no row
 # matching (named); nothing is printed then.
 set -euo pipefail
-usage() { echo "usage: points_docs.sh SCENE [COL=VALUE...] COL..." >&2; exit 2; }
+usage() { echo "usage: points_docs.sh SCENE|TABLE.tsv [COL=VALUE...] COL..." >&2; exit 2; }
 [ $# -ge 2 ] || usage
-table=results/$1/points.tsv
+case $1 in
+    *.tsv) table=$1 ;;
+    *)     table=results/$1/points.tsv ;;
+esac
 shift
 [ -r "$table" ] || { echo "points_docs.sh: $table: cannot read" >&2; exit 2; }
 filters= cols=

@@ -105,6 +105,12 @@ out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" s mu=1 zz 2>&1); rc=$?
     && ok "points_docs.sh: a missing column -> exit 3, named" || bad "points_docs.sh no column: exit $rc: $out"
 out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" none z 2>&1); rc=$?
 [ $rc = 2 ] && ok "points_docs.sh: no such scene -> exit 2" || bad "points_docs.sh no scene: exit $rc: $out"
+cp "$tmp/repo/results/s/points.tsv" "$tmp/repo/results/s/other.tsv"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" results/s/other.tsv mu=1 z 2>&1)
+[ "$out" = "$(printf '| z |\n|---|\n| 3.5 ± 0.01 |')" ] \
+    && ok "points_docs.sh: a table named by its path (.tsv) is read as it is" || bad "points_docs.sh path: $out"
+out=$(cd "$tmp/repo" && "$root/pipeline/points_docs.sh" results/s/none.tsv z 2>&1); rc=$?
+[ $rc = 2 ] && ok "points_docs.sh: no such table -> exit 2" || bad "points_docs.sh no table: exit $rc: $out"
 
 # ---- the real docs -------------------------------------------------------------
 # ---- the first run's cost (pipeline/first_hour_docs.sh) -------------------

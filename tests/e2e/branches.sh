@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# branches.sh — the drag-off branches study (pipeline/branches.mk).  First
+# the rule of pipeline/branch_summary.sh on synthetic rows whose answer is
+# worked out here: two clear clusters of rs_final are two branches, with
+# each branch's means and standard errors; an even spread is one branch;
+# a lone outlier is not a branch (each group needs 2 packings); GAP_RATIO
+# moves the verdict where the table's gap_ratio says it would.  Then `make
+# branches` end to end on the tiny scene: one row per packing whose
+# rs_final is the packing's own parameter and whose statistics are its
+# rNN.stats.tsv's, and one summary row per point.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+BUILD=${BUILD:-build}
+case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+col() {   # col TABLE MU P NAME: the value of column NAME in the row of (MU, P)
+    awk -F'\t' -v mu="$2" -v p="$3" -v name="$4" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+        $1 + 0 == mu + 0 && $2 + 0 == p + 0 { print $c[name] }' "$1"; }
+
+# ---- the rule, on synthetic rows ---------------------------------------------------
+# point (1, 5e-6): rs 0.975..0.978 (s.d. 0.00129) and 0.996..0.998 (s.d. 0.001):
+#   gap 0.018, gap_ratio 0.018 / 0.00129 = 13.9 -> two branches, 3 high;
+#   high z = (3.10 + 3.12 + 3.14) / 3 = 3.12, s.e. 0.02 / sqrt(3) = 0.0115
+# point (1, 5e-5): rs evenly spaced 0.980..0.984: gap 0.001, one branch
+# point (10, 5e-6): 0.970 | 0.990 0.991: the low group is one packing -> one branch
+{ printf '# code_version: src-test\n'
+  printf 'mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tpath\n'
+  printf '1\t5e-06\t%d\t%s\t0.76\t0.70\t0.1\t%s\tx\n' 0 3.00 0.975 1 3.02 0.976 2 3.04 0.977 3 3.06 0.978 \
+      4 3.10 0.996 5 3.12 0.997 6 3.14 0.998
+  printf '1\t5e-05\t%d\t3.2\t0.77\t0.70\t0.08\t%s\tx\n' 0 0.980 1 0.981 2 0.982 3 0.983 4 0.984
+  printf '10\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tx\n' 0 0.990 1 0.970 2 0.991
+} > "$tmp/rows.tsv"
+if "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b.tsv" 2> "$tmp/err"; then
+    T=$tmp/b.tsv
+    [ "$(col $T 1 5e-6 branches) $(col $T 1 5e-6 n_high) $(col $T 1 5e-6 gap)" = "2 3 0.018" ] \
+        && ok "two clusters of rs_final: two branches, 3 packings high, the gap between them" \
+        || bad "two clusters: $(grep -v '^#' $T | head -2)"
+    awk -v g="$(col $T 1 5e-6 gap_ratio)" 'BEGIN { exit !(g > 13.8 && g < 14.0) }' \
+        && ok "gap_ratio: the gap over the larger group's s.d. (13.9)" || bad "gap_ratio $(col $T 1 5e-6 gap_ratio)"
+    [ "$(col $T 1 5e-6 z_high) $(col $T 1 5e-6 z_high_se) $(col $T 1 5e-6 z_low)" = "3.12 0.0115 3.03" ] \
+        && ok "each branch's mean z and its s.e. over its own packings" \
+        || bad "branch means: $(col $T 1 5e-6 z_high) $(col $T 1 5e-6 z_high_se) $(col $T 1 5e-6 z_low)"
+    [ "$(col $T 1 5e-5 branches) $(col $T 1 5e-5 n_high) $(col $T 1 5e-5 z_high) $(col $T 1 5e-5 n)" = "1 0 nan 5" ] \
+        && ok "an even spread: one branch, the high columns nan" || bad "even spread: $(grep -v '^#' $T | sed -n 3p)"
+    [ "$(col $T 10 5e-6 branches) $(col $T 10 5e-6 gap_ratio)" = "1 nan" ] \
+        && ok "a lone outlier is not a branch (a group needs 2 packings)" || bad "outlier: $(grep -v '^#' $T | sed -n 4p)"
+    grep -q '^# code_version: src-test$' $T && ok "the rows' code version is carried" || bad "no code_version line"
+else
+    bad "branch_summary.sh: $(cat "$tmp/err")"
+fi
+GAP_RATIO=20 "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b20.tsv"
+[ "$(col $tmp/b20.tsv 1 5e-6 branches)" = 1 ] && ok "GAP_RATIO=20 > 13.9: the same point is one branch" \
+    || bad "GAP_RATIO=20: $(col $tmp/b20.tsv 1 5e-6 branches)"
+sed 's/rs_final/rs/' "$tmp/rows.tsv" > "$tmp/bad.tsv"
+out=$("$root/pipeline/branch_summary.sh" "$tmp/bad.tsv" 2>&1); rc=$?
+[ $rc = 3 ] && echo "$out" | grep -q "no column rs_final" && ok "a missing column -> exit 3, named" \
+    || bad "missing column: exit $rc: $out"
+
+# ---- make branches on the tiny scene -----------------------------------------------
+W=$tmp/w
+mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make --no-print-directory -C "$root" BUILD="$BUILD" DATA="$W" LEDGER_DIR= "$@"; }
+if mk -j2 SCENE=tiny branches > "$tmp/run.log" 2>&1; then
+    ok "make SCENE=tiny branches"
+    R=$W/tiny/branches/rows.tsv
+    n=$(grep -vc '^#' "$R"); np=$(ls "$W"/tiny/points/*/*/r*.h5 | grep -vc stats)
+    [ $((n - 1)) = "$np" ] && ok "rows.tsv: one row per packing ($np)" || bad "rows.tsv: $((n - 1)) rows, $np packings"
+    same=0 diff=0
+    while IFS=$'\t' read -r mu p r z phi phim rat rs path; do
+        want_rs=$("$BUILD/bin/jam_packing_content" --meta rs_final "$W/tiny/$path")
+        want_z=$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next } { print $c["z"] }' \
+                 "$W/tiny/${path%.h5}.stats.tsv")
+        if [ "$rs" = "$want_rs" ] && [ "$z" = "$want_z" ]; then same=$((same + 1)); else diff=$((diff + 1)); fi
+    done < <(grep -v '^#' "$R" | tail -n +2)
+    [ $diff = 0 ] && [ $same = "$np" ] && ok "each row's rs_final is its packing's, its z its rNN.stats.tsv's" \
+        || bad "rows: $diff differ"
+    npts=$(ls -d "$W"/tiny/points/*/* | wc -l)
+    [ $(($(grep -vc '^#' "$W/tiny/branches/branches.tsv") - 1)) = "$npts" ] \
+        && ok "branches.tsv: one row per point ($npts)" || bad "branches.tsv rows"
+else
+    bad "make SCENE=tiny branches"; tail -20 "$tmp/run.log"
+fi
+[ $fails = 0 ] || { echo "branches.sh: $fails failed"; exit 1; }
+echo "branches.sh: all passed"
