@@ -5,10 +5,11 @@
 # into two branches, and each branch's z, φ₊R and rattler fraction.
 # The rule, fixed before looking at any branch's statistics: sort the
 # point's rs_final; the largest gap between neighbours splits them into a
-# low and a high group; the point has two branches when each group has at
-# least 2 packings and the gap is more than GAP_RATIO (default 3) times the
-# larger of the two groups' standard deviations (column gap_ratio: that
-# ratio, so the verdict's sensitivity to the 3 is in the table).  Else one
+# low and a high group; the point (of 3 packings or more) has two branches
+# when the gap is more than GAP_RATIO (default 3) times the larger of the
+# two groups' standard deviations (a group of one packing has none and
+# counts 0; column gap_ratio: that ratio, so the verdict's sensitivity to
+# the 3 is in the table).  Else one
 # branch: the high group's columns are then nan and the low one's hold all.
 # Mean ± standard error over the packings of a group.
 # Exit: 0 ok, 2 usage, 3 a column missing (named).
@@ -19,8 +20,8 @@ ratio=${GAP_RATIO:-3}
 {
 grep '^# code_version: ' "$rows" | sort -u || true
 echo "# tool: branch_summary.sh (pipeline/branches.mk) from $(basename "$rows")"
-echo "# two branches: largest gap in sorted rs_final > $ratio x the larger group's s.d., each group >= 2 packings"
-{ grep -v '^#' "$rows" | head -n 1; grep -v '^#' "$rows" | tail -n +2 | sort -t$'\t' -k1,1g -k2,2g -k8,8g; } |
+echo "# two branches: largest gap in sorted rs_final > $ratio x the larger group's s.d. (a lone packing's: 0), >= 3 packings"
+{ grep -v -m 1 '^#' "$rows"; grep -v '^#' "$rows" | tail -n +2 | sort -t$'\t' -k1,1g -k2,2g -k8,8g; } |
 awk -F'\t' -v ratio="$ratio" -v rows="$rows" '
 function mean(a, lo, hi,    s, i) { s = 0; for (i = lo; i <= hi; i++) s += a[i]; return s / (hi - lo + 1) }
 function sd(a, lo, hi,    m, s, i) { if (hi <= lo) return 0; m = mean(a, lo, hi); s = 0
@@ -32,7 +33,7 @@ function flush(    i, g, at, two, lo_sd, hi_sd, big, gr, hi_lo) {
     g = 0; at = 0
     for (i = 1; i < n; i++) if (rs[i + 1] - rs[i] > g) { g = rs[i + 1] - rs[i]; at = i }
     two = 0; gr = "nan"
-    if (at >= 2 && n - at >= 2) {
+    if (n >= 3) {   # a lone packing has no s.d.: the other group'"'"'s sets the scale
         lo_sd = sd(rs, 1, at); hi_sd = sd(rs, at + 1, n); big = lo_sd > hi_sd ? lo_sd : hi_sd
         gr = big > 0 ? sprintf("%.3g", g / big) : "inf"
         two = big == 0 || g > ratio * big }

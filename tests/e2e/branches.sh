@@ -3,7 +3,8 @@
 # the rule of pipeline/branch_summary.sh on synthetic rows whose answer is
 # worked out here: two clear clusters of rs_final are two branches, with
 # each branch's means and standard errors; an even spread is one branch;
-# a lone outlier is not a branch (each group needs 2 packings); GAP_RATIO
+# a lone packing far from the rest is a branch of its own (the other
+# group's s.d. is the scale); two packings are too few to tell; GAP_RATIO
 # moves the verdict where the table's gap_ratio says it would.  Then `make
 # branches` end to end on the tiny scene: one row per packing whose
 # rs_final is the packing's own parameter and whose statistics are its
@@ -27,13 +28,16 @@ col() {   # col TABLE MU P NAME: the value of column NAME in the row of (MU, P)
 #   gap 0.018, gap_ratio 0.018 / 0.00129 = 13.9 -> two branches, 3 high;
 #   high z = (3.10 + 3.12 + 3.14) / 3 = 3.12, s.e. 0.02 / sqrt(3) = 0.0115
 # point (1, 5e-5): rs evenly spaced 0.980..0.984: gap 0.001, one branch
-# point (10, 5e-6): 0.970 | 0.990 0.991: the low group is one packing -> one branch
+# point (10, 5e-6): 0.970 | 0.990 0.991: a lone low packing, gap 0.02 over the
+#   high pair's s.d. 0.000707 = 28.3 -> two branches, 2 high
+# point (100, 5e-6): two packings -> one branch, no gap_ratio
 { printf '# code_version: src-test\n'
   printf 'mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tpath\n'
   printf '1\t5e-06\t%d\t%s\t0.76\t0.70\t0.1\t%s\tx\n' 0 3.00 0.975 1 3.02 0.976 2 3.04 0.977 3 3.06 0.978 \
       4 3.10 0.996 5 3.12 0.997 6 3.14 0.998
   printf '1\t5e-05\t%d\t3.2\t0.77\t0.70\t0.08\t%s\tx\n' 0 0.980 1 0.981 2 0.982 3 0.983 4 0.984
   printf '10\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tx\n' 0 0.990 1 0.970 2 0.991
+  printf '100\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tx\n' 0 0.970 1 0.990
 } > "$tmp/rows.tsv"
 if "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b.tsv" 2> "$tmp/err"; then
     T=$tmp/b.tsv
@@ -47,8 +51,11 @@ if "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b.tsv" 2> "$tmp/er
         || bad "branch means: $(col $T 1 5e-6 z_high) $(col $T 1 5e-6 z_high_se) $(col $T 1 5e-6 z_low)"
     [ "$(col $T 1 5e-5 branches) $(col $T 1 5e-5 n_high) $(col $T 1 5e-5 z_high) $(col $T 1 5e-5 n)" = "1 0 nan 5" ] \
         && ok "an even spread: one branch, the high columns nan" || bad "even spread: $(grep -v '^#' $T | sed -n 3p)"
-    [ "$(col $T 10 5e-6 branches) $(col $T 10 5e-6 gap_ratio)" = "1 nan" ] \
-        && ok "a lone outlier is not a branch (a group needs 2 packings)" || bad "outlier: $(grep -v '^#' $T | sed -n 4p)"
+    [ "$(col $T 10 5e-6 branches) $(col $T 10 5e-6 n_high) $(col $T 10 5e-6 gap_ratio)" = "2 2 28.3" ] \
+        && ok "a lone packing far from the rest: a branch, scaled by the other group's s.d. (28.3)" \
+        || bad "lone packing: $(grep -v '^#' $T | sed -n 4p)"
+    [ "$(col $T 100 5e-6 branches) $(col $T 100 5e-6 gap_ratio)" = "1 nan" ] \
+        && ok "two packings: one branch, no gap_ratio" || bad "two packings: $(grep -v '^#' $T | sed -n 5p)"
     grep -q '^# code_version: src-test$' $T && ok "the rows' code version is carried" || bad "no code_version line"
 else
     bad "branch_summary.sh: $(cat "$tmp/err")"
@@ -56,6 +63,12 @@ fi
 GAP_RATIO=20 "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b20.tsv"
 [ "$(col $tmp/b20.tsv 1 5e-6 branches)" = 1 ] && ok "GAP_RATIO=20 > 13.9: the same point is one branch" \
     || bad "GAP_RATIO=20: $(col $tmp/b20.tsv 1 5e-6 branches)"
+# a table longer than a pipe's buffer (the paper grid's is 2340 rows): every point kept
+awk 'BEGIN { printf "mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tpath\n"
+             for (m = 1; m <= 40; m++) for (r = 0; r < 100; r++) printf "%d\t5e-06\t%d\t3\t0.8\t0.7\t0.1\t%.4f\tx\n", m, r, 1 + r / 1e4 }' \
+    > "$tmp/long.tsv"
+[ "$("$root/pipeline/branch_summary.sh" "$tmp/long.tsv" | grep -vc '^#')" = 41 ] \
+    && ok "4000 rows: all 40 points summarised" || bad "4000 rows: $("$root/pipeline/branch_summary.sh" "$tmp/long.tsv" 2>&1 | tail -2)"
 sed 's/rs_final/rs/' "$tmp/rows.tsv" > "$tmp/bad.tsv"
 out=$("$root/pipeline/branch_summary.sh" "$tmp/bad.tsv" 2>&1); rc=$?
 [ $rc = 3 ] && echo "$out" | grep -q "no column rs_final" && ok "a missing column -> exit 3, named" \
