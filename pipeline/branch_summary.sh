@@ -11,7 +11,10 @@
 # counts 0; column gap_ratio: that ratio, so the verdict's sensitivity to
 # the 3 is in the table).  Else one
 # branch: the high group's columns are then nan and the low one's hold all.
-# Mean ± standard error over the packings of a group.
+# Mean ± standard error over the packings of a group.  dz_off: how far the
+# contact number of all grains fell once the drag was off (z_all_drag_on −
+# z_all_min_drag_off of branch_rows.sh), over the group's packings whose
+# event log has both (n_traced of the point's).
 # Exit: 0 ok, 2 usage, 3 a column missing (named).
 set -euo pipefail
 [ $# -eq 1 ] && [ -r "$1" ] || { echo "usage: branch_summary.sh ROWS.tsv" >&2; exit 2; }
@@ -28,6 +31,9 @@ function sd(a, lo, hi,    m, s, i) { if (hi <= lo) return 0; m = mean(a, lo, hi)
     for (i = lo; i <= hi; i++) s += (a[i] - m) ^ 2; return sqrt(s / (hi - lo)) }
 function mse(a, lo, hi) { if (hi < lo) return "nan\tnan"
     return sprintf("%.6g\t", mean(a, lo, hi)) (hi > lo ? sprintf("%.3g", sd(a, lo, hi) / sqrt(hi - lo + 1)) : "nan") }
+function msesub(a, ok, lo, hi,    b, i, m) {   # mse over the entries ok[] marks
+    m = 0; for (i = lo; i <= hi; i++) if (ok[i]) b[++m] = a[i]
+    return mse(b, 1, m) }
 function flush(    i, g, at, two, lo_sd, hi_sd, big, gr, hi_lo) {
     if (!n) return
     g = 0; at = 0
@@ -40,17 +46,21 @@ function flush(    i, g, at, two, lo_sd, hi_sd, big, gr, hi_lo) {
     hi_lo = two ? at + 1 : n + 1
     printf "%s\t%s\t%d\t%.6g\t%.6g\t%.3g\t%s\t%s\t%d", cmu, cp, n, rs[1], rs[n], g, gr, two ? 2 : 1, n - hi_lo + 1
     printf "\t%s\t%s\t%s\t%s", mse(rs, 1, hi_lo - 1), mse(z, 1, hi_lo - 1), mse(phi, 1, hi_lo - 1), mse(rat, 1, hi_lo - 1)
-    printf "\t%s\t%s\t%s\t%s\n", mse(rs, hi_lo, n), mse(z, hi_lo, n), mse(phi, hi_lo, n), mse(rat, hi_lo, n)
+    printf "\t%s\t%s\t%s\t%s", mse(rs, hi_lo, n), mse(z, hi_lo, n), mse(phi, hi_lo, n), mse(rat, hi_lo, n)
+    nt = 0; for (i = 1; i <= n; i++) nt += traced[i]
+    printf "\t%d\t%s\t%s\n", nt, msesub(dz, traced, 1, hi_lo - 1), msesub(dz, traced, hi_lo, n)
     n = 0 }
 !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
-     split("mu p_target z phi_pR rattler_fraction rs_final", k, " ")
+     split("mu p_target z phi_pR rattler_fraction rs_final z_all_drag_on z_all_min_drag_off", k, " ")
      for (i in k) if (!(k[i] in c)) { print "branch_summary.sh: " rows ": no column " k[i] > "/dev/stderr"; bad = 1; exit 3 }
      printf "mu\tp_target\tn\trs_min\trs_max\tgap\tgap_ratio\tbranches\tn_high"
      split("low high", b, " ")
      for (j = 1; j <= 2; j++) printf "\trs_%s\trs_%s_se\tz_%s\tz_%s_se\tphi_pR_%s\tphi_pR_%s_se\trattlers_%s\trattlers_%s_se",
          b[j], b[j], b[j], b[j], b[j], b[j], b[j], b[j]
-     printf "\n"; next }
+     printf "\tn_traced\tdz_off_low\tdz_off_low_se\tdz_off_high\tdz_off_high_se\n"; next }
 $c["mu"] != cmu || $c["p_target"] != cp { flush(); cmu = $c["mu"]; cp = $c["p_target"] }
-{ n++; rs[n] = $c["rs_final"]; z[n] = $c["z"]; phi[n] = $c["phi_pR"]; rat[n] = $c["rattler_fraction"] }
+{ n++; rs[n] = $c["rs_final"]; z[n] = $c["z"]; phi[n] = $c["phi_pR"]; rat[n] = $c["rattler_fraction"]
+  traced[n] = $c["z_all_drag_on"] != "nan" && $c["z_all_min_drag_off"] != "nan"
+  dz[n] = traced[n] ? $c["z_all_drag_on"] - $c["z_all_min_drag_off"] : 0 }
 END { if (bad) exit 3; flush() }'
 }

@@ -2,10 +2,14 @@
 # scene's packings (docs/RESULTS.md, "The paper's grid").  Under the
 # literal protocol (drag_off = 1) a packing made with the drag on must come
 # to rest again without it; at large mu and the lowest pressures some do so
-# only after a collapse and a new inflation, and end at a larger radius
-# scale (rs_final) and a denser packing.  Per packing: rs_final and its
-# statistics (pipeline/branch_rows.sh); per point: one or two branches by
-# the rule of pipeline/branch_summary.sh, each branch's z, φ₊R, rattlers.
+# only after their contact network gives way and the controller inflates
+# the grains further, and they end at a larger radius scale (rs_final) and
+# denser.  Per packing (pipeline/branch_rows.sh): rs_final, its statistics,
+# and from the data folder's event log how far the contact number fell once
+# the drag was off (the log is no prerequisite: its lines for a packing
+# change only when the packing is made again).  Per point
+# (pipeline/branch_summary.sh): one or two branches by a stated rule, each
+# branch's z, φ₊R, rattlers and that fall.
 #   -> $(ANA)/branches/rows.tsv, $(ANA)/branches/branches.tsv
 # BRANCH_REALIZATIONS (default: the scene's): which realizations; their
 # packings must be in the data folder (those a ledger restored are
@@ -19,7 +23,8 @@ BRANCH_PACKINGS     := $(foreach d,$(POINT_DIRS),$(BRANCH_REALIZATIONS:%=$(d)/r%
 $(BRANCH_DIR)/rows.tsv: $(BRANCH_PACKINGS) $(BRANCH_PACKINGS:.h5=.stats.h5) $(BIN)/jam_packing_content \
     pipeline/branch_rows.sh
 	mkdir -p $(@D)
-	pipeline/branch_rows.sh $(BIN)/jam_packing_content $(OUT) $(BRANCH_PACKINGS:$(OUT)/%=%) > $@.tmp
+	pipeline/branch_rows.sh $(BIN)/jam_packing_content $(OUT) $(if $(wildcard $(EVENTS)),$(EVENTS),-) \
+	  $(BRANCH_PACKINGS:$(OUT)/%=%) > $@.tmp
 	mv $@.tmp $@
 $(BRANCH_DIR)/branches.tsv: $(BRANCH_DIR)/rows.tsv pipeline/branch_summary.sh
 	pipeline/branch_summary.sh $< > $@.tmp

@@ -8,7 +8,8 @@
 # moves the verdict where the table's gap_ratio says it would.  Then `make
 # branches` end to end on the tiny scene: one row per packing whose
 # rs_final is the packing's own parameter and whose statistics are its
-# rNN.stats.tsv's, and one summary row per point.
+# rNN.stats.tsv's, and one summary row per point; the event log's columns
+# from a synthetic log (a rerun, a resumed run) and a missing log refused.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -26,18 +27,20 @@ col() {   # col TABLE MU P NAME: the value of column NAME in the row of (MU, P)
 # ---- the rule, on synthetic rows ---------------------------------------------------
 # point (1, 5e-6): rs 0.975..0.978 (s.d. 0.00129) and 0.996..0.998 (s.d. 0.001):
 #   gap 0.018, gap_ratio 0.018 / 0.00129 = 13.9 -> two branches, 3 high;
-#   high z = (3.10 + 3.12 + 3.14) / 3 = 3.12, s.e. 0.02 / sqrt(3) = 0.0115
+#   high z = (3.10 + 3.12 + 3.14) / 3 = 3.12, s.e. 0.02 / sqrt(3) = 0.0115;
+#   z_all fell with the drag off by 0.02 0.04 (one untraced) 0.06 in the low
+#   branch (mean 0.04) and 0.3 0.4 0.5 in the high one (mean 0.4): 6 traced
 # point (1, 5e-5): rs evenly spaced 0.980..0.984: gap 0.001, one branch
 # point (10, 5e-6): 0.970 | 0.990 0.991: a lone low packing, gap 0.02 over the
 #   high pair's s.d. 0.000707 = 28.3 -> two branches, 2 high
 # point (100, 5e-6): two packings -> one branch, no gap_ratio
 { printf '# code_version: src-test\n'
-  printf 'mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tpath\n'
-  printf '1\t5e-06\t%d\t%s\t0.76\t0.70\t0.1\t%s\tx\n' 0 3.00 0.975 1 3.02 0.976 2 3.04 0.977 3 3.06 0.978 \
-      4 3.10 0.996 5 3.12 0.997 6 3.14 0.998
-  printf '1\t5e-05\t%d\t3.2\t0.77\t0.70\t0.08\t%s\tx\n' 0 0.980 1 0.981 2 0.982 3 0.983 4 0.984
-  printf '10\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tx\n' 0 0.990 1 0.970 2 0.991
-  printf '100\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tx\n' 0 0.970 1 0.990
+  printf 'mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tz_all_drag_on\tz_all_min_drag_off\tcheckpoints_drag_off\tpath\n'
+  printf '1\t5e-06\t%d\t%s\t0.76\t0.70\t0.1\t%s\t2.8\t%s\t3\tx\n' 0 3.00 0.975 2.78 1 3.02 0.976 2.76 2 3.04 0.977 nan \
+      3 3.06 0.978 2.74 4 3.10 0.996 2.5 5 3.12 0.997 2.4 6 3.14 0.998 2.3
+  printf '1\t5e-05\t%d\t3.2\t0.77\t0.70\t0.08\t%s\tnan\tnan\t0\tx\n' 0 0.980 1 0.981 2 0.982 3 0.983 4 0.984
+  printf '10\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tnan\tnan\t0\tx\n' 0 0.990 1 0.970 2 0.991
+  printf '100\t5e-06\t%d\t3.1\t0.78\t0.70\t0.1\t%s\tnan\tnan\t0\tx\n' 0 0.970 1 0.990
 } > "$tmp/rows.tsv"
 if "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b.tsv" 2> "$tmp/err"; then
     T=$tmp/b.tsv
@@ -49,6 +52,9 @@ if "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b.tsv" 2> "$tmp/er
     [ "$(col $T 1 5e-6 z_high) $(col $T 1 5e-6 z_high_se) $(col $T 1 5e-6 z_low)" = "3.12 0.0115 3.03" ] \
         && ok "each branch's mean z and its s.e. over its own packings" \
         || bad "branch means: $(col $T 1 5e-6 z_high) $(col $T 1 5e-6 z_high_se) $(col $T 1 5e-6 z_low)"
+    [ "$(col $T 1 5e-6 n_traced) $(col $T 1 5e-6 dz_off_low) $(col $T 1 5e-6 dz_off_high) $(col $T 1 5e-5 dz_off_low)" = "6 0.04 0.4 nan" ] \
+        && ok "dz_off: each branch's mean fall of z_all with the drag off, over its traced packings only" \
+        || bad "dz_off: $(col $T 1 5e-6 n_traced) $(col $T 1 5e-6 dz_off_low) $(col $T 1 5e-6 dz_off_high) $(col $T 1 5e-5 dz_off_low)"
     [ "$(col $T 1 5e-5 branches) $(col $T 1 5e-5 n_high) $(col $T 1 5e-5 z_high) $(col $T 1 5e-5 n)" = "1 0 nan 5" ] \
         && ok "an even spread: one branch, the high columns nan" || bad "even spread: $(grep -v '^#' $T | sed -n 3p)"
     [ "$(col $T 10 5e-6 branches) $(col $T 10 5e-6 n_high) $(col $T 10 5e-6 gap_ratio)" = "2 2 28.3" ] \
@@ -64,8 +70,8 @@ GAP_RATIO=20 "$root/pipeline/branch_summary.sh" "$tmp/rows.tsv" > "$tmp/b20.tsv"
 [ "$(col $tmp/b20.tsv 1 5e-6 branches)" = 1 ] && ok "GAP_RATIO=20 > 13.9: the same point is one branch" \
     || bad "GAP_RATIO=20: $(col $tmp/b20.tsv 1 5e-6 branches)"
 # a table longer than a pipe's buffer (the paper grid's is 2340 rows): every point kept
-awk 'BEGIN { printf "mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tpath\n"
-             for (m = 1; m <= 40; m++) for (r = 0; r < 100; r++) printf "%d\t5e-06\t%d\t3\t0.8\t0.7\t0.1\t%.4f\tx\n", m, r, 1 + r / 1e4 }' \
+awk 'BEGIN { printf "mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tz_all_drag_on\tz_all_min_drag_off\tpath\n"
+             for (m = 1; m <= 40; m++) for (r = 0; r < 100; r++) printf "%d\t5e-06\t%d\t3\t0.8\t0.7\t0.1\t%.4f\tnan\tnan\tx\n", m, r, 1 + r / 1e4 }' \
     > "$tmp/long.tsv"
 [ "$("$root/pipeline/branch_summary.sh" "$tmp/long.tsv" | grep -vc '^#')" = 41 ] \
     && ok "4000 rows: all 40 points summarised" || bad "4000 rows: $("$root/pipeline/branch_summary.sh" "$tmp/long.tsv" 2>&1 | tail -2)"
@@ -83,7 +89,7 @@ if mk -j2 SCENE=tiny branches > "$tmp/run.log" 2>&1; then
     n=$(grep -vc '^#' "$R"); np=$(ls "$W"/tiny/points/*/*/r*.h5 | grep -vc stats)
     [ $((n - 1)) = "$np" ] && ok "rows.tsv: one row per packing ($np)" || bad "rows.tsv: $((n - 1)) rows, $np packings"
     same=0 diff=0
-    while IFS=$'\t' read -r mu p r z phi phim rat rs path; do
+    while IFS=$'\t' read -r mu p r z phi phim rat rs z1 z3 n3 path; do
         want_rs=$("$BUILD/bin/jam_packing_content" --meta rs_final "$W/tiny/$path")
         want_z=$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next } { print $c["z"] }' \
                  "$W/tiny/${path%.h5}.stats.tsv")
@@ -91,6 +97,23 @@ if mk -j2 SCENE=tiny branches > "$tmp/run.log" 2>&1; then
     done < <(grep -v '^#' "$R" | tail -n +2)
     [ $diff = 0 ] && [ $same = "$np" ] && ok "each row's rs_final is its packing's, its z its rNN.stats.tsv's" \
         || bad "rows: $diff differ"
+    # the event log's part: the latest fresh run of a packing counts, a resumed one continues it
+    rel=$(grep -v '^#' "$R" | sed -n 2p | cut -f12)
+    ev() { printf '{"event":"%s","tool":"jam_simulate","target":"/somewhere/tiny/%s"%s}\n' "$1" "$rel" "$2"; }
+    { ev start ',"scene":"tiny","resumed_at_step":-1'; ev checkpoint ',"step":1,"z_all":2.9,"stage":1'
+      ev checkpoint ',"step":2,"z_all":2.5,"stage":3'
+      ev start ',"scene":"tiny","resumed_at_step":-1'; ev checkpoint ',"step":1,"z_all":3.0,"stage":1'
+      ev checkpoint ',"step":2,"z_all":2.8,"stage":3'; ev start ',"scene":"tiny","resumed_at_step":2'
+      ev checkpoint ',"step":3,"z_all":2.6,"stage":3'; ev checkpoint ',"step":4,"z_all":2.7,"stage":3'
+      ev finish ',"steps":4'; } > "$tmp/events.jsonl"
+    got=$("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" "$tmp/events.jsonl" "$rel" \
+          | grep -v '^#' | tail -n 1 | cut -f9-11)
+    [ "$got" = "$(printf '3.0\t2.6\t3')" ] \
+        && ok "events: the latest fresh run's last drag-on z_all, its lowest drag-off one over the resumed part too, 3 checkpoints" \
+        || bad "events: $got"
+    out=$("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" "$tmp/none.jsonl" "$rel" 2>&1); rc=$?
+    [ $rc = 3 ] && echo "$out" | grep -q "none.jsonl: cannot read" && ok "a missing event log -> exit 3, named" \
+        || bad "missing log: exit $rc: $out"
     npts=$(ls -d "$W"/tiny/points/*/* | wc -l)
     [ $(($(grep -vc '^#' "$W/tiny/branches/branches.tsv") - 1)) = "$npts" ] \
         && ok "branches.tsv: one row per point ($npts)" || bad "branches.tsv rows"
