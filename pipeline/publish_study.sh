@@ -55,7 +55,14 @@ code_versions() {
 }
 # The command without this machine's paths: an absolute DATA=, BUILD=, ...
 # reads <data>, <build>, ... (and so wherever that path recurs).
-command="$*"
+# An argument with a space is quoted (KEY='a b', 'a b'), so the line runs as written.
+quote() {
+  case $1 in
+    *[[:space:]]*) case $1 in [A-Za-z_]*=*) printf "%s='%s'" "${1%%=*}" "${1#*=}" ;; *) printf "'%s'" "$1" ;; esac ;;
+    *) printf '%s' "$1" ;;
+  esac
+}
+command=$(for arg in "$@"; do quote "$arg"; printf ' '; done | sed 's/ $//')
 for arg in "$@"; do
   case $arg in
     [A-Z]*=/*) key=${arg%%=*} dir=${arg#*=}

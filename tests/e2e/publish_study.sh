@@ -60,6 +60,9 @@ check "one-table form; a republish replaces the folder whole" \
 $P "$D" "$root/drag.tsv" -- make -j2 BUILD=build DATA=/var/tmp/run1 /var/tmp/run1/marginal/m.tsv > /dev/null 2>&1
 check "no path of this machine in the command: an absolute DATA= reads <data>, wherever it recurs" \
     "grep -qx 'command: make -j2 BUILD=build DATA=<data> <data>/marginal/m.tsv' $D/PROVENANCE"
+$P "$D" "$root/drag.tsv" -- make -j2 "R=02 03" "a b" branches > /dev/null 2>&1
+check "an argument with a space is quoted, so the command runs as written" \
+    "grep -qx \"command: make -j2 R='02 03' 'a b' branches\" $D/PROVENANCE"
 $P "$root/results/x" "$root/none.tsv" -- make x > /dev/null 2> "$root/err"; rc=$?
 check "a missing file: exit 3, named, nothing written" \
     "[ $rc = 3 ] && grep -q none.tsv $root/err && [ ! -e $root/results/x ]"
