@@ -46,13 +46,16 @@ for rel in "$@"; do
                  $c["z"], $c["phi_pR"], $c["phi_mR"], $c["rattler_fraction"]; n++ }
         END { if (h && n != 1) { print "branch_rows.sh: " stats ": not one data row" > "/dev/stderr"; exit 3 } }' "$stats")
     [ -n "$row" ] || { echo "branch_rows.sh: $stats: no data row" >&2; exit 3; }
-    ev=$(printf '%s\n' "$stages" | awk -F'\t' -v rel="$rel" '$1 == rel { printf "%s\t%s\t%s", $2, $3, $4; f = 1 }
-                                                      END { if (!f) printf "nan\tnan\t0" }')
-    rows+=$(printf '%s\t%s\t%s\t%s' "$row" "$rs" "$ev" "$rel")$'\n'
+    rows+=$(printf '%s\t%s\t%s' "$row" "$rs" "$rel")$'\n'
 done
 echo "# tool: branch_rows.sh (the drag-off branches study, pipeline/branches.mk)"
 printf '%s' "$versions" | sort -u | sed 's/^/# code_version: /'
 echo "# rs_final: the radius scale the inflation ended at (grain radii over their seeded values)"
 echo "# z_all_drag_on, z_all_min_drag_off, checkpoints_drag_off: from ${events##*/} (see branch_rows.sh)"
 printf 'mu\tp_target\trealization\tz\tphi_pR\tphi_mR\trattler_fraction\trs_final\tz_all_drag_on\tz_all_min_drag_off\tcheckpoints_drag_off\tpath\n'
-printf '%s' "$rows" | sort -t$'\t' -k1,1g -k2,2g -k3,3n
+# the event columns joined in one pass (the log's summary read first, then the rows)
+{ printf '%s\n' "$stages"; echo '--'; printf '%s' "$rows"; } | awk -F'\t' -v OFS='\t' '
+    $0 == "--" { rows = 1; next }
+    !rows { if (NF == 4) ev[$1] = $2 OFS $3 OFS $4; next }
+    { rel = $NF; $NF = ((rel in ev) ? ev[rel] : "nan" OFS "nan" OFS "0") OFS rel; print }' |
+    sort -t$'\t' -k1,1g -k2,2g -k3,3n
