@@ -56,19 +56,19 @@ $(ANA)/verify.txt: $(TABLES) $(BIN)/jam_verify paper_targets/targets.tsv
 $(ANA)/verify.tsv: | $(ANA)/verify.txt
 	test -f $@ || { echo "$@ missing: remove $(ANA)/verify.txt and rerun" >&2; exit 1; }
 
-# What the run cost, point by point, next to what `make plan` predicts from
-# the logs of the other scenes under DATA (the prediction it gave before the
-# run); with no other scene there, from the scene's own log, after the fact
-# (PROVENANCE says which).
-PLAN_LOGS := $(or $(filter-out $(EVENTS),$(wildcard $(DATA)/*/events.jsonl)),$(ACTUAL_EVENTS))
+# What the run cost, point by point, next to what `make plan` predicts for it
+# from the scene's own log (its records' events with a ledger): the model
+# fitted after the fact, so that the published table is the same whatever
+# else DATA holds (a fresh clone has the records alone).  Before a run,
+# `make plan` predicts from the other scenes' logs too (pipeline/scene.mk).
+COST_PLAN_LOGS := $(ACTUAL_EVENTS)
 $(ANA)/cost.tsv: $(COST_INPUTS) $(BIN)/jam_plan
-	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(PLAN_LOGS)) \
+	$(BIN)/jam_plan --scene $(SCENE_FILE) $(addprefix --events ,$(COST_PLAN_LOGS)) \
 	  --actual $(ACTUAL_EVENTS) -j $(PLAN_JOBS) --tsv $@ > $(ANA)/cost.txt
-
 PUBLISHED := $(TABLES) $(FIGURES) $(ANA)/verify.txt $(ANA)/verify.tsv $(ANA)/cost.tsv $(SUMS)
 .PHONY: publish check-results
 publish: $(PUBLISHED)
-	SCENE='$(SCENE)' REALIZATIONS='$(words $(SCENE_REALIZATIONS))' PLAN_LOGS='$(PLAN_LOGS:$(DATA)/%=%)' \
+	SCENE='$(SCENE)' REALIZATIONS='$(words $(SCENE_REALIZATIONS))' PLAN_LOGS='$(COST_PLAN_LOGS:$(DATA)/%=%)' \
 	  pipeline/publish_results.sh $(RESULTS_DIR) $(ANA) $(PUBLISHED:$(ANA)/%=%) cost.txt
 
 # (with a results ledger, pipeline/ledger.mk checks against it instead)

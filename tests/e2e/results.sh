@@ -4,8 +4,9 @@
 #  - `make publish` puts the tables, Figs. 1-4, the verdict table and the
 #    checksum list into RESULTS_DIR, with a PROVENANCE naming the code, and
 #    the run's cost per point next to the plan's prediction (cost.tsv: every
-#    packing counted once; with no other scene under DATA the prediction is
-#    from the scene's own log, and PROVENANCE says so);
+#    packing counted once; the prediction is from the scene's own log, and
+#    PROVENANCE says so, whatever other scene's log DATA holds; `make plan`
+#    reads the scene's own log beside the others');
 #  - the list's content checksum is that of jam_packing_content's text, and
 #    that text holds every field of the packing and not its code version;
 #  - `make check-results` passes on the run that was published; a deleted
@@ -54,6 +55,20 @@ check "cost.tsv: 12 points, 24 packings done" '[ "$(col_sum "$res/cost.tsv" done
 check "cost.txt: the actual line counts them" 'grep -q "^actual: 24 of 24 packings finished" "$res/cost.txt"'
 check "PROVENANCE: the prediction's logs (the scene's own here)" \
   'grep -qx "cost predicted from: tiny/events.jsonl" "$res/PROVENANCE"'
+# Another scene's log under DATA (here one with no packing in it) changes
+# neither the published prediction (the scene's own log: the same bytes as on
+# a fresh clone) nor what `make plan` reads of this scene's own packings.
+mkdir -p "$root/w/other" && head -1 "$root/w/tiny/events.jsonl" > "$root/w/other/events.jsonl"
+cp "$res/cost.tsv" "$root/cost.before" && rm -f "$root/w/tiny/cost.tsv"
+mk_res -j2 publish > "$root/publish2.log" 2>&1
+check "another scene's log under DATA: the published cost.tsv is the same bytes" \
+  'cmp -s "$root/cost.before" "$res/cost.tsv" || { tail -5 "$root/publish2.log"; false; }'
+check "...and PROVENANCE still names the scene's own log" \
+  'grep -qx "cost predicted from: tiny/events.jsonl" "$res/PROVENANCE"'
+mk plan > "$root/plan.log" 2>&1
+check "...and make plan reads the scene's own log beside it (every point measured)" \
+  'grep -q "^12 of 12 points measured" "$root/plan.log" || { tail -3 "$root/plan.log"; false; }'
+rm -r "$root/w/other"
 check "no temporary left in the results" '! ls -a "$root" | grep -q "res\.\(new\|old\)"'
 check "PROVENANCE: commit, work tree, compiler, HDF5, GSL, gnuplot, glibc, CPU" \
   'for k in commit "work tree" compiler hdf5 gsl gnuplot glibc cpu; do grep -q "^$k: ." "$res/PROVENANCE" || exit 1; done'
