@@ -15,11 +15,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+. "$here/lib/check.sh"
+workdir branches
 col() {   # col TABLE MU P NAME: the value of column NAME in the row of (MU, P)
     awk -F'\t' -v mu="$2" -v p="$3" -v name="$4" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
         $1 + 0 == mu + 0 && $2 + 0 == p + 0 { print $c[name] }' "$1"; }
@@ -120,5 +117,4 @@ if mk -j2 SCENE=tiny branches > "$tmp/run.log" 2>&1; then
 else
     bad "make SCENE=tiny branches"; tail -20 "$tmp/run.log"
 fi
-[ $fails = 0 ] || { echo "branches.sh: $fails failed"; exit 1; }
-echo "branches.sh: all passed"
+finish branches.sh

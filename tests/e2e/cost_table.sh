@@ -13,13 +13,10 @@ set -u
 BUILD=${BUILD:-build}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$here/lib/check.sh"
+workdir cost_table
 out=${KEEP:-$tmp/out}
 mkdir -p "$out"
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
 ST=$root/$BUILD/bin/jam_study_table
 [ -x "$ST" ] || { echo "cost_table.sh: $ST missing (make BUILD=$BUILD tools)"; exit 1; }
 CT() { "$ST" cost "$@"; }
@@ -215,5 +212,4 @@ else
     bad "gnuplot not installed (figures/cost.gp, damping.gp not checked)"
 fi
 
-echo "cost_table.sh: $fails failed"
-[ $fails -eq 0 ]
+finish cost_table.sh

@@ -14,11 +14,8 @@
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+. "$here/lib/check.sh"
+workdir docs
 cd "$root" || exit 1
 R=pipeline/render_docs.sh
 
@@ -165,5 +162,4 @@ leak=$(grep -nE '^# [a-z_ ]+: (/|(\.\./){3,})' results/*/*.tsv | head -3)
     && ok "docs-check: every docs table is what make docs renders from results/" \
     || { bad "docs-check:"; head -30 "$tmp/out"; }
 
-echo "docs.sh: $fails failed"
-[ $fails -eq 0 ]
+finish docs.sh

@@ -12,13 +12,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 . "$here/lib/synth.sh"
 BUILD=${BUILD:-build}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$here/lib/check.sh"
+workdir figures
 out=${KEEP:-$tmp/out}
 mkdir -p "$out"
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
 
 command -v gnuplot >/dev/null || { echo "FAIL gnuplot not installed"; exit 1; }
 
@@ -157,5 +154,4 @@ if gnuplot -c "$root/figures/fig1.gp" "$tmp/miss" "$tmp/nope.tsv" "$d/zero.tsv" 
     bad "fig1 with a missing points table exited 0"
 else ok "fig1 with a missing points table fails"; fi
 
-[ "$fails" -eq 0 ] && echo "figures.sh: all passed" || echo "figures.sh: $fails failed"
-[ "$fails" -eq 0 ]
+finish figures.sh

@@ -18,14 +18,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$here/lib/check.sh"
+workdir marginal
 W=${KEEP:-$tmp/w}
 S=$tmp/scenes
 mkdir -p "$W" "$S"
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
 
 for f in "$root"/pipeline/scenes/marginal_*.scene; do
     sed -e 's/^n = .*/n = 48/' -e 's/^realizations = .*/realizations = 2/' \
@@ -142,5 +139,4 @@ grep -v '^#' "$W/marginal/marginal_dash.tsv" | cut -f1-5 > "$tmp/cut.tsv"
 rc=$?
 [ $rc -eq 3 ] && [ ! -e "$tmp/out.tsv" ] && [ ! -e "$tmp/out.tsv.tmp" ] && grep -q "cut.tsv" "$tmp/err" \
     && ok "differing columns: exit 3 naming the table, nothing written" || bad "differing columns: rc $rc"
-[ $fails -eq 0 ] && echo "marginal.sh: all passed" || echo "marginal.sh: $fails failed"
-[ $fails -eq 0 ]
+[ $fails -eq 0 ] && echo "marginal.sh: all passed" || finish marginal.sh

@@ -9,11 +9,8 @@ root=$(cd "$here/../.." && pwd)
 BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
 P=$BUILD/bin/jam_plan
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+. "$here/lib/check.sh"
+workdir plan
 [ -x "$P" ] || { echo "FAIL $P not built"; exit 1; }
 
 # The law: steps = 1000 p^-0.5 (mu does not matter), 20 ns per
@@ -52,5 +49,4 @@ printf 'n = 100\nmu_lst = 1\n' > "$tmp/bad.scene"
 [ $? -eq 3 ] && ok "-j 0: exit 3" || bad "-j 0"
 "$P" --events "$tmp/events.jsonl" > /dev/null 2>&1
 [ $? -eq 2 ] && ok "no scene: exit 2" || bad "no scene"
-[ "$fails" -eq 0 ] && echo "plan.sh: all passed" || echo "plan.sh: $fails failed"
-[ "$fails" -eq 0 ]
+finish plan.sh

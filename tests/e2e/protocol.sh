@@ -16,14 +16,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$here/lib/check.sh"
+workdir protocol
 W=${KEEP:-$tmp/w}
 S=$tmp/scenes
 mkdir -p "$W" "$S"
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
 T=$BUILD/bin/jam_protocol_table
 [ -x "$T" ] || { echo "FAIL $T not built"; exit 1; }
 
@@ -130,5 +127,4 @@ rc=$?
 [ $rc -eq 3 ] && grep -q "nowhere" "$tmp/err" && [ ! -e "$tmp/x.tsv" ] && [ ! -e "$tmp/xz.tsv" ] &&
     ok "a missing scene folder: exit 3, named, nothing written" || { bad "missing input: exit $rc"; cat "$tmp/err"; }
 
-[ $fails -eq 0 ] && echo "protocol: all passed" || echo "protocol: $fails failed"
-[ $fails -eq 0 ]
+finish protocol.sh

@@ -20,11 +20,8 @@ BUILD=${BUILD:-build}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 SC=$root/$BUILD/bin/jam_scene
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+. "$here/lib/check.sh"
+workdir study_scenes
 [ -x "$SC" ] || { echo "study_scenes.sh: $SC missing (make BUILD=$BUILD tools)"; exit 1; }
 
 # grid SCENE: "MU P" lines, the point texts as the scene writes them
@@ -91,5 +88,4 @@ for pr in $pairs; do
     else bad "$v.scene: no header line 'Changes against ...' naming $r"; fi
 done
 
-echo "study_scenes.sh: $fails failed"
-[ $fails -eq 0 ]
+finish study_scenes.sh

@@ -14,11 +14,8 @@ BUILD=${BUILD:-build}
 case $BUILD in /*) ;; *) BUILD=$root/$BUILD ;; esac
 V=$BUILD/bin/jam_verify
 T=$root/paper_targets/targets.tsv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+. "$here/lib/check.sh"
+workdir verify
 [ -x "$V" ] || { echo "FAIL $V not built"; exit 1; }
 
 # run NAME WANT_RC ARGS...: run jam_verify, keep stdout in $tmp/NAME.out
@@ -260,5 +257,4 @@ if grep -q '^verify:' "$tmp/missing_column.out"; then bad "missing_column printe
 setcol "$d/zero.tsv" "$tmp/z_garbled.tsv" z0 abc '$1 == 1'
 run garbled_table 3 --targets "$T" --zero "$tmp/z_garbled.tsv"
 
-[ "$fails" -eq 0 ] && echo "verify.sh: all passed" || echo "verify.sh: $fails failed"
-[ "$fails" -eq 0 ]
+finish verify.sh

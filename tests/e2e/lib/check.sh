@@ -7,6 +7,11 @@
 #                   so a leftover one says whose it is) and removes it on exit;
 #                   a script with more to undo sets its own EXIT trap after
 #                   this call, and removes $root there itself
+#   workdir NAME    the same for a script that keeps $root for the repository
+#                   (its own `root=$(cd "$here/../.." && pwd)`): the scratch
+#                   folder is $tmp
+#   ok MSG, bad MSG prints "ok   MSG" or "FAIL MSG", for a script that decides
+#                   itself; bad counts the failure in $fails
 #   check LABEL CONDITION
 #                   evaluates CONDITION; prints "ok   - LABEL" or
 #                   "FAIL - LABEL" and counts the failure in $fails
@@ -28,6 +33,14 @@ scratch() {
     root=$(mktemp -d "${TMPDIR:-/tmp}/$1.XXXXXX") || { echo "FAIL - $1: no scratch folder"; exit 1; }
     trap 'rm -rf "$root"' EXIT
 }
+
+workdir() {
+    tmp=$(mktemp -d "${TMPDIR:-/tmp}/$1.XXXXXX") || { echo "FAIL - $1: no scratch folder"; exit 1; }
+    trap 'rm -rf "$tmp"' EXIT
+}
+
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
 
 check() {
     if eval "$2"; then echo "ok   - $1"; else echo "FAIL - $1"; fails=$((fails + 1)); fi
