@@ -15,7 +15,8 @@
 # (the verdict tables), pipeline/first_hour_docs.sh (the README's first run:
 # results/default/cost.tsv, which `make publish` writes, and
 # results/install/first_hour.tsv, which `pipeline/first_hour.sh BUILD
-# DATA/default > results/install/first_hour.tsv` measures after a run).
+# DATA/default > results/install/first_hour.tsv` measures after a run),
+# pipeline/scene_cost_docs.sh (what published runs cost: their cost.tsv).
 # results/paper/ is published by pipeline/results.mk.
 DOCS_MD := README.md $(sort $(wildcard docs/*.md))
 .PHONY: docs docs-check publish-studies

@@ -17,25 +17,22 @@
 # Exit: 0 ok, 2 usage, 3 a line or item missing.
 set -euo pipefail
 [ $# -eq 2 ] && [ -r "$1" ] && [ -r "$2" ] || { echo "usage: first_hour_docs.sh COST.tsv FIRST_HOUR.tsv" >&2; exit 2; }
-awk -F'\t' -v cost="$1" -v fh="$2" '
+awk -F'\t' -v cost="$1" -v fh="$2" -f "$(dirname "$0")/docs_fmt.awk" -f /dev/fd/3 "$1" "$2" 3<<'AWK'
 function die(m) { print "first_hour_docs.sh: " m > "/dev/stderr"; bad = 1; exit 3 }
-FILENAME == cost && /^# scene: / { scene = $0; sub(/^# scene: /, "", scene); sub(/^.*\//, "", scene); sub(/\.scene$/, "", scene) }
-FILENAME == cost && /^# done: / { split($0, w, " "); done = w[3]; total = w[5] }
-FILENAME == cost && /^# cpu_done_s: / { split($0, w, " "); cpu = w[3] }
-FILENAME == cost && /^# pred_done_s: / { split($0, w, " "); pdone = w[3] }
-FILENAME == cost && /^# pred_total_s: / { split($0, w, " "); ptotal = w[3] }
-FILENAME == fh && !/^#/ { if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }; v[$c["item"]] = $c["value"] }
+FILENAME == cost { cost_head() }
+FILENAME == fh && !/^#/ { if (!h) { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }; item[$c["item"]] = $c["value"] }
 END {
     if (bad) exit 3
-    if (scene == "" || done == "" || cpu == "" || pdone == "" || ptotal == "")
+    if (!cost_head_ok())
         die(cost ": no # scene:, # done:, # cpu_done_s:, # pred_done_s: or # pred_total_s: line (jam_plan --actual)")
-    if (done + 0 < 1 || pdone + 0 <= 0) die(cost ": no packing finished")
-    whole = (done == total) ? cpu : ptotal * cpu / pdone
-    how = (done == total) ? "" : sprintf(" (%d measured, the rest from `make plan`)", done)
-    split("debian_packages download_mb installed_mb build_mb data_mb", need, " ")
-    for (i = 1; i <= 5; i++) if (!(need[i] in v)) die(fh ": no item " need[i])
+    if (cost_done + 0 < 1 || cost_pred_done + 0 <= 0) die(cost ": no packing finished")
+    whole = (cost_done == cost_total) ? cost_cpu : cost_pred_total * cost_cpu / cost_pred_done
+    how = (cost_done == cost_total) ? "" : sprintf(" (%d measured, the rest from `make plan`)", cost_done)
+    split("debian_packages download_mb installed_mb build_mb data_mb", want, " ")
+    for (i = 1; i <= 5; i++) if (!(want[i] in item)) die(fh ": no item " want[i])
     printf "First run: `install-deps.sh` installs what is missing (`sudo` if not root): on a\n"
-    printf "minimal Debian 12, %d packages (%d MB download, %d MB installed).  Then\n", v["debian_packages"], v["download_mb"], v["installed_mb"]
-    printf "`make -j2 figures` makes the %s scene, %d packings%s: %.1f CPU-min,\n", scene, total, how, whole / 60
-    printf "about %.0f min on two free cores, %d MB of disk (from `%s`, `%s`).\n", whole / 120, v["build_mb"] + v["data_mb"], cost, fh
-}' "$1" "$2"
+    printf "minimal Debian 12, %d packages (%d MB download, %d MB installed).  Then\n", item["debian_packages"], item["download_mb"], item["installed_mb"]
+    printf "`make -j2 figures` makes the %s scene, %d packings%s: %.1f CPU-min,\n", cost_scene, cost_total, how, whole / 60
+    printf "about %.0f min on two free cores, %d MB of disk (from `%s`, `%s`).\n", whole / 120, item["build_mb"] + item["data_mb"], cost, fh
+}
+AWK

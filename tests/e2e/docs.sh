@@ -136,6 +136,26 @@ out=$(pipeline/first_hour_docs.sh "$tmp/cost_short.tsv" "$F" 2>&1); rc=$?
 [ $rc = 3 ] && grep -q "cost_short.tsv: no # scene:" <<< "$out" && ok "first_hour_docs.sh: a cost table without its lines refused (exit 3)" \
     || bad "first_hour_docs.sh short cost: exit $rc: $out"
 
+# ---- what runs cost (pipeline/scene_cost_docs.sh) --------------------------
+# a whole run: 88 packings, 1230 s (0.34 h; 615 s = 0.17 h on two cores),
+# 14.0 s each, 1230 / 1140 = 1.079; a part: 44 of 88, 600 s over a predicted
+# 500, so the whole at that ratio is 1000 * 600 / 500 = 1200 s = 0.33 h
+mkdir -p "$tmp/whole" "$tmp/part"
+cost_tsv 88 88 1230 1140 1140 > "$tmp/whole/cost.tsv"
+cost_tsv 44 88 600 500 1000 > "$tmp/part/cost.tsv"
+out=$(pipeline/scene_cost_docs.sh "$tmp/whole/cost.tsv" "$tmp/part/cost.tsv" 2>&1)
+{ [ "$(sed -n 1p <<< "$out")" = "| run | scene | packings | CPU | per packing | on two cores | measured / predicted |" ] &&
+  [ "$(sed -n 3p <<< "$out")" = '| `whole` | `default` | 88 | 0.34 h | 14.0 s | 0.17 h | 1.079 |' ] &&
+  [ "$(sed -n 4p <<< "$out")" = '| `part` | `default` | 44 of 88 | 0.17 h (all at that ratio: 0.33 h) | 13.6 s | 0.08 h | 1.200 |' ] &&
+  [ "$(wc -l <<< "$out")" -eq 4 ]; } \
+    && ok "scene_cost_docs.sh: a whole run and a part, a row each, the part's whole at its ratio" || bad "scene_cost_docs.sh: $out"
+out=$(pipeline/scene_cost_docs.sh "$tmp/whole/cost.tsv" "$tmp/cost_short.tsv" 2>/dev/null); rc=$?
+err=$(pipeline/scene_cost_docs.sh "$tmp/whole/cost.tsv" "$tmp/cost_short.tsv" 2>&1 >/dev/null)
+[ $rc = 3 ] && [ -z "$out" ] && grep -q "cost_short.tsv: no # scene:" <<< "$err" \
+    && ok "scene_cost_docs.sh: a table without jam_plan's head lines named (exit 3), no table printed" || bad "scene_cost_docs.sh short: exit $rc: $out $err"
+out=$(pipeline/scene_cost_docs.sh 2>&1); rc=$?
+[ $rc = 2 ] && ok "scene_cost_docs.sh: no table -> exit 2" || bad "scene_cost_docs.sh no args: exit $rc"
+
 # ---- the README's example progress line counts what a default run counts --
 # (the steps pipeline/plan_run.sh plans: the run_step.sh lines of make's dry
 # run of `make figures` on the default scene, from its grid alone)
