@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # verify_compare.sh [--counted] SCENE... — the verdict tables results/SCENE/verify.tsv of
 # several scenes side by side, the README's table (a renderer of `make docs`, pipeline/docs.mk):
-# target, the paper's v ± t, then per scene "x ± e VERDICT" (the verdict alone
+# target, the paper's value v ± t (headed "paper's value", not to be read as the
+# scene paper), then per scene "x ± e VERDICT" (the verdict alone
 # where there is no value: NOT CHECKED, or a refused or missing fit), targets
 # in the first table's order; below,
 # each scene's counts as `make verify` prints them (a target shown, not
@@ -35,7 +36,7 @@ FNR == 1 { f++; h = 0 }
   if (!shown) count[f, $c["verdict"]]++ }
 END {
     if (bad) exit 3
-    printf "| target | paper |"; for (j = 1; j <= f; j++) printf " %s |", name[j]
+    printf "| target | paper's value |"; for (j = 1; j <= f; j++) printf " %s |", name[j]
     printf "\n|---|---|"; for (j = 1; j <= f; j++) printf "---|"
     printf "\n"
     for (i = 1; i <= nt; i++) {
