@@ -94,7 +94,11 @@ jam_status jam_plan_fit_model(const jam_plan_runs *rs, jam_plan_model *md)
     }
     for (int i = 0; i < rs->n; i++) {
         jam_plan_features(rs->r[i].mu, rs->r[i].p, rs->r[i].n, md->with_n, xf);
-        for (int k = 0; k < md->nfeat; k++) gsl_matrix_set(X, (size_t)i, (size_t)k, xf[k]);
+        for (int k = 0; k < md->nfeat; k++) {
+            gsl_matrix_set(X, (size_t)i, (size_t)k, xf[k]);
+            md->lo[k] = i ? fmin(md->lo[k], xf[k]) : xf[k];
+            md->hi[k] = i ? fmax(md->hi[k], xf[k]) : xf[k];
+        }
         gsl_vector_set(y, (size_t)i, log10(rs->r[i].steps));
     }
     double chi2;
@@ -136,6 +140,22 @@ double jam_plan_median_ns(const jam_plan_runs *rs, double n, int *same_n)
     double m = gsl_stats_median_from_sorted_data(v, 1, (size_t)k);
     free(v);
     return m;
+}
+
+/* Features X of a model point brought into the range the logs cover: each
+ * of log10 p, m (x[3] = m^2 follows it) and log10 N clamped to its
+ * observed extremes.  Whether any moved. */
+static int clamp_to_logs(const jam_plan_model *md, double *x)
+{
+    int moved = 0;
+    for (int k = 1; k < md->nfeat; k++) {
+        if (k == 3) continue;
+        double c = fmin(fmax(x[k], md->lo[k]), md->hi[k]);
+        moved |= c != x[k];
+        x[k] = c;
+    }
+    x[3] = x[2] * x[2];
+    return moved;
 }
 
 static int by_cost(const void *a, const void *b)
@@ -193,6 +213,7 @@ jam_status jam_plan_make(const jam_scene *sc, const jam_plan_runs *rs, jam_plan 
             } else {
                 double x[NFEAT_MAX], m = 0;
                 jam_plan_features(q->mu, q->p, sc->n, md.with_n, x);
+                q->beyond = clamp_to_logs(&md, x);
                 for (int i = 0; i < md.nfeat; i++) m += md.b[i] * x[i];
                 double lns = ln10 * md.s;
                 q->steps = pow(10, m) * exp(lns * lns / 2);
@@ -214,6 +235,7 @@ jam_status jam_plan_make(const jam_scene *sc, const jam_plan_runs *rs, jam_plan 
         var += pts[k].var_own;
         pl->longest = fmax(pl->longest, pts[k].cpu_max);
         pl->measured += pts[k].seen >= MIN_SEEN;
+        pl->beyond += pts[k].beyond;
         for (int i = 0; i < md.nfeat; i++) g[i] += pts[k].grad[i];
     }
     /* the model's coefficients are shared by all its points: g^T C g */
@@ -257,6 +279,9 @@ void jam_plan_print(FILE *out, const jam_plan *pl, const char *scene_path, const
     double wall = fmax(pl->total / (double)jobs, pl->longest);
     fprintf(out, "%d of %d points measured, %d from the model\n", pl->measured, npt,
             npt - pl->measured);
+    if (pl->beyond)
+        fprintf(out, "note: %d of the model's points lie beyond the logs' range of p, mu "
+                "or N: each is predicted at the nearest edge of that range\n", pl->beyond);
     fprintf(out, "plan: CPU %s +- %s; wall %s at -j%ld (longest packing ~%s)\n",
             hms(pl->total, b1, sizeof b1), hms(pl->sd, b2, sizeof b2),
             hms(wall, b3, sizeof b3), jobs, hms(pl->longest, b4, sizeof b4));
@@ -278,6 +303,9 @@ jam_status jam_plan_write_tsv(const jam_plan *pl, const char *scene_path, const 
     jam_tsv_comment(&w, "scene: %s", scene_path);
     jam_tsv_comment(&w, "cpu_total_s: %.6g", pl->total);
     jam_tsv_comment(&w, "cpu_sd_s: %.6g", pl->sd);
+    if (pl->beyond)
+        jam_tsv_comment(&w, "beyond_logs: %d model points predicted at the edge of the "
+                        "logs' range of p, mu or N", pl->beyond);
     jam_tsv_columns(&w, 6, names, docs);
     for (int k = 0; k < pl->npt; k++) {
         const jam_plan_point *q = &pl->pts[k];

@@ -10,6 +10,10 @@
  *     the N term only when the logs hold more than one N (otherwise steps
  *     are taken as independent of N, and the output says so).  The model's
  *     mean of a lognormal scatter is used (10^fit x exp((ln 10 s)^2 / 2)).
+ *     A point beyond the range of log10 p, m or log10 N the logs cover is
+ *     predicted at the nearest edge of that range (the quadratic in m,
+ *     fitted over a few decades of mu, is no law outside them); the output
+ *     counts such points.
  *   ns per particle-step: the median of the logs at the same N, else the
  *     median of all (said in the output).
  * Uncertainty of the total: the parameter covariance of the model (the same
@@ -51,6 +55,7 @@ typedef struct {
     int nfeat, with_n;
     double b[JAM_PLAN_NFEAT_MAX], cov[JAM_PLAN_NFEAT_MAX][JAM_PLAN_NFEAT_MAX];
     double s;              /* residual sd of log10 steps */
+    double lo[JAM_PLAN_NFEAT_MAX], hi[JAM_PLAN_NFEAT_MAX];   /* features' range in the logs */
     int nobs;
 } jam_plan_model;
 
@@ -70,6 +75,7 @@ typedef struct {
     double var_own;        /* variance of cpu_total not shared with other points */
     double grad[JAM_PLAN_NFEAT_MAX];   /* d cpu_total / d b (model points)      */
     double cpu_max;        /* a likely longest packing (mean x 10^(2s))         */
+    int beyond;            /* a model point beyond the logs' range (at its edge) */
 } jam_plan_point;
 
 typedef struct {
@@ -78,6 +84,7 @@ typedef struct {
     int ns_same_n;         /* ... the median at the scene's N (else of all)     */
     jam_plan_point *pts;   /* most expensive first                              */
     int npt, measured;     /* points, of them measured                          */
+    int beyond;            /* model points beyond the logs' range               */
     double total, sd;      /* CPU seconds of the scene and their sd             */
     double longest;        /* a likely longest single packing                   */
 } jam_plan;

@@ -3,7 +3,8 @@
  * from runs exactly on it (with and without the N term), the median cost
  * per particle-step, measured points with their analytic mean and variance,
  * model points with the model's numbers, the totals, the order, the report
- * and the table, and the refusals. */
+ * and the table, points beyond the logs' range at its edge, and the
+ * refusals. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -230,6 +231,52 @@ static void test_model_points(void **state)
     jam_plan_runs_free(&rs);
 }
 
+/* A point beyond the logs' range is predicted at its nearest edge: logs at
+ * mu = 0.01, 0.1, 1 and p = 1e-3, 1e-4 (the law exactly); the scene's
+ * (1000, 1e-5) costs like (1, 1e-4), where the quadratic in m, extended,
+ * would give 10^(0.2 x 3 + 0.1 x 9 + 0.5) = 10^2 times that; (0.1, 1e-4)
+ * inside is the law's and not counted; the report says how many. */
+static void test_beyond_range(void **state)
+{
+    (void)state;
+    jam_scene sc = scene();
+    sc.mu_list[1] = 1000;
+    jam_plan_runs rs = {0};
+    const double mu[] = {0.01, 0.1, 1}, p[] = {1e-3, 1e-4};
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 2; b++) add(&rs, mu[a], p[b], 100, law(mu[a], p[b], 0, 0), 10);
+    jam_plan pl;
+    assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
+    assert_int_equal(pl.measured, 0);
+    assert_int_equal(pl.beyond, 3);   /* (1000, 1e-4), (1000, 1e-5), (0.1, 1e-5) */
+    for (int k = 0; k < pl.npt; k++) {
+        const jam_plan_point *q = &pl.pts[k];
+        double edge = law(q->mu > 1 ? 1 : q->mu, q->p < 1e-4 ? 1e-4 : q->p, 0, 0);
+        assert_close(q->steps, edge, 1e-6 * edge);
+        assert_int_equal(q->beyond, q->mu > 1 || q->p < 1e-4);
+    }
+    char path[512];
+    snprintf(path, sizeof path, "%s/beyond.txt", dir);
+    FILE *f = fopen(path, "w+");
+    assert_non_null(f);
+    jam_plan_print(f, &pl, "s.scene", &sc, 2);
+    rewind(f);
+    char buf[8192];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = 0;
+    fclose(f);
+    assert_non_null(strstr(buf, "note: 3 of the model's points lie beyond the logs' range of p, "
+                                "mu or N: each is predicted at the nearest edge of that range\n"));
+    jam_plan_free(&pl);
+    /* inside the range: no note */
+    sc.mu_list[1] = 1;
+    sc.p_list[1] = 1e-3;
+    assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
+    assert_int_equal(pl.beyond, 0);
+    jam_plan_free(&pl);
+    jam_plan_runs_free(&rs);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -237,6 +284,7 @@ int main(void)
         cmocka_unit_test(test_model),
         cmocka_unit_test(test_measured_points),
         cmocka_unit_test(test_model_points),
+        cmocka_unit_test(test_beyond_range),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
