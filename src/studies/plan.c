@@ -71,6 +71,20 @@ int jam_plan_features(double mu, double p, double n, int with_n, double *x)
     return with_n ? 5 : 4;
 }
 
+/* The distinct values of column K of X (to a relative 1e-9). */
+static int distinct(const gsl_matrix *X, size_t k)
+{
+    size_t n = X->size1;
+    double *v = malloc(n * sizeof *v);
+    if (!v) return 0;
+    for (size_t i = 0; i < n; i++) v[i] = gsl_matrix_get(X, i, k);
+    gsl_sort(v, 1, n);
+    int d = n > 0;
+    for (size_t i = 1; i < n; i++) d += !same(v[i], v[i - 1]);
+    free(v);
+    return d;
+}
+
 jam_status jam_plan_fit_model(const jam_plan_runs *rs, jam_plan_model *md)
 {
     md->with_n = 0;
@@ -100,6 +114,16 @@ jam_status jam_plan_fit_model(const jam_plan_runs *rs, jam_plan_model *md)
             md->hi[k] = i ? fmax(md->hi[k], xf[k]) : xf[k];
         }
         gsl_vector_set(y, (size_t)i, log10(rs->r[i].steps));
+    }
+    /* one p in the logs leaves the steps' p-dependence unmeasured (the fit
+     * would still return a minimum-norm slope) */
+    md->n_mu = distinct(X, 2);
+    if (distinct(X, 1) < 2) {
+        st = JAM_FAIL(JAM_ERR_INPUT, "the %d finished packings in the logs are all at one p "
+                      "(%g): the steps' dependence on p is not measured (make tables "
+                      "SCENE=tiny is enough for a rough plan)", rs->n,
+                      pow(10, gsl_matrix_get(X, 0, 1)));
+        goto done;
     }
     double chi2;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
@@ -142,19 +166,17 @@ double jam_plan_median_ns(const jam_plan_runs *rs, double n, int *same_n)
     return m;
 }
 
-/* Features X of a model point brought into the range the logs cover: each
- * of log10 p, m (x[3] = m^2 follows it) and log10 N clamped to its
- * observed extremes.  Whether any moved. */
+/* Features X of a model point brought into the range of mu the logs cover:
+ * m clamped to its observed extremes (x[3] = m^2 follows it).  log10 p and
+ * log10 N enter linearly, as power laws, and are extrapolated; the
+ * quadratic in m is no law beyond the decades it was fitted on.  Whether m
+ * moved. */
 static int clamp_to_logs(const jam_plan_model *md, double *x)
 {
-    int moved = 0;
-    for (int k = 1; k < md->nfeat; k++) {
-        if (k == 3) continue;
-        double c = fmin(fmax(x[k], md->lo[k]), md->hi[k]);
-        moved |= c != x[k];
-        x[k] = c;
-    }
-    x[3] = x[2] * x[2];
+    double m = fmin(fmax(x[2], md->lo[2]), md->hi[2]);
+    int moved = m != x[2];
+    x[2] = m;
+    x[3] = m * m;
     return moved;
 }
 
@@ -269,6 +291,10 @@ void jam_plan_print(FILE *out, const jam_plan *pl, const char *scene_path, const
     if (!md->with_n)
         fprintf(out, "note: the logs hold one N only: steps are taken as independent of N "
                 "(only the cost per step scales with N)\n");
+    if (md->n_mu < 3)
+        fprintf(out, "note: the logs hold %d mu only: the quadratic in m is not determined "
+                "between them, and beyond them each point is priced at the nearest\n",
+                md->n_mu);
     fprintf(out, "ns per particle-step: %.1f (median of the logs%s)\n", pl->ns,
             pl->ns_same_n ? " at this N" : ", no packing at this N");
     fprintf(out, "%-10s %-10s %5s %12s %10s %12s\n", "mu", "p", "seen", "steps", "cpu_s",
@@ -280,8 +306,8 @@ void jam_plan_print(FILE *out, const jam_plan *pl, const char *scene_path, const
     fprintf(out, "%d of %d points measured, %d from the model\n", pl->measured, npt,
             npt - pl->measured);
     if (pl->beyond)
-        fprintf(out, "note: %d of the model's points lie beyond the logs' range of p, mu "
-                "or N: each is predicted at the nearest edge of that range\n", pl->beyond);
+        fprintf(out, "note: %d of the model's points lie beyond the logs' range of mu: "
+                "each is predicted at the nearest mu of that range\n", pl->beyond);
     fprintf(out, "plan: CPU %s +- %s; wall %s at -j%ld (longest packing ~%s)\n",
             hms(pl->total, b1, sizeof b1), hms(pl->sd, b2, sizeof b2),
             hms(wall, b3, sizeof b3), jobs, hms(pl->longest, b4, sizeof b4));
@@ -304,8 +330,8 @@ jam_status jam_plan_write_tsv(const jam_plan *pl, const char *scene_path, const 
     jam_tsv_comment(&w, "cpu_total_s: %.6g", pl->total);
     jam_tsv_comment(&w, "cpu_sd_s: %.6g", pl->sd);
     if (pl->beyond)
-        jam_tsv_comment(&w, "beyond_logs: %d model points predicted at the edge of the "
-                        "logs' range of p, mu or N", pl->beyond);
+        jam_tsv_comment(&w, "beyond_logs: %d model points predicted at the nearest mu "
+                        "of the logs' range", pl->beyond);
     jam_tsv_columns(&w, 6, names, docs);
     for (int k = 0; k < pl->npt; k++) {
         const jam_plan_point *q = &pl->pts[k];

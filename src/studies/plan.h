@@ -10,10 +10,10 @@
  *     the N term only when the logs hold more than one N (otherwise steps
  *     are taken as independent of N, and the output says so).  The model's
  *     mean of a lognormal scatter is used (10^fit x exp((ln 10 s)^2 / 2)).
- *     A point beyond the range of log10 p, m or log10 N the logs cover is
- *     predicted at the nearest edge of that range (the quadratic in m,
- *     fitted over a few decades of mu, is no law outside them); the output
- *     counts such points.
+ *     A point beyond the range of mu the logs cover is predicted at the
+ *     nearest mu of that range (the quadratic in m, fitted over a few
+ *     decades of mu, is no law outside them; p and N, power laws, are
+ *     extrapolated); the output counts such points.
  *   ns per particle-step: the median of the logs at the same N, else the
  *     median of all (said in the output).
  * Uncertainty of the total: the parameter covariance of the model (the same
@@ -56,12 +56,14 @@ typedef struct {
     double b[JAM_PLAN_NFEAT_MAX], cov[JAM_PLAN_NFEAT_MAX][JAM_PLAN_NFEAT_MAX];
     double s;              /* residual sd of log10 steps */
     double lo[JAM_PLAN_NFEAT_MAX], hi[JAM_PLAN_NFEAT_MAX];   /* features' range in the logs */
+    int n_mu;              /* distinct m in the logs */
     int nobs;
 } jam_plan_model;
 
 /* The model's features of (mu, p, n) into x; their number. */
 int jam_plan_features(double mu, double p, double n, int with_n, double *x);
-/* JAM_ERR_INPUT: no more runs than coefficients, or a singular design. */
+/* JAM_ERR_INPUT: no more runs than coefficients, all at one p, or a singular
+ * design. */
 jam_status jam_plan_fit_model(const jam_plan_runs *rs, jam_plan_model *md);
 /* Median ns per particle-step at N (*same_n = 1), else of all runs (0). */
 double jam_plan_median_ns(const jam_plan_runs *rs, double n, int *same_n);
@@ -75,7 +77,7 @@ typedef struct {
     double var_own;        /* variance of cpu_total not shared with other points */
     double grad[JAM_PLAN_NFEAT_MAX];   /* d cpu_total / d b (model points)      */
     double cpu_max;        /* a likely longest packing (mean x 10^(2s))         */
-    int beyond;            /* a model point beyond the logs' range (at its edge) */
+    int beyond;            /* a model point beyond the logs' mu (at its edge)    */
 } jam_plan_point;
 
 typedef struct {
@@ -84,13 +86,13 @@ typedef struct {
     int ns_same_n;         /* ... the median at the scene's N (else of all)     */
     jam_plan_point *pts;   /* most expensive first                              */
     int npt, measured;     /* points, of them measured                          */
-    int beyond;            /* model points beyond the logs' range               */
+    int beyond;            /* model points beyond the logs' mu                  */
     double total, sd;      /* CPU seconds of the scene and their sd             */
     double longest;        /* a likely longest single packing                   */
 } jam_plan;
 
 /* The plan of scene SC from RS; JAM_ERR_INPUT: no finished packing in the
- * logs, or the model cannot be fitted.  Free with jam_plan_free (also
+ * logs, all of them at one p, or the model cannot be fitted.  Free with jam_plan_free (also
  * after an error). */
 jam_status jam_plan_make(const jam_scene *sc, const jam_plan_runs *rs, jam_plan *pl);
 void jam_plan_free(jam_plan *pl);

@@ -3,8 +3,8 @@
  * from runs exactly on it (with and without the N term), the median cost
  * per particle-step, measured points with their analytic mean and variance,
  * model points with the model's numbers, the totals, the order, the report
- * and the table, points beyond the logs' range at its edge, and the
- * refusals. */
+ * and the table, points beyond the logs' mu at its edge, and the
+ * refusals (logs at one p among them). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -231,11 +231,12 @@ static void test_model_points(void **state)
     jam_plan_runs_free(&rs);
 }
 
-/* A point beyond the logs' range is predicted at its nearest edge: logs at
- * mu = 0.01, 0.1, 1 and p = 1e-3, 1e-4 (the law exactly); the scene's
- * (1000, 1e-5) costs like (1, 1e-4), where the quadratic in m, extended,
- * would give 10^(0.2 x 3 + 0.1 x 9 + 0.5) = 10^2 times that; (0.1, 1e-4)
- * inside is the law's and not counted; the report says how many. */
+/* A point beyond the logs' mu is predicted at the nearest mu they hold:
+ * logs at mu = 0.01, 0.1, 1 and p = 1e-3, 1e-4 (the law exactly); the
+ * scene's (1000, p) costs like (1, p), where the quadratic in m, extended,
+ * would give 10^(0.2 x 3 + 0.1 x 9) = 10^1.5 times that; p = 1e-5, beyond
+ * the logs' p, is extrapolated by the power law (the law's own steps); the
+ * report and the table say how many points moved. */
 static void test_beyond_range(void **state)
 {
     (void)state;
@@ -248,12 +249,12 @@ static void test_beyond_range(void **state)
     jam_plan pl;
     assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
     assert_int_equal(pl.measured, 0);
-    assert_int_equal(pl.beyond, 3);   /* (1000, 1e-4), (1000, 1e-5), (0.1, 1e-5) */
+    assert_int_equal(pl.beyond, 2);   /* (1000, 1e-4), (1000, 1e-5) */
     for (int k = 0; k < pl.npt; k++) {
         const jam_plan_point *q = &pl.pts[k];
-        double edge = law(q->mu > 1 ? 1 : q->mu, q->p < 1e-4 ? 1e-4 : q->p, 0, 0);
+        double edge = law(q->mu > 1 ? 1 : q->mu, q->p, 0, 0);
         assert_close(q->steps, edge, 1e-6 * edge);
-        assert_int_equal(q->beyond, q->mu > 1 || q->p < 1e-4);
+        assert_int_equal(q->beyond, q->mu > 1);
     }
     char path[512];
     snprintf(path, sizeof path, "%s/beyond.txt", dir);
@@ -265,14 +266,55 @@ static void test_beyond_range(void **state)
     size_t n = fread(buf, 1, sizeof buf - 1, f);
     buf[n] = 0;
     fclose(f);
-    assert_non_null(strstr(buf, "note: 3 of the model's points lie beyond the logs' range of p, "
-                                "mu or N: each is predicted at the nearest edge of that range\n"));
+    assert_non_null(strstr(buf, "note: 2 of the model's points lie beyond the logs' range of mu: "
+                                "each is predicted at the nearest mu of that range\n"));
+    snprintf(path, sizeof path, "%s/beyond.tsv", dir);
+    assert_int_equal(jam_plan_write_tsv(&pl, "s.scene", path), JAM_OK);
+    f = fopen(path, "r");
+    assert_non_null(f);
+    n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = 0;
+    fclose(f);
+    assert_non_null(strstr(buf, "# beyond_logs: 2 model points predicted at the nearest mu of "
+                                "the logs' range\n"));
     jam_plan_free(&pl);
-    /* inside the range: no note */
+    /* inside the range of mu (p beyond it): none moved, no note */
     sc.mu_list[1] = 1;
-    sc.p_list[1] = 1e-3;
     assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
     assert_int_equal(pl.beyond, 0);
+    jam_plan_free(&pl);
+    jam_plan_runs_free(&rs);
+}
+
+/* Logs at one p leave the p-dependence unmeasured: refused, naming it.  Logs
+ * at two mu: the plan says the quadratic in m is not determined. */
+static void test_too_few_values(void **state)
+{
+    (void)state;
+    jam_scene sc = scene();
+    jam_plan_runs rs = {0};
+    for (int a = 0; a < 7; a++) add(&rs, MU[a], 2e-5, 100, law(MU[a], 2e-5, 0, 0), 10);
+    jam_plan pl;
+    assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_ERR_INPUT);
+    assert_non_null(strstr(jam_last_error(), "the 7 finished packings in the logs are all at "
+                                             "one p (2e-05)"));
+    jam_plan_free(&pl);
+    rs.n = 0;
+    for (int b = 0; b < 3; b++)
+        for (int a = 0; a < 2; a++) add(&rs, 0.1 * (a + 1), P[b], 100, law(0.1, P[b], 0, 0), 10);
+    assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
+    assert_int_equal(pl.md.n_mu, 2);
+    char path[512], buf[8192];
+    snprintf(path, sizeof path, "%s/two_mu.txt", dir);
+    FILE *f = fopen(path, "w+");
+    assert_non_null(f);
+    jam_plan_print(f, &pl, "s.scene", &sc, 2);
+    rewind(f);
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = 0;
+    fclose(f);
+    assert_non_null(strstr(buf, "note: the logs hold 2 mu only: the quadratic in m is not "
+                                "determined between them"));
     jam_plan_free(&pl);
     jam_plan_runs_free(&rs);
 }
@@ -285,6 +327,7 @@ int main(void)
         cmocka_unit_test(test_measured_points),
         cmocka_unit_test(test_model_points),
         cmocka_unit_test(test_beyond_range),
+        cmocka_unit_test(test_too_few_values),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
