@@ -210,7 +210,9 @@ $(ANA)/points.tsv: $(APOINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
 $(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
                          $(BIN)/jam_tsvcat | $(PROGRESS)
 	mkdir -p $(@D)
-	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv))
+	$(file >$@.inputs,$(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)))
+	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ --inputs $@.inputs
+	rm -f $@.inputs
 # p -> 0 fits (src/analysis/p0fit.h).  zero.tsv: the range rule, fixed in
 # advance for every scene (the longest run of lowest pressures, >= 3, that the
 # law fits); the verdict is taken on it.  zero_all.tsv (every pressure) and

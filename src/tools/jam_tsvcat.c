@@ -3,7 +3,12 @@
  *
  * Rows are sorted by the first two columns (numeric, stable), so the output
  * does not depend on the order in which Make lists the inputs' directories
- * beyond ties, and ties keep the command-line order. */
+ * beyond ties, and ties keep the command-line order.  --inputs LIST takes
+ * the input paths from a file (white-space separated), after those of the
+ * command line: a scene's realizations.tsv has one input per packing (2340 for the
+ * paper grid), more than one command line holds (Make writes the list with
+ * $(file ...)). */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +20,7 @@
 #include "version.h"
 
 static const char *usage_text =
-    "usage: jam_tsvcat -o OUT IN.tsv...\n"
+    "usage: jam_tsvcat -o OUT [--inputs LIST] [IN.tsv...]\n"
     "Concatenate TSV tables that have identical columns (same names, same\n"
     "order). Rows are sorted by the first two columns, numerically and\n"
     "stably (ties keep input order; NaN sorts last). Comment lines common to\n"
@@ -23,9 +28,13 @@ static const char *usage_text =
     "input_code_version:); one '# inputs: PATH' line per input, PATH relative\n"
     "to OUT's folder.\n"
     "  -o, --output OUT   output table (written atomically)\n"
+    "  -i, --inputs LIST  more input tables: their paths in the file LIST,\n"
+    "                     separated by white space, after those of the\n"
+    "                     command line\n"
     "  -h, --help         this text\n"
-    "exit: 0 ok, 2 usage, 3 bad input (mismatched columns, bad table),\n"
-    "      4 I/O error, 8 out of memory\n";
+    "exit: 0 ok, 2 usage (no input at all), 3 bad input (mismatched columns,\n"
+    "      bad table, a path in LIST too long), 4 I/O error (an input or LIST\n"
+    "      unreadable), 8 out of memory\n";
 
 typedef struct {
     const double *v;
@@ -184,29 +193,86 @@ done:
     return st;
 }
 
+/* The paths of the command line, then those of LIST (NULL: none), into
+ * *IN (*NIN of them; the array and LIST's strings to be freed by
+ * free_inputs).  LIST separates its paths by white space, as Make's
+ * $(file ...) writes a list. */
+static jam_status gather_inputs(int argc, char **argv, const char *list, char ***in, int *nin,
+                                int *nowned)
+{
+    int cap = argc > 0 ? argc : 1, n = 0;
+    char **v = malloc((size_t)cap * sizeof *v);
+    if (!v) return JAM_FAIL(JAM_ERR_NOMEM, "out of memory");
+    for (int i = 0; i < argc; i++) v[n++] = argv[i];
+    *in = v;
+    *nin = n;
+    *nowned = 0;
+    if (!list) return JAM_OK;
+    FILE *f = fopen(list, "r");
+    if (!f) return JAM_FAIL(JAM_ERR_IO, "--inputs %s: cannot read: %s", list, strerror(errno));
+    char path[4096];
+    jam_status st = JAM_OK;
+    while (!st && fscanf(f, "%4095s", path) == 1) {
+        if (strlen(path) == sizeof path - 1) {
+            st = JAM_FAIL(JAM_ERR_INPUT, "--inputs %s: a path of %zu characters or more", list,
+                          sizeof path - 1);
+            break;
+        }
+        if (n == cap) {
+            cap *= 2;
+            char **nv = realloc(v, (size_t)cap * sizeof *nv);
+            if (!nv) { st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory"); break; }
+            *in = v = nv;
+        }
+        if (!(v[n] = strdup(path))) { st = JAM_FAIL(JAM_ERR_NOMEM, "out of memory"); break; }
+        *nin = ++n;
+        (*nowned)++;
+    }
+    if (!st && ferror(f)) st = JAM_FAIL(JAM_ERR_IO, "--inputs %s: read error", list);
+    fclose(f);
+    return st;
+}
+
+static void free_inputs(char **in, int nin, int nowned)
+{
+    for (int i = nin - nowned; i < nin; i++) free(in[i]);
+    free(in);
+}
+
 int main(int argc, char **argv)
 {
     static const struct option opts[] = {
         {"output", required_argument, NULL, 'o'},
+        {"inputs", required_argument, NULL, 'i'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
-    const char *out = NULL;
+    const char *out = NULL, *list = NULL;
     int c;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:i:h", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
+        case 'i': list = optarg; break;
         case 'h': fputs(usage_text, stdout); return 0;
         default: fputs(usage_text, stderr); return jam_exit_code(JAM_ERR_USAGE);
         }
     }
-    if (!out || optind >= argc) {
-        fprintf(stderr, "jam_tsvcat: error: %s\n",
-                !out ? "missing -o OUT" : "no input tables");
+    if (!out) {
+        fprintf(stderr, "jam_tsvcat: error: missing -o OUT\n");
         fputs(usage_text, stderr);
         return jam_exit_code(JAM_ERR_USAGE);
     }
-    jam_status st = run(out, argc - optind, argv + optind);
+    char **in = NULL;
+    int nin = 0, nowned = 0;
+    jam_status st = gather_inputs(argc - optind, argv + optind, list, &in, &nin, &nowned);
+    if (!st && nin == 0) {
+        free_inputs(in, nin, nowned);
+        fprintf(stderr, "jam_tsvcat: error: no input tables%s\n", list ? " (LIST is empty)" : "");
+        fputs(usage_text, stderr);
+        return jam_exit_code(JAM_ERR_USAGE);
+    }
+    if (!st) st = run(out, nin, in);
+    free_inputs(in, nin, nowned);
     if (st) {
         fprintf(stderr, "jam_tsvcat: error (%s): %s\n", jam_status_name(st),
                 jam_last_error());

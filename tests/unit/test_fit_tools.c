@@ -127,6 +127,34 @@ static void test_tsvcat(void **state)
     assert_int_not_equal(access(p, F_OK), 0);
     assert_int_equal(tool("jam_tsvcat", "-o bad.tsv"), 2);
     assert_int_equal(tool("jam_tsvcat", "-o bad.tsv missing.tsv"), 4);
+
+    /* --inputs: the same table, byte for byte, from a list (white space
+     * apart, as Make's $(file) writes it), after the command line's */
+    write_text("list.txt", "a.tsv\n  b.tsv \n");
+    assert_int_equal(tool("jam_tsvcat", "-o list_cat.tsv --inputs list.txt"), 0);
+    write_text("list_b.txt", "b.tsv");
+    assert_int_equal(tool("jam_tsvcat", "-o mixed_cat.tsv --inputs list_b.txt a.tsv"), 0);
+    char want_bytes[4096], got_bytes[4096], q[512];
+    path_of(p, sizeof p, "cat.tsv");
+    FILE *f = fopen(p, "r");
+    assert_non_null(f);
+    size_t nw = fread(want_bytes, 1, sizeof want_bytes, f);
+    fclose(f);
+    const char *same_as_cat[] = {"list_cat.tsv", "mixed_cat.tsv"};
+    for (int k = 0; k < 2; k++) {
+        path_of(q, sizeof q, same_as_cat[k]);
+        f = fopen(q, "r");
+        assert_non_null(f);
+        size_t ng = fread(got_bytes, 1, sizeof got_bytes, f);
+        fclose(f);
+        assert_int_equal(ng, nw);
+        assert_memory_equal(got_bytes, want_bytes, nw);
+    }
+    write_text("empty.txt", "\n");
+    assert_int_equal(tool("jam_tsvcat", "-o bad.tsv --inputs empty.txt"), 2);
+    assert_int_equal(tool("jam_tsvcat", "-o bad.tsv --inputs no_list.txt"), 4);
+    path_of(q, sizeof q, "bad.tsv");
+    assert_int_not_equal(access(q, F_OK), 0);
 }
 
 /* ---------------------------------------------------- jam_extrapolate */
