@@ -38,8 +38,17 @@ ifneq ($(filter check-results,$(MAKECMDGOALS)),)
 CHECK_COUNT ?= 10
 CHECK_SEED  ?= 1
 RECHECK     := $(OUT)/recheck
+# Not in the planning dry run (scene.mk): a recipe line naming $(MAKE) runs
+# even under make -n, and with the sample already re-simulated by an
+# earlier check it would admit the code, touch LEDGER, remake ledger.mk and
+# restart make, which plans again: an admit per restart.  The inner make
+# plans its own steps.
+ifdef JAM_PLANNING
+check-results: ;
+else
 check-results: $(BIN)/jam_ledger $(BIN)/jam_simulate $(BIN)/jam_extract $(BIN)/jam_packing_content
 	pipeline/ledger_check.sh $(BIN) $(LEDGER_DIR) $(SCENE) $(SIM_SHORT) $(RECHECK) $(CHECK_COUNT) $(CHECK_SEED) \
 	  $(MAKE) --no-print-directory SCENE=$(SCENE) SCENE_FILE=$(SCENE_FILE) BUILD=$(BUILD) DATA=$(RECHECK) LEDGER_DIR=
+endif
 endif
 endif

@@ -3,7 +3,9 @@
 # — `make check-results` with a results ledger: re-simulate COUNT records
 # chosen at random (seed SEED) and the costliest one (jam_ledger sample)
 # with this code in the data folder RECHECK (by the command MAKE..., a
-# make run with the ledger off), and compare each with its record
+# make run with the ledger off; the scene's folder there is emptied first,
+# so that a sample an earlier check made is simulated again, not taken as
+# up to date), and compare each with its record
 # (jam_ledger check: the packing's content, steps, every statistic).  All
 # the same: this code (with simulator stamp SIMULATOR) is admitted to
 # append to the ledger.  Exit: 0 all the same, 1 a packing differs (the
@@ -15,6 +17,7 @@ shift 7
 mapfile -t sample < <("$bin/jam_ledger" sample "$dir" --count "$count" --seed "$seed")
 [ ${#sample[@]} -gt 0 ] || { echo "check-results: $dir holds no records" >&2; exit 3; }
 out=$recheck/$scene
+rm -rf "$out"
 echo "check-results: re-simulating ${#sample[@]} packings of $dir (seed $seed: $count at random and the costliest) in $recheck"
 "$@" $(printf "$out/%s\n" "${sample[@]}" | sed 's/\.h5$/.stats.h5/')
 for rel in "${sample[@]}"; do

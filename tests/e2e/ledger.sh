@@ -119,6 +119,14 @@ check "make check-results: 3 at random and the costliest re-simulated, all the s
 check "...the sample is seeded (the same choice again)" \
   '[ "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" = "$("$BUILD/bin/jam_ledger" sample "$L3" --count 3 --seed 7)" ]'
 check "...and this code is admitted" 'grep -q "^admit.*check-results: 4 re-simulated packings" "$L3/LEDGER"'
+# Again, with the sample still in the check's folder: simulated again (not
+# taken as up to date), and one admit line more, not one per restart of make
+# (the planning dry run runs a recipe that names \$(MAKE)).
+n_admit=$(grep -c "^admit" "$L3/LEDGER")
+mk DATA="$root/f" LEDGER_DIR="$L3" CHECK_COUNT=3 CHECK_SEED=7 check-results > "$root/check_again.log" 2>&1
+check "a second make check-results simulates the sample again and admits once" \
+  '[ $? -eq 0 ] && [ "$(grep -c "simulate mu=" "$root/check_again.log")" -eq 4 ] &&
+   [ "$(grep -c "^admit" "$L3/LEDGER")" -eq $((n_admit + 1)) ] || { tail -3 "$root/check_again.log"; false; }'
 mk DATA="$root/b" LEDGER_DIR="$L3" "$root/b/tiny/points/mu_10/p_1e-3/r01.stats.h5" > "$root/gate2.log" 2>&1
 check "...which may then append" '[ $? -eq 0 ] && [ "$(grep -vc "^#" "$L3/r01.tsv")" -eq 13 ] || { tail -3 "$root/gate2.log"; false; }'
 
