@@ -4,7 +4,7 @@
 # the inflation ended at (the packing's parameter rs_final: the grains'
 # radii over those it was seeded with) and its statistics from
 # the rNN.stats.tsv beside it (z, φ₊R, φ₋R, rattler fraction).  PATH:
-# points/mu_<mu>/p_<p>/rNN.h5 relative to OUT.  A "# code_version:" line
+# points/mu_<mu>/p_<p>/rNN.h5 relative to OUT (or @LIST, pipeline/path_list.sh).  A "# code_version:" line
 # per code version the packings name.  From the event log EVENTS (the
 # run's events.jsonl, '-' for none), the contact number of all grains
 # (z_all, rattlers included) at the last checkpoint with the drag on
@@ -18,6 +18,8 @@ set -euo pipefail
 [ $# -ge 4 ] || { echo "usage: branch_rows.sh CONTENT_TOOL OUT EVENTS PATH..." >&2; exit 2; }
 tool=$1 out=$2 events=$3
 shift 3
+. "$(dirname "$0")/path_list.sh"
+expand_path_list "$@"
 [ "$events" = - ] || [ -r "$events" ] || { echo "branch_rows.sh: $events: cannot read" >&2; exit 3; }
 # per packing (its path from points/ on): z_all last in stage 1, lowest in stage 3, stage-3 checkpoints
 stages=$( [ "$events" = - ] || grep -F '"tool":"jam_simulate"' "$events" | awk '
@@ -30,7 +32,7 @@ stages=$( [ "$events" = - ] || grep -F '"tool":"jam_simulate"' "$events" | awk '
           else if (field("stage") == 3) { z = field("z_all") + 0; if (!n3[t]++ || z < z3[t]) z3[t] = z } } }
     END { for (t in z1) printf "%s\t%s\t%s\t%d\n", t, z1[t], z3[t], n3[t] }')
 rows= versions=
-for rel in "$@"; do
+for rel in "${paths[@]}"; do
     stats=$out/${rel%.h5}.stats.tsv
     rs=$("$tool" --meta rs_final "$out/$rel" 2>/dev/null) \
         || { echo "branch_rows.sh: $out/$rel: no packing with rs_final" >&2; exit 3; }

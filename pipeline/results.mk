@@ -23,8 +23,9 @@ SUMS        := $(ANA)/packings.sha256
 # publish simulates nothing the ledger has.
 ifeq ($(LEDGER_ON),)
 $(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
-	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) $(PACKINGS:$(OUT)/%=%) > $@.tmp
-	mv $@.tmp $@
+	$(shell mkdir -p $(@D))$(file >$@.list,$(PACKINGS:$(OUT)/%=%))
+	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) @$@.list > $@.tmp
+	rm $@.list && mv $@.tmp $@
 ACTUAL_EVENTS := $(EVENTS)
 COST_INPUTS   := $(PACKINGS)
 else
@@ -83,5 +84,7 @@ ifneq ($(filter check-results,$(MAKECMDGOALS)),)
   endif
 endif
 check-results: $(addprefix $(OUT)/,$(CHECKED)) $(BIN)/jam_packing_content
-	pipeline/check_results.sh $(BIN)/jam_packing_content $(RESULTS_DIR)/packings.sha256 $(OUT) $(CHECKED)
+	$(file >$(OUT)/check-results.list,$(CHECKED))
+	pipeline/check_results.sh $(BIN)/jam_packing_content $(RESULTS_DIR)/packings.sha256 $(OUT) @$(OUT)/check-results.list
+	rm -f $(OUT)/check-results.list
 endif

@@ -207,10 +207,12 @@ endif
 $(ANA)/points.tsv: $(APOINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(APOINT_DIRS:%=%/point.tsv)
 	$(LEDGER_NOTE)
+# One input per packing, more than one command line holds: a list
+# (jam_tsvcat --inputs), which Make's file function writes while it expands
+# the recipe, before any line runs; hence the folder made in that expansion.
 $(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
                          $(BIN)/jam_tsvcat | $(PROGRESS)
-	mkdir -p $(@D)
-	$(file >$@.inputs,$(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)))
+	$(shell mkdir -p $(@D))$(file >$@.inputs,$(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)))
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ --inputs $@.inputs
 	rm -f $@.inputs
 # p -> 0 fits (src/analysis/p0fit.h).  zero.tsv: the range rule, fixed in

@@ -111,6 +111,16 @@ if mk -j2 SCENE=tiny branches > "$tmp/run.log" 2>&1; then
     out=$("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" "$tmp/none.jsonl" "$rel" 2>&1); rc=$?
     [ $rc = 3 ] && echo "$out" | grep -q "none.jsonl: cannot read" && ok "a missing event log -> exit 3, named" \
         || bad "missing log: exit $rc: $out"
+    # @LIST (pipeline/path_list.sh): the paths from a file, white space apart,
+    # the same rows as from the command line; a list that is not there named
+    paths=$(grep -v '^#' "$R" | tail -n +2 | cut -f12)
+    printf '%s  \n' $paths > "$tmp/paths.list"
+    cmp -s <("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" - @"$tmp/paths.list") \
+           <("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" - $paths) \
+        && ok "@LIST: the same rows as the paths on the command line" || bad "@LIST rows differ"
+    out=$("$root/pipeline/branch_rows.sh" "$BUILD/bin/jam_packing_content" "$W/tiny" - @"$tmp/no.list" 2>&1); rc=$?
+    [ $rc = 3 ] && echo "$out" | grep -q "no.list: cannot read (the @LIST of paths)" && ok "a missing @LIST -> exit 3, named" \
+        || bad "missing @LIST: exit $rc: $out"
     npts=$(ls -d "$W"/tiny/points/*/* | wc -l)
     [ $(($(grep -vc '^#' "$W/tiny/branches/branches.tsv") - 1)) = "$npts" ] \
         && ok "branches.tsv: one row per point ($npts)" || bad "branches.tsv rows"
