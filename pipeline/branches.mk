@@ -22,7 +22,7 @@ BRANCH_PACKINGS     := $(foreach d,$(POINT_DIRS),$(BRANCH_REALIZATIONS:%=$(d)/r%
 
 $(BRANCH_DIR)/rows.tsv: $(BRANCH_PACKINGS) $(BRANCH_PACKINGS:.h5=.stats.h5) $(BIN)/jam_packing_content \
     pipeline/branch_rows.sh
-	$(shell mkdir -p $(@D))$(file >$@.list,$(BRANCH_PACKINGS:$(OUT)/%=%))
+	$(call write_list,$@.list,$(BRANCH_PACKINGS:$(OUT)/%=%))
 	pipeline/branch_rows.sh $(BIN)/jam_packing_content $(OUT) $(if $(wildcard $(EVENTS)),$(EVENTS),-) @$@.list > $@.tmp
 	rm $@.list && mv $@.tmp $@
 $(BRANCH_DIR)/branches.tsv: $(BRANCH_DIR)/rows.tsv pipeline/branch_summary.sh

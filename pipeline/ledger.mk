@@ -25,7 +25,7 @@ ledger: $(LOCAL_STATS) $(BIN)/jam_ledger $(BIN)/jam_packing_content
 	mkdir -p $(LEDGER_DIR)   # (a new scene's results/<scene>/ does not exist yet)
 	[ -f $(LEDGER_DIR)/LEDGER ] || $(BIN)/jam_ledger admit $(LEDGER_DIR) --scene $(SCENE) \
 	  --simulator $(SIM_SHORT) --why "make ledger: the ledger begun"
-	$(file >$(OUT)/ledger.todo,$(LOCAL_STATS:$(OUT)/%.stats.h5=%.h5))
+	$(call write_list,$(OUT)/ledger.todo,$(LOCAL_STATS:$(OUT)/%.stats.h5=%.h5))
 	for rel in $$(cat $(OUT)/ledger.todo); do \
 	  keep=; for d in $(FIG2_SC_DIRS:$(OUT)/%=%); do [ "$${rel%/*}" != "$$d" ] || keep=--scatter; done; \
 	  $(LEDGER_APPEND) append "$$rel" $$keep; \

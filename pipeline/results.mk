@@ -23,7 +23,7 @@ SUMS        := $(ANA)/packings.sha256
 # publish simulates nothing the ledger has.
 ifeq ($(LEDGER_ON),)
 $(SUMS): $(PACKINGS) $(BIN)/jam_packing_content pipeline/packing_sums.sh
-	$(shell mkdir -p $(@D))$(file >$@.list,$(PACKINGS:$(OUT)/%=%))
+	$(call write_list,$@.list,$(PACKINGS:$(OUT)/%=%))
 	pipeline/packing_sums.sh $(BIN)/jam_packing_content $(OUT) @$@.list > $@.tmp
 	rm $@.list && mv $@.tmp $@
 ACTUAL_EVENTS := $(EVENTS)
@@ -84,7 +84,7 @@ ifneq ($(filter check-results,$(MAKECMDGOALS)),)
   endif
 endif
 check-results: $(addprefix $(OUT)/,$(CHECKED)) $(BIN)/jam_packing_content
-	$(file >$(OUT)/check-results.list,$(CHECKED))
+	$(call write_list,$(OUT)/check-results.list,$(CHECKED))
 	pipeline/check_results.sh $(BIN)/jam_packing_content $(RESULTS_DIR)/packings.sha256 $(OUT) @$(OUT)/check-results.list
 	rm -f $(OUT)/check-results.list
 endif

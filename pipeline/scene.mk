@@ -134,6 +134,12 @@ endif
 
 pt  = $(OUT)/points/mu_$(1)/p_$(2)
 apt = $(ANA)/points/mu_$(1)/p_$(2)
+# $(call write_list,FILE,WORDS) writes WORDS into FILE (making its folder),
+# for a tool that takes its paths from a list: one per packing is more than
+# a command line holds.  It runs while Make expands the recipe, before any
+# line of it runs, hence the folder made here.  (Here, not in build.mk, whose
+# text is part of the simulator's identity.)
+write_list = $(shell mkdir -p $(dir $(1)))$(file >$(1),$(2))
 POINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call pt,$(m),$(p))))
 APOINT_DIRS := $(foreach m,$(SCENE_MUS),$(foreach p,$(SCENE_PS),$(call apt,$(m),$(p))))
 
@@ -207,12 +213,9 @@ endif
 $(ANA)/points.tsv: $(APOINT_DIRS:%=%/point.tsv) $(BIN)/jam_tsvcat | $(PROGRESS)
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ $(APOINT_DIRS:%=%/point.tsv)
 	$(LEDGER_NOTE)
-# One input per packing, more than one command line holds: a list
-# (jam_tsvcat --inputs), which Make's file function writes while it expands
-# the recipe, before any line runs; hence the folder made in that expansion.
 $(ANA)/realizations.tsv: $(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.h5) $(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)) \
                          $(BIN)/jam_tsvcat | $(PROGRESS)
-	$(shell mkdir -p $(@D))$(file >$@.inputs,$(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)))
+	$(call write_list,$@.inputs,$(foreach d,$(POINT_DIRS),$(SCENE_REALIZATIONS:%=$(d)/r%.stats.tsv)))
 	$(STEP) jam_tsvcat $@ -- $(BIN)/jam_tsvcat -o $@ --inputs $@.inputs
 	rm -f $@.inputs
 # p -> 0 fits (src/analysis/p0fit.h).  zero.tsv: the range rule, fixed in

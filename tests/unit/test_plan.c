@@ -125,6 +125,18 @@ static void test_model(void **state)
     jam_plan_runs_free(&rs);
 }
 
+/* The report of PL (scene path x.scene, -j 2) as text, to be freed. */
+static char *report(const jam_plan *pl, const jam_scene *sc)
+{
+    char *text = NULL;
+    size_t len;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    jam_plan_print(f, pl, "x.scene", sc, 2);
+    fclose(f);
+    return text;
+}
+
 static jam_scene scene(void)
 {
     jam_scene sc;
@@ -176,11 +188,7 @@ static void test_measured_points(void **state)
     assert_close(pl.pts[3].steps, 2000, 1e-9);
     assert_close(pl.longest, (8000 + 2 * sqrt(2) * 4000) * per_step, 1e-12);
 
-    char *text = NULL;
-    size_t len;
-    FILE *f = open_memstream(&text, &len);
-    jam_plan_print(f, &pl, "x.scene", &sc, 2);
-    fclose(f);
+    char *text = report(&pl, &sc);
     assert_non_null(strstr(text, "plan for x.scene: N = 100, 2 mu x 2 p x 3 realizations = "
                                  "12 packings\n"));
     assert_non_null(strstr(text, "4 of 4 points measured, 0 from the model\n"));
@@ -256,27 +264,22 @@ static void test_beyond_range(void **state)
         assert_close(q->steps, edge, 1e-6 * edge);
         assert_int_equal(q->beyond, q->mu > 1);
     }
+    char *text = report(&pl, &sc);
+    assert_non_null(strstr(text, "note: 2 of the model's points lie beyond the logs' range of mu: "
+                                 "each is predicted at the nearest mu of that range\n"));
+    free(text);
     char path[512];
-    snprintf(path, sizeof path, "%s/beyond.txt", dir);
-    FILE *f = fopen(path, "w+");
-    assert_non_null(f);
-    jam_plan_print(f, &pl, "s.scene", &sc, 2);
-    rewind(f);
-    char buf[8192];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    buf[n] = 0;
-    fclose(f);
-    assert_non_null(strstr(buf, "note: 2 of the model's points lie beyond the logs' range of mu: "
-                                "each is predicted at the nearest mu of that range\n"));
     snprintf(path, sizeof path, "%s/beyond.tsv", dir);
     assert_int_equal(jam_plan_write_tsv(&pl, "s.scene", path), JAM_OK);
-    f = fopen(path, "r");
-    assert_non_null(f);
-    n = fread(buf, 1, sizeof buf - 1, f);
-    buf[n] = 0;
-    fclose(f);
-    assert_non_null(strstr(buf, "# beyond_logs: 2 model points predicted at the nearest mu of "
-                                "the logs' range\n"));
+    jam_tsv_table t;
+    assert_int_equal(jam_tsv_table_read(path, &t), JAM_OK);
+    int have = 0;
+    for (int i = 0; i < t.ncomments; i++)
+        have += !strcmp(t.comment[i], "beyond_logs: 2 model points predicted at the nearest mu of "
+                                      "the logs' range");
+    assert_int_equal(have, 1);
+    jam_tsv_table_free(&t);
+    unlink(path);
     jam_plan_free(&pl);
     /* inside the range of mu (p beyond it): none moved, no note */
     sc.mu_list[1] = 1;
@@ -304,17 +307,10 @@ static void test_too_few_values(void **state)
         for (int a = 0; a < 2; a++) add(&rs, 0.1 * (a + 1), P[b], 100, law(0.1, P[b], 0, 0), 10);
     assert_int_equal(jam_plan_make(&sc, &rs, &pl), JAM_OK);
     assert_int_equal(pl.md.n_mu, 2);
-    char path[512], buf[8192];
-    snprintf(path, sizeof path, "%s/two_mu.txt", dir);
-    FILE *f = fopen(path, "w+");
-    assert_non_null(f);
-    jam_plan_print(f, &pl, "s.scene", &sc, 2);
-    rewind(f);
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    buf[n] = 0;
-    fclose(f);
-    assert_non_null(strstr(buf, "note: the logs hold 2 mu only: the quadratic in m is not "
-                                "determined between them"));
+    char *text = report(&pl, &sc);
+    assert_non_null(strstr(text, "note: the logs hold 2 mu only: the quadratic in m is not "
+                                 "determined between them"));
+    free(text);
     jam_plan_free(&pl);
     jam_plan_runs_free(&rs);
 }
